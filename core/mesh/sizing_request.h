@@ -1,0 +1,57 @@
+// File: sizing_request.h
+// The bicameral sizing request in core terms: a global size plus local
+// controls (hotspots), each with its local chamber and transition options.
+// Mirrors bicameral.v1.SizingRequest field by field; server/convert.cc
+// translates one into the other.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geom/vec.h"
+#include "core/mesh/face_mesh.h"
+
+namespace bicameral {
+
+enum class SourceKind { kFaceVertex, kEdgePoint, kFacePoint };
+enum class ChamberShape { kDefault, kCircle, kSquare };
+enum class LayerFunction { kConstant, kRamp, kSinusoidal, kParabolic, kFibonacci, kExplicit };
+enum class TransitionKind { kStaged, kImmediate };
+enum class StageTwoKind { kParabolic, kLinear, kGeometric };
+enum class TriangleShape { kEquilateral, kRight };
+
+struct LocalControl {
+  SourceKind kind = SourceKind::kFacePoint;
+  Vec3 location = Vec3::Zero();
+  std::int64_t topology_ref = 0;  // 0 = resolve by location
+  double local_size = 0;          // s_l
+  double radius = 0;              // R
+  ChamberShape shape = ChamberShape::kDefault;
+  Vec3 direction = Vec3::Zero();  // quads; zero = default
+  // Chamber size function g(r): linear from local_size to end_size at R when
+  // end_size > 0, constant otherwise.
+  double chamber_end_size = 0;
+  LayerFunction layer_function = LayerFunction::kConstant;
+  int layer_count = 0;              // 0 = as many as fit
+  std::vector<double> layer_radii;  // kExplicit
+  TransitionKind transition = TransitionKind::kStaged;
+  StageTwoKind stage_two = StageTwoKind::kParabolic;
+  TriangleShape triangle_shape = TriangleShape::kEquilateral;
+  int transition_layers = 1;
+};
+
+struct SizingRequest {
+  double global_size = 0;  // s_g
+  ElementType element_type = ElementType::kTriangle;
+  double beta = 1.4;       // H-shock bound
+  std::vector<LocalControl> local_controls;
+};
+
+struct MeshOptions {
+  bool smoothing = true;
+  bool statistics_only = false;
+  std::uint64_t element_budget = 0;  // 0 = no budget beyond the caller's limit
+  double feature_angle_deg = 30.0;
+};
+
+}  // namespace bicameral

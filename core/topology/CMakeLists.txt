@@ -1,0 +1,2 @@
+add_library(bicameral_topology STATIC build_topology.cpp triangle_adjacency.cpp)
+target_link_libraries(bicameral_topology PUBLIC bicameral_mesh absl::str_format)

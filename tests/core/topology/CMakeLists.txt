@@ -1,0 +1,1 @@
+bicameral_test(NAME bicameral_topology_test SOURCES build_topology_test.cpp LIBS bicameral_topology)
