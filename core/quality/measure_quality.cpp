@@ -1,0 +1,255 @@
+// File: measure_quality.cpp
+// One pass over the elements (shape, orientation, size), one pass over the
+// unique edges (conformity, neighbour sizes, seams). Edges are deduplicated
+// by a counting sort on their smaller node, so the cost is linear in the
+// mesh and no associative container sits in the hot loop.
+#include "core/quality/measure_quality.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "core/quality/quad_metrics.h"
+#include "core/quality/triangle_metrics.h"
+
+namespace bicameral {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Fills a summary from the per-element values (all finite, and positive on a
+// log-scale sketch, as the element metrics guarantee).
+void summarise(const std::vector<double>& values, MetricSummary& s) {
+  s.count = values.size();
+  if (values.empty()) return;
+  double lo = values[0], hi = values[0], sum = 0.0;
+  for (double v : values) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    sum += v;
+  }
+  s.min = lo;
+  s.max = hi;
+  s.mean = sum / static_cast<double>(values.size());
+  const std::vector<double> p = s.sketch.add_all_exact(values, {0.01, 0.99});
+  s.p1 = p[0];
+  s.p99 = p[1];
+}
+
+struct Samples {
+  std::vector<double> tri_min_angle, tri_max_angle, tri_gamma, tri_aspect;
+  std::vector<double> quad_sj, quad_min_angle, quad_max_angle, quad_skew, quad_warp;
+};
+
+// What the edge pass needs to know about each element.
+struct ElementInfo {
+  std::vector<double> size;  // √area, NaN when degenerate or invalid
+  std::vector<char> valid;   // every node index in range
+};
+
+void record_triangle(const TriangleMetrics& m, QualityStats& stats, Samples& s) {
+  s.tri_min_angle.push_back(m.min_angle_deg);
+  s.tri_max_angle.push_back(m.max_angle_deg);
+  s.tri_gamma.push_back(m.gamma);
+  s.tri_aspect.push_back(m.aspect_ratio);
+  stats.triangle.min_angle_histogram.add(m.min_angle_deg);
+  stats.triangle.gamma_histogram.add(m.gamma);
+}
+
+void record_quad(const QuadMetrics& m, QualityStats& stats, Samples& s) {
+  s.quad_sj.push_back(m.scaled_jacobian);
+  s.quad_min_angle.push_back(m.min_angle_deg);
+  s.quad_max_angle.push_back(m.max_angle_deg);
+  s.quad_skew.push_back(m.skew_deg);
+  s.quad_warp.push_back(m.warp_deg);
+  stats.quad.scaled_jacobian_histogram.add(m.scaled_jacobian);
+}
+
+ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(const Vec3&)>& normal_at,
+                             QualityStats& stats) {
+  const int k = mesh.nodes_per_element();
+  const std::size_t ne = mesh.elements.size() / static_cast<std::size_t>(k);
+  const auto nn = static_cast<long long>(mesh.nodes.size());
+  const bool quad = mesh.element_type == ElementType::kQuad;
+  ElementInfo info{std::vector<double>(ne, kNaN), std::vector<char>(ne, 0)};
+  Samples s;
+  // Reserved up front: growing four to five 8 MB vectors by doubling costs
+  // more than the metrics themselves on a 10^6-element face.
+  if (quad) {
+    for (auto* v : {&s.quad_sj, &s.quad_min_angle, &s.quad_max_angle, &s.quad_skew, &s.quad_warp}) v->reserve(ne);
+  } else {
+    for (auto* v : {&s.tri_min_angle, &s.tri_max_angle, &s.tri_gamma, &s.tri_aspect}) v->reserve(ne);
+  }
+  stats.elements = ne;
+  (quad ? stats.quads : stats.triangles) = ne;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
+    bool valid = true;
+    for (int i = 0; i < k; ++i) valid = valid && v[i] >= 0 && v[i] < nn;
+    if (!valid) {
+      ++stats.degenerate;
+      continue;
+    }
+    info.valid[e] = 1;
+    std::array<Vec3, 4> p;
+    Vec3 centroid = Vec3::Zero();
+    for (int i = 0; i < k; ++i) centroid += (p[i] = mesh.nodes[static_cast<std::size_t>(v[i])]);
+    const Vec3 reference = normal_at(centroid / k);
+    bool degenerate = false, inverted = false;
+    double area = 0.0;
+    if (quad) {
+      const QuadMetrics m = quad_metrics(p, reference);
+      degenerate = m.degenerate, inverted = m.inverted, area = m.area;
+      if (!degenerate) record_quad(m, stats, s);
+    } else {
+      const TriangleMetrics m = triangle_metrics(p[0], p[1], p[2], reference);
+      degenerate = m.degenerate, inverted = m.inverted, area = m.area;
+      if (!degenerate) record_triangle(m, stats, s);
+    }
+    if (degenerate) {
+      ++stats.degenerate;
+      continue;
+    }
+    if (inverted) ++stats.inverted;
+    info.size[e] = std::sqrt(area);
+  }
+  summarise(s.tri_min_angle, stats.triangle.min_angle_deg);
+  summarise(s.tri_max_angle, stats.triangle.max_angle_deg);
+  summarise(s.tri_gamma, stats.triangle.gamma);
+  summarise(s.tri_aspect, stats.triangle.aspect_ratio);
+  summarise(s.quad_sj, stats.quad.scaled_jacobian);
+  summarise(s.quad_min_angle, stats.quad.min_angle_deg);
+  summarise(s.quad_max_angle, stats.quad.max_angle_deg);
+  summarise(s.quad_skew, stats.quad.skew_deg);
+  summarise(s.quad_warp, stats.quad.warp_deg);
+  return info;
+}
+
+// Running conformity of one zone.
+struct ZoneAccumulator {
+  std::uint64_t edges = 0, conforming = 0;
+  double sum = 0.0;
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+
+  void add(double ratio) {
+    ++edges;
+    if (ratio >= kConformityLow && ratio <= kConformityHigh) ++conforming;
+    sum += ratio;
+    min = std::min(min, ratio);
+    max = std::max(max, ratio);
+  }
+  void write(ZoneConformity& z) const {
+    z.edges = edges;
+    z.conforming = conforming;
+    if (edges == 0) return;
+    z.mean_ratio = sum / static_cast<double>(edges);
+    z.min_ratio = min;
+    z.max_ratio = max;
+  }
+};
+
+// One entry per (element, edge): the edge's larger node and the element.
+struct EdgeEntry {
+  int hi;
+  int element;
+};
+
+// Edge entries bucketed by their smaller node (counting sort): bucket n is
+// entries[end[n-1] .. end[n]) (from 0 for n = 0).
+struct EdgeBuckets {
+  std::vector<std::uint32_t> end;  // 32 bits: half the memory traffic of size_t
+  std::vector<EdgeEntry> entries;
+};
+
+EdgeBuckets bucket_edges(const FaceMesh& mesh, const ElementInfo& info) {
+  const int k = mesh.nodes_per_element();
+  const std::size_t nn = mesh.nodes.size();
+  EdgeBuckets b;
+  auto for_each_edge = [&](auto&& visit) {
+    for (std::size_t e = 0; e < info.valid.size(); ++e) {
+      if (!info.valid[e]) continue;
+      const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
+      for (int i = 0; i < k; ++i) {
+        const int a = v[i], c = v[(i + 1) % k];
+        if (a != c) visit(std::min(a, c), std::max(a, c), static_cast<int>(e));
+      }
+    }
+  };
+  // Count into end[lo + 1], prefix-sum to bucket starts, then fill with a
+  // post-increment: each start walks to its bucket's end, no cursor array.
+  std::vector<std::uint32_t>& pos = b.end;
+  pos.assign(nn + 1, 0);
+  for_each_edge([&](int lo, int, int) { ++pos[static_cast<std::size_t>(lo) + 1]; });
+  std::partial_sum(pos.begin(), pos.end(), pos.begin());
+  b.entries.resize(pos[nn]);
+  for_each_edge([&](int lo, int hi, int e) { b.entries[pos[static_cast<std::size_t>(lo)]++] = {hi, e}; });
+  pos.pop_back();
+  return b;
+}
+
+void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
+                   const ElementInfo& info, QualityStats& stats) {
+  EdgeBuckets b = bucket_edges(mesh, info);
+  const bool has_ids = mesh.node_ids.size() == mesh.nodes.size();
+  auto id_of = [&](int n) -> std::int64_t { return has_ids ? mesh.node_ids[static_cast<std::size_t>(n)] : n; };
+  auto chamber_of = [&](int e) {
+    return static_cast<std::size_t>(e) < mesh.zones.size() && mesh.zones[static_cast<std::size_t>(e)] == Zone::kChamber;
+  };
+  ZoneAccumulator chamber, far_field;
+  for (std::size_t lo = 0; lo < b.end.size(); ++lo) {
+    const auto first = b.entries.begin() + static_cast<std::ptrdiff_t>(lo == 0 ? 0 : b.end[lo - 1]);
+    const auto last = b.entries.begin() + static_cast<std::ptrdiff_t>(b.end[lo]);
+    std::sort(first, last, [](const EdgeEntry& x, const EdgeEntry& y) { return x.hi < y.hi; });
+    for (auto g = first; g != last;) {
+      auto g_end = g;
+      bool in_chamber = false;
+      double s_min = std::numeric_limits<double>::infinity(), s_max = 0.0;
+      int sized = 0;
+      for (; g_end != last && g_end->hi == g->hi; ++g_end) {
+        in_chamber = in_chamber || chamber_of(g_end->element);
+        const double s = info.size[static_cast<std::size_t>(g_end->element)];
+        if (std::isnan(s)) continue;
+        ++sized;
+        s_min = std::min(s_min, s);
+        s_max = std::max(s_max, s);
+      }
+      const Vec3& a = mesh.nodes[lo];
+      const Vec3& c = mesh.nodes[static_cast<std::size_t>(g->hi)];
+      const double t = target(0.5 * (a + c));
+      double ratio = kNaN;
+      if (std::isfinite(t) && t > 0.0) {
+        ratio = (c - a).norm() / t;
+        (in_chamber ? chamber : far_field).add(ratio);
+      } else {
+        ++stats.unsized_edges;
+      }
+      if (g_end - g == 1) {
+        const std::int64_t ia = id_of(static_cast<int>(lo)), ic = id_of(g->hi);
+        stats.seams[{std::min(ia, ic), std::max(ia, ic)}] =
+            SeamEdge{ratio, info.size[static_cast<std::size_t>(g->element)], in_chamber};
+      } else if (sized >= 2) {
+        ++stats.neighbour_pairs;
+        stats.max_neighbour_size_ratio = std::max(stats.max_neighbour_size_ratio, s_max / s_min);
+      }
+      g = g_end;
+    }
+  }
+  chamber.write(stats.chamber);
+  far_field.write(stats.far_field);
+}
+
+}  // namespace
+
+QualityStats measure_quality(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
+                             const std::function<Vec3(const Vec3&)>& normal_at) {
+  QualityStats stats;
+  const ElementInfo info = measure_elements(mesh, normal_at, stats);
+  measure_edges(mesh, target, info, stats);
+  return stats;
+}
+
+}  // namespace bicameral
