@@ -1,0 +1,51 @@
+// File: write_vtk.cpp
+// See write_vtk.h. POLYDATA rather than UNSTRUCTURED_GRID: a surface needs
+// no cell types, and mixed triangles/quads are plain polygons.
+#include "core/io/write_vtk.h"
+
+#include "absl/strings/str_format.h"
+#include "core/io/file_bytes.h"
+#include "core/io/global_nodes.h"
+#include "core/mesh/status_macros.h"
+
+namespace bicameral {
+
+absl::Status write_vtk(const std::vector<FaceMesh>& faces, std::ostream& out) {
+  BICAMERAL_ASSIGN_OR_RETURN(const GlobalNodes g, collect_global_nodes(faces));
+  std::size_t cells = 0, cell_ints = 0;
+  for (const FaceMesh& m : faces) {
+    cells += m.element_count();
+    cell_ints += m.element_count() * (m.nodes_per_element() + 1);
+  }
+  out << "# vtk DataFile Version 3.0\nbicameral surface mesh\nASCII\nDATASET POLYDATA\n";
+  out << "POINTS " << g.points.size() << " double\n";
+  for (const Vec3& p : g.points) out << absl::StrFormat("%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  out << "POLYGONS " << cells << " " << cell_ints << "\n";
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const FaceMesh& m = faces[f];
+    const int k = m.nodes_per_element();
+    for (std::size_t e = 0; e < m.element_count(); ++e) {
+      out << k;
+      for (int j = 0; j < k; ++j) out << " " << g.of_local[f][m.elements[e * k + j]];
+      out << "\n";
+    }
+  }
+  out << "CELL_DATA " << cells << "\nSCALARS face_id int 1\nLOOKUP_TABLE default\n";
+  for (const FaceMesh& m : faces) {
+    for (std::size_t e = 0; e < m.element_count(); ++e) out << m.face_id << "\n";
+  }
+  out << "SCALARS zone int 1\nLOOKUP_TABLE default\n";
+  for (const FaceMesh& m : faces) {
+    for (std::size_t e = 0; e < m.element_count(); ++e) {
+      out << (!m.zones.empty() && m.zones[e] == Zone::kChamber ? 1 : 0) << "\n";
+    }
+  }
+  if (!out) return absl::DataLossError("writing the VTK output failed");
+  return absl::OkStatus();
+}
+
+absl::Status write_vtk(const std::vector<FaceMesh>& faces, const std::string& path) {
+  return write_file_with(path, [&](std::ostream& out) { return write_vtk(faces, out); });
+}
+
+}  // namespace bicameral

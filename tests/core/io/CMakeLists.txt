@@ -1,0 +1,8 @@
+bicameral_test(NAME bicameral_io_test
+  SOURCES
+    read_surface_test.cpp
+    read_msh_test.cpp
+    write_msh_test.cpp
+    write_vtk_test.cpp
+    write_obj_test.cpp
+  LIBS bicameral_io)

@@ -1,0 +1,3 @@
+bicameral_test(NAME bicameral_validate_test
+  SOURCES validate_surface_test.cpp
+  LIBS bicameral_validate)
