@@ -6,5 +6,6 @@ add_library(bicameral_sizing STATIC
   hshock.cpp
   place_nodes.cpp
   polyline.cpp
+  source_size_field.cpp
 )
 target_link_libraries(bicameral_sizing PUBLIC bicameral_mesh absl::strings)

@@ -10,15 +10,10 @@ namespace bicameral {
 double combined_size(const std::vector<const EdgeSizeLaw*>& laws,
                      const std::vector<double>& distances, double global_size) {
   const std::size_t count = std::min(laws.size(), distances.size());
-  double fine = global_size;
-  double coarse = global_size;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (laws[i] == nullptr) continue;
-    const double h = laws[i]->size_at(distances[i]);
-    fine = std::min(fine, h);
-    coarse = std::max(coarse, h);
-  }
-  return fine < global_size ? fine : coarse;
+  SizeCombiner combiner(global_size);
+  for (std::size_t i = 0; i < count; ++i)
+    if (laws[i] != nullptr) combiner.add(laws[i]->size_at(distances[i]));
+  return combiner.result();
 }
 
 }  // namespace bicameral

@@ -36,4 +36,18 @@ namespace bicameral {
 double combined_size(const std::vector<const EdgeSizeLaw*>& laws,
                      const std::vector<double>& distances, double global_size);
 
+// The same rule, one law's size at a time (no allocation, for hot queries).
+class SizeCombiner {
+ public:
+  explicit SizeCombiner(double global_size) : global_(global_size), fine_(global_size), coarse_(global_size) {}
+  void add(double h) {
+    fine_ = h < fine_ ? h : fine_;
+    coarse_ = h > coarse_ ? h : coarse_;
+  }
+  double result() const { return fine_ < global_ ? fine_ : coarse_; }
+
+ private:
+  double global_, fine_, coarse_;
+};
+
 }  // namespace bicameral

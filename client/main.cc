@@ -1,0 +1,160 @@
+// File: main.cc
+// The bicameral CLI (DESIGN.md §8):
+//   bicameral mesh INPUT -o OUT.msh [--server HOST:PORT | --embedded]
+//     --global-size S --element tri|quad [--beta B] [--local SPEC]...
+//     [--request FILE.json] [--vtk F] [--obj F] [--report F.json]
+// Exit code 0 on success; otherwise the error (the server's message when
+// remote) on stderr and a non-zero code.
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <google/protobuf/util/json_util.h>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+#include "client/local_spec.h"
+#include "client/report.h"
+#include "client/run_mesh.h"
+#include "core/io/read_surface.h"
+#include "core/io/write_msh.h"
+#include "core/io/write_obj.h"
+#include "core/io/write_vtk.h"
+#include "server/convert.h"
+
+namespace {
+
+struct MeshArgs {
+  std::string input, output, server, request_file, vtk, obj, report, element, request_id;
+  bool embedded = false, no_smoothing = false, statistics_only = false;
+  double global_size = 0, beta = 0, feature_angle = 0, deadline = 0;
+  std::vector<std::string> locals;
+  int threads = 0;
+};
+
+absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI::App& mesh) {
+  bicameral::v1::MeshRequest request;
+  if (!a.request_file.empty()) {
+    std::ifstream in(a.request_file);
+    if (!in) return absl::NotFoundError(absl::StrFormat("--request %s: cannot open", a.request_file));
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto st = google::protobuf::util::JsonStringToMessage(text.str(), &request);
+    if (!st.ok()) return absl::InvalidArgumentError(absl::StrFormat("--request %s: %s", a.request_file, st.ToString()));
+  }
+  auto surface = bicameral::read_surface_file(a.input);
+  if (!surface.ok()) return surface.status();
+  bicameral::surface_to_proto(*surface, request.mutable_surface());
+  if (a.feature_angle > 0) request.mutable_surface()->set_feature_angle_deg(a.feature_angle);
+  auto* sizing = request.mutable_sizing();
+  if (mesh.count("--global-size")) sizing->set_global_size(a.global_size);
+  if (mesh.count("--beta")) sizing->set_beta(a.beta);
+  if (mesh.count("--element"))
+    sizing->set_element_type(a.element == "quad" ? bicameral::v1::ELEMENT_TYPE_QUAD : bicameral::v1::ELEMENT_TYPE_TRIANGLE);
+  else if (sizing->element_type() == bicameral::v1::ELEMENT_TYPE_UNSPECIFIED)
+    sizing->set_element_type(bicameral::v1::ELEMENT_TYPE_TRIANGLE);
+  if (!a.locals.empty()) sizing->clear_local_controls();  // flags replace the file's controls
+  for (const auto& spec : a.locals) {
+    auto control = bicameral::parse_local_spec(spec);
+    if (!control.ok()) return control.status();
+    *sizing->add_local_controls() = *control;
+  }
+  if (a.no_smoothing) request.mutable_options()->set_disable_smoothing(true);
+  if (a.statistics_only) request.mutable_options()->set_statistics_only(true);
+  if (!a.request_id.empty()) request.set_request_id(a.request_id);
+  return request;
+}
+
+void draw_progress(int done, int total) {
+  const int width = 30;
+  const int filled = total > 0 ? width * done / total : width;
+  std::fprintf(stdout, "\r[%s%s] %d/%d faces", std::string(filled, '#').c_str(),
+               std::string(width - filled, ' ').c_str(), done, total);
+  if (done == total) std::fprintf(stdout, "\n");
+  std::fflush(stdout);
+}
+
+absl::Status write_outputs(const MeshArgs& a, const bicameral::MeshOutcome& outcome) {
+  if (!a.output.empty())
+    if (auto st = bicameral::write_msh41(outcome.faces, a.output); !st.ok()) return st;
+  if (!a.vtk.empty())
+    if (auto st = bicameral::write_vtk(outcome.faces, a.vtk); !st.ok()) return st;
+  if (!a.obj.empty())
+    if (auto st = bicameral::write_obj(outcome.faces, a.obj); !st.ok()) return st;
+  if (!a.report.empty())
+    if (auto st = bicameral::write_report(a.report, a.input, a.embedded ? "embedded" : a.server, outcome); !st.ok())
+      return st;
+  return absl::OkStatus();
+}
+
+int run_mesh(const MeshArgs& a, CLI::App& mesh) {
+  auto request = build_request(a, mesh);
+  if (!request.ok()) {
+    std::cerr << "bicameral: " << request.status().message() << "\n";
+    return 2;
+  }
+  const bool tty = isatty(fileno(stdout));
+  bicameral::ProgressFn progress = tty ? bicameral::ProgressFn(draw_progress) : nullptr;
+  auto outcome = a.embedded ? bicameral::mesh_embedded(*request, a.threads, progress)
+                            : bicameral::mesh_remote(a.server, *request, a.deadline, progress);
+  if (!outcome.ok()) {
+    std::cerr << "bicameral: " << absl::StatusCodeToString(outcome.status().code()) << ": "
+              << outcome.status().message() << "\n";
+    return 1;
+  }
+  if (auto st = write_outputs(a, *outcome); !st.ok()) {
+    std::cerr << "bicameral: " << st.message() << "\n";
+    return 1;
+  }
+  const auto& s = outcome->summary;
+  const auto& q = s.quality();
+  std::printf("%s: %u faces, %llu nodes, %llu elements in %.3f s; min angle %.2f, p1 %.2f, mean %.2f; "
+              "inverted %llu\n",
+              a.input.c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
+              static_cast<unsigned long long>(s.elements()), s.wall_seconds(), q.min_angle(), q.min_angle_p1(),
+              q.mean_min_angle(), static_cast<unsigned long long>(q.inverted()));
+  for (const auto* path : {&a.output, &a.vtk, &a.obj, &a.report})
+    if (!path->empty()) std::printf("  wrote %s\n", path->c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bicameral: bicameral surface meshing (client and embedded mesher)"};
+  app.require_subcommand(1);
+  MeshArgs a;
+  CLI::App* mesh = app.add_subcommand("mesh", "mesh a tessellated surface");
+  mesh->add_option("input", a.input, "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply")->required();
+  mesh->add_option("-o,--output", a.output, "output mesh, Gmsh MSH 4.1 ASCII");
+  auto* server = mesh->add_option("--server", a.server, "server address HOST:PORT");
+  auto* embedded = mesh->add_flag("--embedded", a.embedded, "run the mesher in this process");
+  server->excludes(embedded);
+  mesh->add_option("--global-size", a.global_size, "global element size s_g");
+  mesh->add_option("--element", a.element, "element type")->check(CLI::IsMember({"tri", "quad"}));
+  mesh->add_option("--beta", a.beta, "H-shock gradation bound (> 1; default 1.4)");
+  mesh->add_option("--local", a.locals, "local control KIND@X,Y,Z:size=S,radius=R[,...] (repeatable)");
+  mesh->add_option("--request", a.request_file, "MeshRequest in protobuf JSON; flags override it");
+  mesh->add_option("--vtk", a.vtk, "also write legacy VTK");
+  mesh->add_option("--obj", a.obj, "also write OBJ");
+  mesh->add_option("--report", a.report, "write the quality report (JSON)");
+  mesh->add_option("--feature-angle", a.feature_angle, "face split angle for untagged input, degrees");
+  mesh->add_option("--threads", a.threads, "embedded: worker threads (0 = one per core)");
+  mesh->add_option("--deadline", a.deadline, "remote: call deadline, seconds (0 = none)");
+  mesh->add_option("--request-id", a.request_id, "id for the server's logs");
+  mesh->add_flag("--no-smoothing", a.no_smoothing, "skip the final smoothing");
+  mesh->add_flag("--statistics-only", a.statistics_only, "return statistics only, no mesh");
+  CLI11_PARSE(app, argc, argv);
+  if (mesh->parsed()) {
+    if (!a.embedded && a.server.empty()) {
+      std::cerr << "bicameral mesh: give --server HOST:PORT or --embedded\n";
+      return 2;
+    }
+    return run_mesh(a, *mesh);
+  }
+  return 2;
+}

@@ -1,0 +1,30 @@
+// File: discretize_boundary.h
+// Edge discretization (DESIGN.md §3): every sub-edge of every CAD edge is
+// given nodes by integrating 1/h along it, once for the whole surface.
+#pragma once
+
+#include "absl/status/statusor.h"
+#include "core/boundary/boundary_discretization.h"
+#include "core/mesh/cancel.h"
+#include "core/mesh/surface.h"
+#include "core/sizing/polyline.h"
+#include "core/topology/topology.h"
+
+namespace bicameral {
+
+struct DiscretizeOptions {
+  bool even_segments = false;  // all-quad faces: every sub-edge gets an even count
+  std::int64_t max_nodes = 50'000'000;
+};
+
+// @param[in] lines     the polyline of every topology edge (edge_polylines)
+// @param[in] profiles  one EdgeSizeProfile per topology edge
+// @return the discretization; InvalidArgument for a bad profile (size not
+//         finite and > 0), ResourceExhausted past options.max_nodes.
+absl::StatusOr<BoundaryDiscretization> discretize_boundary(const Surface& surface, const Topology& topology,
+                                                           const std::vector<Polyline3>& lines,
+                                                           const std::vector<EdgeSizeProfile>& profiles,
+                                                           const DiscretizeOptions& options,
+                                                           const CancelToken* cancel = nullptr);
+
+}  // namespace bicameral

@@ -1,0 +1,31 @@
+// File: mesh_face.h
+// One per-face job (DESIGN.md §2): the face's node loops in its own 2D
+// frame, the front mesher on them, mapping back to 3D, quality statistics.
+// Jobs of different faces are independent and may run concurrently.
+#pragma once
+
+#include "absl/status/statusor.h"
+#include "core/mesh/face_mesh.h"
+#include "core/pipeline/prepared_surface.h"
+#include "core/quality/quality_stats.h"
+
+namespace bicameral {
+
+struct FaceResult {
+  FaceMesh mesh;
+  QualityStats quality;
+  double seconds = 0;  // wall time of this face's job
+};
+
+// Global ids of a face's interior nodes: (face index + 1) << kFaceIdShift
+// plus a local counter, unique over the surface without coordination
+// between jobs. Boundary nodes have ids below BoundaryDiscretization::node_count.
+inline constexpr int kFaceIdShift = 36;
+
+// @param[in] face_index  index into prepared.topology.faces
+// @return the face mesh; Unimplemented for a curved face, FailedPrecondition
+//         for an unmeshable face, Cancelled/DeadlineExceeded from the token.
+absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index,
+                                     const CancelToken* cancel = nullptr);
+
+}  // namespace bicameral

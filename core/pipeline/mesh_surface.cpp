@@ -1,0 +1,55 @@
+// File: mesh_surface.cpp
+#include "core/pipeline/mesh_surface.h"
+
+#include <atomic>
+#include <mutex>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include "core/quality/merge_quality.h"
+
+namespace bicameral {
+
+void SummaryBuilder::add(const FaceResult& face) {
+  ++summary_.faces;
+  summary_.elements += face.mesh.element_count();
+  for (std::int64_t id : face.mesh.node_ids)
+    if (id >= boundary_nodes_) ++interior_nodes_;
+  merge_into(summary_.quality, face.quality);
+}
+
+SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {
+  SurfaceSummary out = summary_;
+  out.nodes = static_cast<std::uint64_t>(boundary_nodes_) + interior_nodes_;
+  out.wall_seconds = wall_seconds;
+  return out;
+}
+
+absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,
+                            const std::function<void(FaceResult&&)>& on_face) {
+  const int faces = static_cast<int>(prepared.topology.faces.size());
+  std::mutex mutex;  // guards first_error and serializes on_face
+  absl::Status first_error;
+  std::atomic<bool> failed{false};
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    // One face per task: faces differ in size by orders of magnitude.
+    tbb::parallel_for(tbb::blocked_range<int>(0, faces, 1), [&](const tbb::blocked_range<int>& range) {
+      const int f = range.begin();
+      if (failed.load()) return;
+      absl::StatusOr<FaceResult> result = mesh_face(prepared, f, cancel);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!result.ok()) {
+        if (!failed.exchange(true)) first_error = result.status();
+        return;
+      }
+      if (!failed.load()) on_face(std::move(*result));
+    }, tbb::simple_partitioner());
+  });
+  return first_error;
+}
+
+}  // namespace bicameral

@@ -1,0 +1,42 @@
+// File: mesh_surface.h
+// Runs every per-face job of a prepared surface in parallel and folds the
+// results into a summary. The CLI's embedded mode uses it as is; the server
+// schedules the same mesh_face jobs on its shared pool instead.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "absl/status/status.h"
+#include "core/pipeline/mesh_face.h"
+
+namespace bicameral {
+
+struct SurfaceSummary {
+  int faces = 0;
+  std::uint64_t nodes = 0;     // unique nodes over all faces
+  std::uint64_t elements = 0;
+  QualityStats quality;        // merged over all faces
+  double wall_seconds = 0;
+};
+
+// Folds face results into a summary, in any order.
+class SummaryBuilder {
+ public:
+  explicit SummaryBuilder(std::int64_t boundary_nodes) : boundary_nodes_(boundary_nodes) {}
+  void add(const FaceResult& face);
+  SurfaceSummary finish(double wall_seconds) const;
+
+ private:
+  std::int64_t boundary_nodes_;
+  SurfaceSummary summary_;
+  std::uint64_t interior_nodes_ = 0;
+};
+
+// Meshes all faces with up to `threads` workers (0 = all cores), calling
+// on_face (serialized: never concurrently) as each face finishes. After the
+// first failing face no new face starts; its status is returned.
+absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,
+                            const std::function<void(FaceResult&&)>& on_face);
+
+}  // namespace bicameral

@@ -1,0 +1,113 @@
+// File: prepare_surface.cpp
+// The whole-surface stages, in order: validate → topology → edge sizes →
+// edge discretization. Per-face work starts only after all of them passed.
+#include <cmath>
+
+#include "absl/strings/str_format.h"
+#include "core/boundary/build_virtual_geometry.h"
+#include "core/boundary/discretize_boundary.h"
+#include "core/boundary/edge_polylines.h"
+#include "core/mesh/status_macros.h"
+#include "core/pipeline/prepared_surface.h"
+#include "core/validate/validate_sizing.h"
+#include "core/validate/validate_surface.h"
+
+namespace bicameral {
+namespace {
+
+// Options this version accepts but does not build are refused, never ignored.
+// Local controls shape the boundary and the size field; the layered chamber
+// options need the chamber mesher, which is not built yet.
+absl::Status check_implemented(const SizingRequest& sizing) {
+  if (sizing.element_type == ElementType::kQuad)
+    return absl::UnimplementedError("sizing.element_type = ELEMENT_TYPE_QUAD is not implemented yet");
+  for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
+    const LocalControl& c = sizing.local_controls[i];
+    const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
+    auto unimplemented = [&](const char* field) {
+      return absl::UnimplementedError(absl::StrFormat(
+          "%s.%s is not implemented yet (it needs the layered chamber mesher)", path, field));
+    };
+    if (c.shape != ChamberShape::kDefault) return unimplemented("shape");
+    if (c.layer_function != LayerFunction::kConstant || c.layer_count != 0) return unimplemented("layers");
+    if (c.triangle_shape != TriangleShape::kEquilateral) return unimplemented("triangle_shape");
+    if (c.direction != Vec3::Zero()) return unimplemented("direction");
+    if (c.transition_layers != 1) return unimplemented("transition_layers");
+  }
+  return absl::OkStatus();
+}
+
+double surface_area(const Surface& s) {
+  double area = 0;
+  for (const auto& t : s.triangles)
+    area += 0.5 * (s.nodes[t[1]] - s.nodes[t[0]]).cross(s.nodes[t[2]] - s.nodes[t[0]]).norm();
+  return area;
+}
+
+// Elements of the ideal shape that tile the surface at the requested sizes:
+// area / element area at s_g, plus, around each source, the extra elements
+// of its refined (or fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr.
+std::uint64_t estimate_elements(const Surface& s, const SizingRequest& sizing, const VirtualGeometry& vg) {
+  const double shape = sizing.element_type == ElementType::kQuad ? 1.0 : std::sqrt(3.0) / 4.0;
+  const double h = sizing.global_size;
+  double estimate = surface_area(s) / (shape * h * h);
+  constexpr int kSamples = 256;
+  for (const EdgeSizeLaw& law : vg.laws) {
+    const double reach = law.reaches_global_at();
+    const double dr = reach / kSamples;
+    for (int i = 0; i < kSamples; ++i) {
+      const double r = (i + 0.5) * dr, size = law.size_at(r);
+      estimate += 2 * M_PI * r * dr * (1 / (size * size) - 1 / (h * h)) / shape;
+    }
+  }
+  estimate = std::max(estimate, 1.0);
+  return estimate > 1e18 ? std::uint64_t{1000000000000000000} : static_cast<std::uint64_t>(std::ceil(estimate));
+}
+
+}  // namespace
+
+absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface surface, SizingRequest sizing,
+                                                                      MeshOptions options,
+                                                                      const PipelineLimits& limits,
+                                                                      const CancelToken* cancel) {
+  SurfaceLimits surface_limits;
+  surface_limits.max_triangles = limits.max_input_triangles;
+  BICAMERAL_RETURN_IF_ERROR(validate_surface(surface, surface_limits));
+  BICAMERAL_RETURN_IF_ERROR(validate_sizing(sizing));
+  BICAMERAL_RETURN_IF_ERROR(check_implemented(sizing));
+
+  auto prepared = std::make_shared<PreparedSurface>();
+  TopologyOptions topology_options;
+  topology_options.feature_angle_deg = options.feature_angle_deg;
+  BICAMERAL_ASSIGN_OR_RETURN(prepared->topology, build_topology(surface, topology_options));
+  if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+
+  BICAMERAL_ASSIGN_OR_RETURN(const std::vector<Polyline3> lines, edge_polylines(surface, prepared->topology));
+  BICAMERAL_ASSIGN_OR_RETURN(prepared->virtual_geometry,
+                             build_virtual_geometry(surface, prepared->topology, lines, sizing));
+  const VirtualGeometry& vg = prepared->virtual_geometry;
+  std::vector<Vec3> source_positions;
+  for (const SourcePoint& src : vg.sources) source_positions.push_back(src.position);
+  prepared->size_field = std::make_shared<SourceSizeField>(vg.laws, source_positions, sizing.global_size);
+
+  prepared->estimated_elements = estimate_elements(surface, sizing, vg);
+  const std::uint64_t budget = options.element_budget > 0
+                                   ? std::min<std::uint64_t>(options.element_budget, limits.max_output_elements)
+                                   : limits.max_output_elements;
+  if (prepared->estimated_elements > budget)
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "the request would make about %d elements, over the budget of %d (options.element_budget or the "
+        "server's limit); raise sizing.global_size",
+        prepared->estimated_elements, budget));
+
+  DiscretizeOptions discretize;
+  discretize.even_segments = sizing.element_type == ElementType::kQuad;
+  BICAMERAL_ASSIGN_OR_RETURN(prepared->boundary, discretize_boundary(surface, prepared->topology, lines,
+                                                                     vg.profiles, discretize, cancel));
+  prepared->surface = std::move(surface);
+  prepared->sizing = std::move(sizing);
+  prepared->options = options;
+  return std::shared_ptr<const PreparedSurface>(std::move(prepared));
+}
+
+}  // namespace bicameral

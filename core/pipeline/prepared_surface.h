@@ -1,0 +1,49 @@
+// File: prepared_surface.h
+// Everything the per-face jobs share, computed once per request: the
+// validated surface, its topology and the discretization of every edge.
+// Immutable once built, so face jobs read it from any thread.
+#pragma once
+
+#include <memory>
+
+#include "absl/status/statusor.h"
+#include "core/boundary/boundary_discretization.h"
+#include "core/boundary/virtual_geometry.h"
+#include "core/mesh/cancel.h"
+#include "core/mesh/sizing_request.h"
+#include "core/mesh/surface.h"
+#include "core/sizing/source_size_field.h"
+#include "core/topology/topology.h"
+
+namespace bicameral {
+
+struct PipelineLimits {
+  std::size_t max_input_triangles = 5'000'000;
+  std::uint64_t max_output_elements = 50'000'000;
+};
+
+struct PreparedSurface {
+  Surface surface;
+  SizingRequest sizing;
+  MeshOptions options;
+  Topology topology;
+  VirtualGeometry virtual_geometry;
+  BoundaryDiscretization boundary;
+  // The size at any point of the surface, from the controls' laws.
+  std::shared_ptr<const SourceSizeField> size_field;
+  // Element count expected from the size field, before meshing.
+  std::uint64_t estimated_elements = 0;
+};
+
+// Validates the request and runs the whole-surface stages (topology,
+// virtual geometry: sources, soft points, edge size laws; edge
+// discretization).
+// @return InvalidArgument naming the field for bad input, Unimplemented for
+//         an option this version does not build, ResourceExhausted when the
+//         estimated element count exceeds the budget.
+absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface surface, SizingRequest sizing,
+                                                                      MeshOptions options,
+                                                                      const PipelineLimits& limits,
+                                                                      const CancelToken* cancel = nullptr);
+
+}  // namespace bicameral

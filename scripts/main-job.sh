@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The main job: start bicameral-server on a free loopback port, mesh every
+# sample part through the CLI client, write meshes and reports to out/, stop
+# the server. Usage: scripts/main-job.sh BUILD_DIR
+set -euo pipefail
+build=${1:-build/release}
+root=$(cd "$(dirname "$0")/.." && pwd)
+out="$root/out"
+mkdir -p "$out"
+
+log="$out/server.log"
+"$build/server/bicameral-server" --listen 127.0.0.1:0 >"$out/server.port" 2>"$log" &
+server_pid=$!
+trap 'kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true' EXIT
+for _ in $(seq 100); do
+  grep -q '^PORT ' "$out/server.port" 2>/dev/null && break
+  kill -0 "$server_pid" 2>/dev/null || { echo "main-job: the server did not start:" >&2; cat "$log" >&2; exit 1; }
+  sleep 0.1
+done
+port=$(awk '/^PORT /{print $2}' "$out/server.port")
+[ -n "$port" ] || { echo "main-job: the server printed no port" >&2; exit 1; }
+echo "bicameral-server listening on 127.0.0.1:$port (log: $log)"
+
+# part  global size
+cases=(
+  "plate 4"
+  "plate_hole 3"
+  "l_bracket 2.5"
+  "box 2"
+)
+for c in "${cases[@]}"; do
+  set -- $c
+  part=$1 size=$2
+  "$build/client/bicameral" mesh "$root/tests/data/$part.msh" --server "127.0.0.1:$port" \
+    --global-size "$size" --element tri \
+    -o "$out/$part.msh" --vtk "$out/$part.vtk" --report "$out/$part.report.json" --request-id "main-$part"
+done
+echo "meshes (MSH 4.1, VTK) and reports (JSON) are in $out"

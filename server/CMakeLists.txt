@@ -1,0 +1,12 @@
+# Proto ⇄ core translation, shared with the CLI.
+add_library(bicameral_convert STATIC convert.cc)
+target_include_directories(bicameral_convert PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bicameral_convert PUBLIC bicameral_proto bicameral_pipeline gRPC::grpc++ absl::str_format)
+
+add_library(bicameral_service STATIC mesher_service.cc)
+target_link_libraries(bicameral_service PUBLIC bicameral_convert spdlog::spdlog TBB::tbb)
+
+add_executable(bicameral-server main.cc)
+target_link_libraries(bicameral-server PRIVATE bicameral_service gRPC::grpc++_reflection
+  absl::flags absl::flags_parse absl::flags_usage)
+install(TARGETS bicameral-server RUNTIME DESTINATION bin)

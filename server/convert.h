@@ -1,0 +1,40 @@
+// File: convert.h
+// Proto ⇄ core translation, the only place where both worlds meet. The
+// server and the CLI (in both its modes) convert through here, so a request
+// is checked the same way wherever it runs.
+#pragma once
+
+#include <grpcpp/support/status.h>
+
+#include "absl/status/statusor.h"
+#include "bicameral/v1/mesher.pb.h"
+#include "core/mesh/sizing_request.h"
+#include "core/mesh/surface.h"
+#include "core/pipeline/mesh_face.h"
+#include "core/pipeline/mesh_surface.h"
+
+namespace bicameral {
+
+// Array shapes (coordinates in triples, one face id per triangle, ...) are
+// checked here; values are checked by core/validate.
+absl::StatusOr<Surface> surface_from_proto(const v1::Surface& in);
+void surface_to_proto(const Surface& in, v1::Surface* out);
+
+// Enums and defaults (beta 0 → 1.4, feature angle 0 → 30°); unknown or
+// unspecified enum values are InvalidArgument naming the field.
+absl::StatusOr<SizingRequest> sizing_from_proto(const v1::SizingRequest& in);
+absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in);
+
+void quality_to_proto(const QualityStats& in, v1::Quality* out);
+// statistics_only drops the node and element arrays.
+void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out);
+void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::Summary* out);
+
+// The client side: a streamed face back into a core mesh (for the writers).
+absl::StatusOr<FaceMesh> face_from_proto(const v1::FaceMesh& in);
+
+// absl::Status and grpc::Status share their canonical codes.
+grpc::Status to_grpc_status(const absl::Status& status);
+absl::Status from_grpc_status(const grpc::Status& status);
+
+}  // namespace bicameral

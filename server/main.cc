@@ -1,0 +1,100 @@
+// File: main.cc
+// bicameral-server: the Mesher service, the standard health service and
+// server reflection on one port. Prints "PORT <n>" on stdout once listening
+// (so that a parent process can use --listen 127.0.0.1:0); logs go to stderr.
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/match.h"
+#include "server/mesher_service.h"
+
+ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "address:port to listen on (port 0 picks a free one)");
+ABSL_FLAG(int, threads, 0, "face worker threads shared by all calls (0 = one per core)");
+ABSL_FLAG(std::uint64_t, max_message_mb, 64, "largest request or response message, MiB");
+ABSL_FLAG(std::uint64_t, max_input_triangles, 5'000'000, "largest input surface, triangles");
+ABSL_FLAG(std::uint64_t, max_output_elements, 50'000'000, "largest output mesh of one call, elements");
+ABSL_FLAG(int, grace_seconds, 10, "on SIGTERM/SIGINT, how long calls in flight may finish before they are cancelled");
+ABSL_FLAG(bool, allow_insecure_remote, false,
+          "allow plaintext on a non-loopback address (inside a trusted cluster network)");
+
+namespace {
+
+bool is_loopback(const std::string& address) {
+  return absl::StartsWith(address, "127.") || absl::StartsWith(address, "localhost:") ||
+         absl::StartsWith(address, "[::1]:");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage("bicameral-server --listen 127.0.0.1:50051 [--threads N]");
+  absl::ParseCommandLine(argc, argv);
+  auto logger = spdlog::stderr_color_mt("bicameral");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+
+  const std::string listen = absl::GetFlag(FLAGS_listen);
+  if (!is_loopback(listen) && !absl::GetFlag(FLAGS_allow_insecure_remote)) {
+    spdlog::error("refusing plaintext on {}: not a loopback address (pass --allow_insecure_remote inside a "
+                  "trusted network)",
+                  listen);
+    return 2;
+  }
+
+  // Signals are taken by one thread with sigwait; block them everywhere else
+  // before any thread starts.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  bicameral::ServiceLimits limits;
+  limits.max_message_bytes = absl::GetFlag(FLAGS_max_message_mb) << 20;
+  limits.pipeline.max_input_triangles = absl::GetFlag(FLAGS_max_input_triangles);
+  limits.pipeline.max_output_elements = absl::GetFlag(FLAGS_max_output_elements);
+  bicameral::MesherService service(absl::GetFlag(FLAGS_threads), limits);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(listen, grpc::InsecureServerCredentials(), &port);
+  const int max_bytes = static_cast<int>(std::min<std::uint64_t>(limits.max_message_bytes, INT32_MAX));
+  builder.SetMaxReceiveMessageSize(max_bytes);
+  builder.SetMaxSendMessageSize(max_bytes);
+  builder.RegisterService(&service);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (!server || port == 0) {
+    spdlog::error("could not listen on {}", listen);
+    return 1;
+  }
+  std::printf("PORT %d\n", port);
+  std::fflush(stdout);
+  spdlog::info("bicameral-server listening on {} (port {})", listen, port);
+
+  std::thread signal_thread([&] {
+    int sig = 0;
+    sigwait(&signals, &sig);
+    const int grace = absl::GetFlag(FLAGS_grace_seconds);
+    spdlog::info("signal {}: draining {} call(s), at most {} s", sig, service.active_calls(), grace);
+    server->GetHealthCheckService()->SetServingStatus(false);
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(grace));
+  });
+  server->Wait();
+  signal_thread.join();
+  spdlog::info("bicameral-server stopped");
+  return 0;
+}

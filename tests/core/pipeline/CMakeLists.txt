@@ -1,0 +1,1 @@
+bicameral_test(NAME bicameral_pipeline_test SOURCES mesh_surface_test.cpp LIBS bicameral_pipeline bicameral_io)

@@ -1,0 +1,188 @@
+// The whole core pipeline on the sample parts: every face valid, the area
+// preserved, angles good, and shared edges conforming node for node.
+#include "core/pipeline/mesh_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "core/io/read_surface.h"
+
+namespace bicameral {
+namespace {
+
+struct Meshed {
+  std::shared_ptr<const PreparedSurface> prepared;
+  std::vector<FaceResult> faces;
+};
+
+Meshed mesh_sample(const std::string& name, double size, const MeshOptions& options = {}) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/" + name);
+  EXPECT_TRUE(surface.ok()) << surface.status();
+  SizingRequest sizing;
+  sizing.global_size = size;
+  auto prepared = prepare_surface(*surface, sizing, options, PipelineLimits{});
+  EXPECT_TRUE(prepared.ok()) << prepared.status();
+  Meshed out{*prepared, {}};
+  absl::Status st = mesh_all_faces(**prepared, 2, nullptr, [&](FaceResult&& f) { out.faces.push_back(std::move(f)); });
+  EXPECT_TRUE(st.ok()) << st;
+  return out;
+}
+
+// Area enclosed by a face's discretized boundary loops (planar faces): the
+// mesh must tile exactly this polygon with holes.
+double boundary_polygon_area(const PreparedSurface& p, int face_id) {
+  for (const auto& face : p.topology.faces) {
+    if (face.id != face_id) continue;
+    Vec3 normal = Vec3::Zero();
+    for (int t : face.triangles) {
+      const auto& tri = p.surface.triangles[t];
+      normal += (p.surface.nodes[tri[1]] - p.surface.nodes[tri[0]]).cross(p.surface.nodes[tri[2]] - p.surface.nodes[tri[0]]);
+    }
+    normal.normalize();
+    Vec3 twice_area = Vec3::Zero();
+    for (const auto& loop : face.loops)
+      for (const auto& use : loop.uses) {
+        const auto& pts = p.boundary.edges[use.edge].points;
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+          const Vec3& a = use.forward ? pts[i] : pts[pts.size() - 1 - i];
+          const Vec3& b = use.forward ? pts[i + 1] : pts[pts.size() - 2 - i];
+          twice_area += a.cross(b);
+        }
+      }
+    return 0.5 * twice_area.dot(normal);
+  }
+  return 0;
+}
+
+void expect_valid(const Meshed& m) {
+  ASSERT_EQ(m.faces.size(), m.prepared->topology.faces.size());
+  for (const auto& f : m.faces) {
+    SCOPED_TRACE("face " + std::to_string(f.mesh.face_id));
+    EXPECT_GT(f.mesh.element_count(), 0u);
+    EXPECT_EQ(f.quality.inverted, 0u);
+    EXPECT_EQ(f.quality.degenerate, 0u);
+    EXPECT_GE(f.quality.triangle.min_angle_deg.min, 30.0);
+    EXPECT_GE(f.quality.triangle.min_angle_deg.mean, 50.0);
+    EXPECT_LE(f.quality.triangle.max_angle_deg.max, 120.0);
+    double area = 0;
+    for (std::size_t e = 0; e < f.mesh.element_count(); ++e) {
+      const Vec3& a = f.mesh.nodes[f.mesh.elements[3 * e]];
+      const Vec3& b = f.mesh.nodes[f.mesh.elements[3 * e + 1]];
+      const Vec3& c = f.mesh.nodes[f.mesh.elements[3 * e + 2]];
+      area += 0.5 * (b - a).cross(c - a).norm();
+    }
+    const double expected = boundary_polygon_area(*m.prepared, f.mesh.face_id);
+    EXPECT_NEAR(area, expected, 1e-9 * expected);
+  }
+}
+
+// Edges used by one element of a face, by global node ids.
+std::map<std::pair<std::int64_t, std::int64_t>, int> open_edges(const FaceMesh& mesh) {
+  std::map<std::pair<std::int64_t, std::int64_t>, int> count;
+  for (std::size_t e = 0; e < mesh.element_count(); ++e)
+    for (int k = 0; k < 3; ++k) {
+      std::int64_t a = mesh.node_ids[mesh.elements[3 * e + k]], b = mesh.node_ids[mesh.elements[3 * e + (k + 1) % 3]];
+      if (a > b) std::swap(a, b);
+      ++count[{a, b}];
+    }
+  for (auto it = count.begin(); it != count.end();) it = it->second == 1 ? std::next(it) : count.erase(it);
+  return count;
+}
+
+TEST(MeshSurface, PlateIsValid) { expect_valid(mesh_sample("plate.msh", 4.0)); }
+TEST(MeshSurface, PlateHoleIsValid) { expect_valid(mesh_sample("plate_hole.msh", 3.0)); }
+TEST(MeshSurface, LBracketIsValid) { expect_valid(mesh_sample("l_bracket.msh", 2.5)); }
+TEST(MeshSurface, BoxIsValid) { expect_valid(mesh_sample("box.msh", 2.0)); }
+TEST(MeshSurface, BoxFromStlFindsSixFacesByFeatureAngle) {
+  Meshed m = mesh_sample("box.stl", 4.0);
+  EXPECT_EQ(m.prepared->topology.faces.size(), 6u);
+  expect_valid(m);
+}
+
+TEST(MeshSurface, ClosedBoxConformsAcrossEverySharedEdge) {
+  Meshed m = mesh_sample("box.msh", 3.0);
+  // On a closed surface each open edge of a face is an open edge of exactly
+  // one other face, with the same two global node ids.
+  std::map<std::pair<std::int64_t, std::int64_t>, int> faces_per_edge;
+  for (const auto& f : m.faces)
+    for (const auto& [edge, unused] : open_edges(f.mesh)) ++faces_per_edge[edge];
+  ASSERT_FALSE(faces_per_edge.empty());
+  for (const auto& [edge, n] : faces_per_edge) EXPECT_EQ(n, 2) << edge.first << "-" << edge.second;
+}
+
+TEST(MeshSurface, LBracketSharedEdgeNodesCoincide) {
+  Meshed m = mesh_sample("l_bracket.msh", 2.5);
+  ASSERT_EQ(m.faces.size(), 2u);
+  std::map<std::int64_t, Vec3> position;
+  int shared = 0;
+  for (const auto& f : m.faces)
+    for (std::size_t i = 0; i < f.mesh.node_ids.size(); ++i) {
+      auto [it, inserted] = position.emplace(f.mesh.node_ids[i], f.mesh.nodes[i]);
+      if (!inserted) {
+        ++shared;
+        EXPECT_EQ(it->second, f.mesh.nodes[i]);  // bit-identical: one discretization
+      }
+    }
+  // The 80-long shared edge at size 2.5 carries 33 nodes.
+  EXPECT_EQ(shared, 33);
+}
+
+TEST(MeshSurface, BoundarySpacingFollowsGlobalSize) {
+  Meshed m = mesh_sample("plate.msh", 4.0);
+  for (const auto& e : m.prepared->boundary.edges) {
+    ASSERT_EQ(e.arc.size(), 26u);  // 100 / 4 = 25 segments
+    for (std::size_t i = 1; i < e.arc.size(); ++i) EXPECT_NEAR(e.arc[i] - e.arc[i - 1], 4.0, 1e-9);
+  }
+}
+
+TEST(MeshSurface, QuadRequestIsUnimplemented) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
+  ASSERT_TRUE(surface.ok());
+  SizingRequest sizing;
+  sizing.global_size = 4;
+  sizing.element_type = ElementType::kQuad;
+  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+  EXPECT_EQ(prepared.status().code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(prepared.status().message().find("sizing.element_type"), std::string::npos);
+}
+
+TEST(MeshSurface, CurvedFaceIsUnimplementedNamingTheFace) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/curved_plate.msh");
+  ASSERT_TRUE(surface.ok());
+  SizingRequest sizing;
+  sizing.global_size = 5;
+  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  auto face = mesh_face(**prepared, 0);
+  EXPECT_EQ(face.status().code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(face.status().message().find("face 1"), std::string::npos);
+}
+
+TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
+  ASSERT_TRUE(surface.ok());
+  SizingRequest sizing;
+  sizing.global_size = 0.5;  // about 92,000 triangles
+  MeshOptions options;
+  options.element_budget = 10000;
+  auto prepared = prepare_surface(*surface, sizing, options, PipelineLimits{});
+  EXPECT_EQ(prepared.status().code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_NE(prepared.status().message().find("92"), std::string::npos) << prepared.status();
+}
+
+TEST(MeshSurface, CancelledTokenStopsTheFace) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
+  ASSERT_TRUE(surface.ok());
+  SizingRequest sizing;
+  sizing.global_size = 0.5;
+  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok());
+  CancelToken cancel;
+  cancel.cancel();
+  EXPECT_EQ(mesh_face(**prepared, 0, &cancel).status().code(), absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace bicameral

@@ -1,0 +1,8 @@
+# End-to-end tests against the real binaries on loopback.
+bicameral_test(NAME bicameral_e2e_test SOURCES server_test.cpp
+  LIBS bicameral_convert bicameral_io bicameral_health_proto)
+target_include_directories(bicameral_e2e_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bicameral_e2e_test PRIVATE
+  BICAMERAL_SERVER_BINARY="$<TARGET_FILE:bicameral-server>"
+  BICAMERAL_CLI_BINARY="$<TARGET_FILE:bicameral>")
+add_dependencies(bicameral_e2e_test bicameral-server bicameral)

@@ -1,0 +1,83 @@
+// File: server_process.h
+// Starts the real bicameral-server binary on an ephemeral loopback port for
+// a test, and stops it (SIGTERM, then SIGKILL after a bound) at the end.
+#pragma once
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace bicameral::testing {
+
+class ServerProcess {
+ public:
+  explicit ServerProcess(const std::vector<std::string>& extra_args = {}) {
+    int out[2];
+    if (pipe(out) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+      close(out[1]);
+      std::vector<std::string> args = {BICAMERAL_SERVER_BINARY, "--listen", "127.0.0.1:0", "--threads", "2"};
+      args.insert(args.end(), extra_args.begin(), extra_args.end());
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(out[1]);
+    FILE* f = fdopen(out[0], "r");
+    char line[256];
+    // The server prints "PORT n" once it listens; bounded by the pipe closing.
+    while (f && std::fgets(line, sizeof line, f)) {
+      if (std::sscanf(line, "PORT %d", &port_) == 1) break;
+    }
+    stdout_ = f;
+  }
+
+  ~ServerProcess() { stop(); }
+
+  int port() const { return port_; }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  pid_t pid() const { return pid_; }
+
+  // SIGTERM, wait up to `bound`, then SIGKILL. Returns the exit status.
+  int stop(std::chrono::milliseconds bound = std::chrono::milliseconds(15000)) {
+    if (pid_ <= 0) return exit_status_;
+    kill(pid_, SIGTERM);
+    const auto until = std::chrono::steady_clock::now() + bound;
+    int status = 0;
+    while (waitpid(pid_, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > until) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    pid_ = -1;
+    if (stdout_) std::fclose(stdout_);
+    stdout_ = nullptr;
+    exit_status_ = status;
+    return status;
+  }
+
+  // True while the process runs.
+  bool alive() const { return pid_ > 0 && kill(pid_, 0) == 0; }
+
+ private:
+  pid_t pid_ = -1;
+  int port_ = 0;
+  FILE* stdout_ = nullptr;
+  int exit_status_ = -1;
+};
+
+}  // namespace bicameral::testing
