@@ -1,0 +1,240 @@
+// File: constrained_delaunay.cpp
+// CDT construction: Bowyer-Watson insertion of all nodes into an enclosing
+// box, segment recovery by flipping the crossed edges (Sloan, "A fast
+// algorithm for generating constrained Delaunay triangulations", 1993), a
+// Lawson flip pass to restore the constrained Delaunay property, and the
+// flood fill that keeps only the triangles on the left of the loops.
+#include "core/front/constrained_delaunay.h"
+
+#include <algorithm>
+#include <deque>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "core/geom/predicates.h"
+
+namespace bicameral {
+namespace {
+
+inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
+inline int prv(int i) { return i == 0 ? 2 : i - 1; }
+
+bool opposite_sides(Orientation a, Orientation b) {
+  return (a == Orientation::kPositive && b == Orientation::kNegative) ||
+         (a == Orientation::kNegative && b == Orientation::kPositive);
+}
+
+// q strictly between a and b on their (common) line, by coordinates.
+bool between(const Vec2& a, const Vec2& b, const Vec2& q) {
+  return std::min(a.x(), b.x()) <= q.x() && q.x() <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) <= q.y() && q.y() <= std::max(a.y(), b.y());
+}
+
+absl::Status on_segment_error(int p, int loop, int seg) {
+  return absl::InvalidArgumentError(absl::StrCat("point ", p, " lies on loop ", loop, " segment ", seg));
+}
+
+// Brute force: a live triangle whose closure contains p (fallback of the walk).
+int scan_for(const Triangulation& tri, const Vec2& p) {
+  for (int t = 0; t < tri.num_slots(); ++t) {
+    if (!tri.alive(t)) continue;
+    const Vec2& a = tri.point(tri.vertex(t, 0));
+    const Vec2& b = tri.point(tri.vertex(t, 1));
+    const Vec2& c = tri.point(tri.vertex(t, 2));
+    if (orient2d(a, b, p) != Orientation::kNegative && orient2d(b, c, p) != Orientation::kNegative &&
+        orient2d(c, a, p) != Orientation::kNegative)
+      return t;
+  }
+  return -1;
+}
+
+absl::Status insert_nodes(const PlanarDomain& d, Triangulation* tri) {
+  const int np = static_cast<int>(d.points.size());
+  // Enclosing box, twice the extent away, so no node is near its hull.
+  Vec2 lo = d.points[0], hi = d.points[0];
+  for (const Vec2& p : d.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
+  lo.array() -= 2 * ext;
+  hi.array() += 2 * ext;
+  for (const Vec2& p : d.points) tri->add_vertex(p);
+  const int b0 = tri->add_vertex(lo), b1 = tri->add_vertex({hi.x(), lo.y()});
+  const int b2 = tri->add_vertex(hi), b3 = tri->add_vertex({lo.x(), hi.y()});
+  const int t0 = tri->add_triangle(b0, b1, b2), t1 = tri->add_triangle(b0, b2, b3);
+  tri->set_neighbor(t0, 1, t1);  // t0 edge 1 = (b2, b0)
+  tri->set_neighbor(t1, 2, t0);  // t1 edge 2 = (b0, b2)
+  // Loop nodes in loop order (each next to the last: short walks), then
+  // the interior points.
+  std::vector<char> done(np, 0);
+  std::vector<int> order;
+  order.reserve(np);
+  for (const auto& loop : d.loops)
+    for (int p : loop) order.push_back(p), done[p] = 1;
+  for (int p = 0; p < np; ++p)
+    if (!done[p]) order.push_back(p);
+  int hint = t0;
+  for (int v : order) {
+    Triangulation::Location loc = tri->locate(tri->point(v), hint, 4 * tri->num_slots() + 64);
+    int t = loc.kind == Triangulation::LocateKind::kInside ? loc.tri : scan_for(*tri, tri->point(v));
+    if (t < 0 || !tri->insert_vertex(v, t))
+      return absl::InternalError(absl::StrCat("CDT: could not insert point ", v));
+    hint = tri->created().front();
+  }
+  return absl::OkStatus();
+}
+
+// Makes a -> b an edge by flipping the edges it crosses (Sloan 1993).
+absl::Status recover_segment(Triangulation* tri, int a, int b, int loop, int seg) {
+  int t, i;
+  if (tri->find_edge(a, b, &t, &i)) {
+    tri->set_constrained(t, i, true);
+    return absl::OkStatus();
+  }
+  const Vec2& pa = tri->point(a);
+  const Vec2& pb = tri->point(b);
+  // 1. The triangle of a's star that the segment leaves through.
+  int cur = tri->vertex_triangle(a), cross = -1;
+  for (int guard = 0; guard < (1 << 22); ++guard) {
+    const int k = tri->index_of(cur, a);
+    const int u = tri->vertex(cur, nxt(k)), w = tri->vertex(cur, prv(k));
+    for (int q : {u, w}) {
+      if (orient2d(pa, pb, tri->point(q)) == Orientation::kZero && between(pa, pb, tri->point(q)))
+        return on_segment_error(q, loop, seg);
+    }
+    if (orient2d(pa, tri->point(u), pb) == Orientation::kPositive &&
+        orient2d(pa, pb, tri->point(w)) == Orientation::kPositive) {
+      cross = k;
+      break;
+    }
+    cur = tri->neighbor(cur, nxt(k));  // next triangle counter-clockwise around a
+    if (cur < 0) return absl::InternalError("CDT: open star around a loop node");
+  }
+  if (cross < 0) return absl::InternalError("CDT: segment start not found");
+  // 2. Walk along the segment collecting the crossed edges.
+  std::deque<std::pair<int, int>> queue;
+  int u = tri->vertex(cur, nxt(cross)), w = tri->vertex(cur, prv(cross));  // u right of a->b, w left
+  int edge = cross;
+  for (int guard = 0;; ++guard) {
+    if (guard > (1 << 24)) return absl::InternalError("CDT: segment walk did not end");
+    queue.emplace_back(u, w);
+    const int nb = tri->neighbor(cur, edge);
+    if (nb < 0) return absl::InternalError("CDT: segment walk left the box");
+    const int j = tri->edge_to(nb, cur);
+    const int z = tri->vertex(nb, j);
+    if (z == b) break;
+    const Orientation o = orient2d(pa, pb, tri->point(z));
+    if (o == Orientation::kZero) return on_segment_error(z, loop, seg);
+    // nb = (z, w, u) counter-clockwise from z; the next crossed edge is
+    // (z, w) if z is right of the segment, (u, z) if left.
+    if (o == Orientation::kNegative) {
+      edge = tri->index_of(nb, u);  // edge opposite u = (z, w)
+      u = z;
+    } else {
+      edge = tri->index_of(nb, w);  // edge opposite w = (u, z)
+      w = z;
+    }
+    cur = nb;
+  }
+  // 3. Flip crossed edges until none is left.
+  const std::size_t bound = 1000 + 64 * queue.size() * queue.size();
+  for (std::size_t it = 0; !queue.empty(); ++it) {
+    if (it > bound) return absl::InternalError("CDT: segment recovery did not converge");
+    const auto [x, y] = queue.front();
+    queue.pop_front();
+    if (!tri->find_edge(x, y, &t, &i)) return absl::InternalError("CDT: lost a crossed edge");
+    if (!tri->flip(t, i)) {
+      queue.emplace_back(x, y);  // not convex yet: retry later
+      continue;
+    }
+    const int p = tri->vertex(t, 0), q = tri->vertex(t, 2);  // the new diagonal
+    if (p == a || p == b || q == a || q == b) continue;
+    const Vec2& pp = tri->point(p);
+    const Vec2& pq = tri->point(q);
+    if (opposite_sides(orient2d(pa, pb, pp), orient2d(pa, pb, pq)) &&
+        opposite_sides(orient2d(pp, pq, pa), orient2d(pp, pq, pb)))
+      queue.emplace_back(p, q);
+  }
+  if (!tri->find_edge(a, b, &t, &i)) return absl::InternalError("CDT: segment not recovered");
+  tri->set_constrained(t, i, true);
+  return absl::OkStatus();
+}
+
+// Regions between constrained edges; keeps those on the left of the loops.
+absl::Status remove_exterior(const PlanarDomain& d, Triangulation* tri) {
+  const int ns = tri->num_slots();
+  std::vector<int> region(ns, -1), stack;
+  int nreg = 0;
+  for (int s = 0; s < ns; ++s) {
+    if (!tri->alive(s) || region[s] >= 0) continue;
+    region[s] = nreg;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i) {
+        const int u = tri->neighbor(t, i);
+        if (u >= 0 && !tri->constrained(t, i) && region[u] < 0) region[u] = nreg, stack.push_back(u);
+      }
+    }
+    ++nreg;
+  }
+  // side: 0 unknown, 1 interior, 2 exterior; who: the loop that decided.
+  std::vector<int> side(nreg, 0), who(nreg, -1);
+  const int box = static_cast<int>(d.points.size());
+  for (int c = 0; c < 4; ++c) side[region[tri->vertex_triangle(box + c)]] = 2;
+  for (std::size_t l = 0; l < d.loops.size(); ++l) {
+    const auto& loop = d.loops[l];
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      int t, i;
+      if (!tri->find_edge(loop[k], loop[(k + 1) % loop.size()], &t, &i))
+        return absl::InternalError("CDT: a segment is missing");
+      // Left of a -> b is the triangle where the edge runs a -> b.
+      int left = t, right = tri->neighbor(t, i);
+      if (tri->vertex(t, nxt(i)) != loop[k]) std::swap(left, right);
+      for (auto [t2, want] : {std::pair<int, int>{left, 1}, std::pair<int, int>{right, 2}}) {
+        if (t2 < 0) continue;
+        const int r = region[t2];
+        if (side[r] == 0) {
+          side[r] = want, who[r] = static_cast<int>(l);
+        } else if (side[r] != want) {
+          const std::string where = who[r] < 0 ? std::string("outside loop 0")
+                                               : absl::StrCat("in conflict with loop ", who[r]);
+          return absl::InvalidArgumentError(absl::StrCat("loop ", l, " segment ", k, " lies ", where,
+                                                         " (a hole outside the outer loop or inside another hole)"));
+        }
+      }
+    }
+  }
+  for (int t = 0; t < ns; ++t) {
+    if (!tri->alive(t) || side[region[t]] == 1) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int u = tri->neighbor(t, i);
+      if (u >= 0 && side[region[u]] == 1) tri->set_neighbor(u, tri->edge_to(u, t), -1);
+    }
+  }
+  for (int t = 0; t < ns; ++t)
+    if (tri->alive(t) && side[region[t]] != 1) tri->kill_triangle(t);
+  tri->rebuild_vertex_triangles();
+  for (int p = 0; p < box; ++p) {
+    if (tri->vertex_triangle(p) < 0)
+      return absl::InvalidArgumentError(absl::StrCat("interior point ", p, " lies outside the domain"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status build_constrained_delaunay(const PlanarDomain& domain, Triangulation* tri) {
+  *tri = Triangulation();
+  tri->reserve(domain.points.size() + 4, 2 * domain.points.size() + 8);
+  absl::Status st = insert_nodes(domain, tri);
+  for (std::size_t l = 0; st.ok() && l < domain.loops.size(); ++l) {
+    const auto& loop = domain.loops[l];
+    for (std::size_t k = 0; st.ok() && k < loop.size(); ++k)
+      st = recover_segment(tri, loop[k], loop[(k + 1) % loop.size()], static_cast<int>(l), static_cast<int>(k));
+  }
+  if (st.ok() && !tri->make_delaunay()) st = absl::InternalError("CDT: Lawson flips did not converge");
+  if (st.ok()) st = remove_exterior(domain, tri);
+  return st;
+}
+
+}  // namespace bicameral

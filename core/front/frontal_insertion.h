@@ -1,0 +1,49 @@
+// File: frontal_insertion.h
+// Frontal-Delaunay refinement (Rebay 1993; Gmsh's "Frontal-Delaunay"): the
+// triangles of a constrained Delaunay triangulation are sorted into accepted
+// ones (circumradius small for the local size) and bad ones. A bad triangle
+// next to an accepted one or to the boundary is "active"; the largest active
+// one gets a new point on the perpendicular bisector of its front edge, at
+// the height of an equilateral triangle of the local size (but no farther
+// than its circumcentre), inserted by Bowyer-Watson. The front of accepted
+// triangles thus advances from the boundary layer by layer.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "core/front/size_field.h"
+#include "core/front/triangulation.h"
+#include "core/mesh/cancel.h"
+
+namespace bicameral {
+
+struct FrontalOptions {
+  // Hard bound on the number of vertices of the triangulation.
+  std::size_t max_vertices = 20'000'000;
+  // A triangle is accepted when circumradius / local size is below this
+  // (an equilateral triangle of the local size has 1/sqrt(3) = 0.577).
+  double accept_ratio = 0.75;
+};
+
+struct FrontalStats {
+  std::size_t inserted = 0;   // points added
+  std::size_t abandoned = 0;  // active triangles accepted without a point
+};
+
+// @param[in,out] tri          a constrained Delaunay triangulation of the
+//                             domain (build_constrained_delaunay); refined in place
+// @param[in,out] vertex_size  #V local size at each vertex of tri (entries of
+//                             unused vertices are ignored); extended for new points
+// @param[in]     size         the size field (asked once per new point)
+// @param[in]     cancel       polled every few thousand steps; may be null
+// @param[out]    stats        optional counters
+// @return OK; ResourceExhausted past options.max_vertices; InvalidArgument if
+//   the size field returns a non-finite or non-positive size; the cancel
+//   token's status; Internal if the step bound is hit.
+absl::Status refine_frontal(Triangulation* tri, std::vector<double>* vertex_size, const SizeField2& size,
+                            const FrontalOptions& options, const CancelToken* cancel,
+                            FrontalStats* stats = nullptr);
+
+}  // namespace bicameral

@@ -1,0 +1,91 @@
+// File: mesh_planar_domain.cpp
+// Glue of the front mesher's stages (see mesh_planar_domain.h).
+#include "core/front/mesh_planar_domain.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "absl/strings/str_cat.h"
+#include "core/front/constrained_delaunay.h"
+#include "core/front/frontal_insertion.h"
+#include "core/front/refine_shapes.h"
+#include "core/front/triangulation.h"
+#include "core/front/validate_planar_domain.h"
+#include "core/mesh/status_macros.h"
+#include "core/smooth/smooth_mesh.h"
+
+namespace bicameral {
+namespace {
+
+// Copies the live triangles out; drops the four enclosing-box vertices that
+// build_constrained_delaunay put right after the domain's points.
+TriMesh2 export_mesh(const Triangulation& tri, int domain_points) {
+  TriMesh2 mesh;
+  const int box_end = domain_points + 4;
+  mesh.points.reserve(tri.num_vertices() - 4);
+  for (int v = 0; v < tri.num_vertices(); ++v)
+    if (v < domain_points || v >= box_end) mesh.points.push_back(tri.point(v));
+  mesh.triangles.reserve(tri.num_slots());
+  for (int t = 0; t < tri.num_slots(); ++t) {
+    if (!tri.alive(t)) continue;
+    std::array<int, 3> tr;
+    for (int k = 0; k < 3; ++k) {
+      const int v = tri.vertex(t, k);
+      tr[k] = v < domain_points ? v : v - 4;
+    }
+    mesh.triangles.push_back(tr);
+  }
+  return mesh;
+}
+
+// Smoothing passes alternate with Delaunay flips: once a node moved, the
+// other diagonal of a quadrilateral may be the better one.
+absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes, TriMesh2* mesh) {
+  std::vector<bool> fixed(mesh->points.size(), false);
+  for (int v = 0; v < np; ++v) fixed[v] = true;
+  if (getenv("FR_NOFLIP")) return smooth_mesh(*mesh, fixed, size, passes);
+  for (int pass = 0; pass < passes; ++pass) {
+    BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, 1));
+    for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
+    if (!tri->make_delaunay()) return absl::InternalError("Lawson flips did not converge");
+    *mesh = export_mesh(*tri, np);
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const SizeField2& size,
+                                            const FrontOptions& options, const CancelToken* cancel) {
+  BICAMERAL_RETURN_IF_ERROR(validate_planar_domain(domain));
+  if (options.smoothing_passes < 0 || options.smoothing_passes > 100)
+    return absl::InvalidArgumentError(absl::StrCat("smoothing_passes = ", options.smoothing_passes, " (0 .. 100 allowed)"));
+  const int np = static_cast<int>(domain.points.size());
+  if (static_cast<std::size_t>(np) > options.max_points)
+    return absl::ResourceExhaustedError(absl::StrCat("the domain has ", np, " points, more than max_points = ",
+                                                     options.max_points));
+  Triangulation tri;
+  BICAMERAL_RETURN_IF_ERROR(build_constrained_delaunay(domain, &tri));
+  std::vector<double> vsize(tri.num_vertices(), 0.0);
+  for (int v = 0; v < np; ++v) {
+    vsize[v] = size.size_at(domain.points[v]);
+    if (!(vsize[v] > 0.0) || !std::isfinite(vsize[v]))
+      return absl::InvalidArgumentError(absl::StrCat("the size field returned ", vsize[v], " at point ", v));
+  }
+  FrontalOptions fopt;
+  fopt.max_vertices = options.max_points + 4;  // the box corners count in tri
+  if (getenv("FR_ACCEPT")) fopt.accept_ratio = atof(getenv("FR_ACCEPT"));
+  BICAMERAL_RETURN_IF_ERROR(refine_frontal(&tri, &vsize, size, fopt, cancel));
+  if (!getenv("FR_NOSHAPE")) {
+    ShapeOptions sopt;
+    sopt.max_vertices = fopt.max_vertices;
+    if (getenv("FR_SHAPE")) sopt.min_angle_deg = atof(getenv("FR_SHAPE"));
+    BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
+  }
+  TriMesh2 mesh = export_mesh(tri, np);
+  if (options.smoothing_passes > 0)
+    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, &mesh));
+  return mesh;
+}
+
+}  // namespace bicameral

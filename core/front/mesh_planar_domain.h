@@ -1,0 +1,39 @@
+// File: mesh_planar_domain.h
+// The front mesher's public entry point: a planar domain and a size field in,
+// a conforming triangle mesh out. Pipeline: validate the loops, build their
+// constrained Delaunay triangulation, refine it frontally (frontal_insertion.h),
+// improve it by quality flips, then smooth the interior nodes.
+#pragma once
+
+#include <cstddef>
+
+#include "absl/status/statusor.h"
+#include "core/front/planar_domain.h"
+#include "core/front/size_field.h"
+#include "core/front/tri_mesh2.h"
+#include "core/mesh/cancel.h"
+
+namespace bicameral {
+
+struct FrontOptions {
+  std::size_t max_points = 20'000'000;  // hard bound: ResourceExhausted beyond it
+  int smoothing_passes = 3;             // 0 = off
+};
+
+// @param[in] domain   loops of boundary nodes (planar_domain.h); also any
+//                     points no loop uses, which become fixed interior nodes
+// @param[in] size     target edge length field, > 0 on the domain
+// @param[in] options  bounds and smoothing
+// @param[in] cancel   optional; polled every few thousand insertions
+// @return the mesh: points[0 .. domain.points.size()) are the domain's points
+//   unchanged and in order, new interior points follow; triangles are
+//   counter-clockwise (orient2d kPositive), tile the domain exactly, and every
+//   loop segment is an edge of exactly one triangle (never split).
+//   Errors: InvalidArgument (naming loop and segment) for a malformed
+//   domain, or for a size field value that is not finite and positive;
+//   ResourceExhausted past options.max_points; the cancel token's status
+//   (Cancelled / DeadlineExceeded); Internal for a broken invariant.
+absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const SizeField2& size,
+                                            const FrontOptions& options, const CancelToken* cancel = nullptr);
+
+}  // namespace bicameral

@@ -1,0 +1,148 @@
+// File: smooth_mesh.cpp
+// Guarded, size-weighted Laplacian smoothing (see smooth_mesh.h). The star
+// of each node (incident triangles, neighbour nodes) is stored in CSR arrays
+// built once; each pass is a Gauss-Seidel sweep over the free nodes.
+#include "core/smooth/smooth_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "absl/strings/str_cat.h"
+#include "core/geom/predicates.h"
+
+namespace bicameral {
+namespace {
+
+// Mean-ratio quality 4 sqrt(3) A / (l1^2 + l2^2 + l3^2): 1 for equilateral,
+// <= 0 for flat or inverted triangles.
+double quality(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double area2 = signed_area2(a, b, c);
+  if (getenv("SM_MINANG")) {
+    const double la = (b - c).squaredNorm(), lb = (c - a).squaredNorm(), lc = (a - b).squaredNorm();
+    double p;
+    if (la <= lb && la <= lc) p = lb * lc;
+    else if (lb <= lc) p = la * lc;
+    else p = la * lb;
+    return p > 0.0 ? area2 / std::sqrt(p) : 0.0;
+  }
+  const double s = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+  return s > 0.0 ? 3.4641016151377544 * area2 / s : 0.0;
+}
+
+struct Stars {
+  std::vector<int> tri_start, tris;  // CSR: incident triangles of each node
+  std::vector<int> nbr_start, nbrs;  // CSR: neighbour nodes of each node
+};
+
+Stars build_stars(const TriMesh2& mesh) {
+  const int n = static_cast<int>(mesh.points.size());
+  Stars s;
+  s.tri_start.assign(n + 1, 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) ++s.tri_start[v + 1];
+  for (int v = 0; v < n; ++v) s.tri_start[v + 1] += s.tri_start[v];
+  s.tris.resize(s.tri_start[n]);
+  std::vector<int> fill(s.tri_start.begin(), s.tri_start.end() - 1);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int v : mesh.triangles[t]) s.tris[fill[v]++] = static_cast<int>(t);
+  // Neighbours: the other vertices of the incident triangles, deduplicated.
+  s.nbr_start.assign(n + 1, 0);
+  std::vector<int> tmp;
+  for (int v = 0; v < n; ++v) {
+    tmp.clear();
+    for (int k = s.tri_start[v]; k < s.tri_start[v + 1]; ++k)
+      for (int w : mesh.triangles[s.tris[k]])
+        if (w != v) tmp.push_back(w);
+    std::sort(tmp.begin(), tmp.end());
+    tmp.erase(std::unique(tmp.begin(), tmp.end()), tmp.end());
+    s.nbrs.insert(s.nbrs.end(), tmp.begin(), tmp.end());
+    s.nbr_start[v + 1] = static_cast<int>(s.nbrs.size());
+  }
+  return s;
+}
+
+class Smoother {
+ public:
+  Smoother(TriMesh2& mesh, const Stars& stars, const std::vector<double>& h)
+      : mesh_(mesh), stars_(stars), h_(h) {}
+
+  // One attempt to move node v; true if it moved.
+  bool relax(int v) {
+    const int nb0 = stars_.nbr_start[v], nb1 = stars_.nbr_start[v + 1];
+    if (nb1 - nb0 < 2) return false;
+    Vec2 target(0, 0);
+    double wsum = 0.0;
+    for (int k = nb0; k < nb1; ++k) {
+      const int w = stars_.nbrs[k];
+      const double weight = 2.0 / (h_[v] + h_[w]);  // 1 / h at the edge
+      target += weight * mesh_.points[w];
+      wsum += weight;
+    }
+    target /= wsum;
+    const Vec2 old = mesh_.points[v];
+    const double before = worst(v);
+    // Full step, then shorter ones (the star may not be convex).
+    double step = 1.0;
+    for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
+      mesh_.points[v] = old + step * (target - old);
+      if (valid(v) && worst(v) > before) return true;
+    }
+    mesh_.points[v] = old;
+    return false;
+  }
+
+ private:
+  double worst(int v) const {
+    double q = INFINITY;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      q = std::min(q, quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]));
+    }
+    return q;
+  }
+  bool valid(int v) const {
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      if (orient2d(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]) != Orientation::kPositive)
+        return false;
+    }
+    return true;
+  }
+
+  TriMesh2& mesh_;
+  const Stars& stars_;
+  const std::vector<double>& h_;
+};
+
+}  // namespace
+
+absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes) {
+  const std::size_t n = mesh.points.size();
+  if (fixed.size() != n)
+    return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: fixed has ", fixed.size(), " flags for ", n, " points"));
+  if (passes < 0 || passes > 100)
+    return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: passes = ", passes, " (0 .. 100 allowed)"));
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int v : mesh.triangles[t])
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+        return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: triangle ", t, " has node ", v, " out of range"));
+  if (passes == 0) return absl::OkStatus();
+  std::vector<double> h(n, 1.0);
+  for (std::size_t v = 0; v < n; ++v) {
+    h[v] = size.size_at(mesh.points[v]);
+    if (!(h[v] > 0.0) || !std::isfinite(h[v]))
+      return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: the size field returned ", h[v], " at node ", v));
+  }
+  const Stars stars = build_stars(mesh);
+  Smoother smoother(mesh, stars, h);
+  for (int pass = 0; pass < passes; ++pass) {
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!fixed[v]) moved += smoother.relax(static_cast<int>(v));
+    if (moved == 0) break;
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace bicameral

@@ -1,0 +1,30 @@
+// File: smooth_mesh.h
+// Size-aware Laplacian smoothing of a planar triangle mesh. Each free node
+// moves towards the weighted centroid of its neighbours with weights
+// 1 / h(edge): in a graded mesh the short edges on the fine side then pull as
+// hard as the long ones on the coarse side, so the gradation is kept instead
+// of being flattened (in 1D the fixed point is exactly edge length = h).
+// A move is kept only if no incident triangle inverts or degenerates (exact
+// orient2d) and the worst incident triangle gets better; otherwise shorter
+// steps are tried, then the node stays.
+#pragma once
+
+#include <vector>
+
+#include "absl/status/status.h"
+#include "core/front/size_field.h"
+#include "core/front/tri_mesh2.h"
+
+namespace bicameral {
+
+// @param[in,out] mesh    triangles counter-clockwise; nodes are moved in place
+// @param[in]     fixed   #points flags: true = never moves (boundary nodes,
+//                        chamber nodes)
+// @param[in]     size    target edge length field (asked once per node)
+// @param[in]     passes  sweeps over the nodes, 0 .. 100 (0 = nothing)
+// @return OK; InvalidArgument if fixed has the wrong length, passes is out
+//   of range, a triangle index is out of range, or the size field returns a
+//   non-finite or non-positive value.
+absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes);
+
+}  // namespace bicameral

@@ -1,0 +1,1 @@
+bicameral_test(NAME bicameral_geom_test SOURCES predicates_test.cpp LIBS bicameral_geom)

@@ -1,0 +1,1 @@
+bicameral_test(NAME bicameral_smooth_test SOURCES smooth_mesh_test.cpp LIBS bicameral_smooth)
