@@ -1,2 +1,2 @@
-add_library(bicameral_flatten STATIC planar_frame.cpp)
-target_link_libraries(bicameral_flatten PUBLIC bicameral_mesh absl::str_format)
+add_library(bicameral_flatten STATIC chart_face.cpp planar_frame.cpp)
+target_link_libraries(bicameral_flatten PUBLIC bicameral_mesh bicameral_topology absl::str_format)

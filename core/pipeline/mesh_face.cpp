@@ -1,5 +1,5 @@
 // File: mesh_face.cpp
-// One face: frame → node loops in 2D → front mesher → back to 3D → quality.
+// One face: chart → node loops in 2D → front mesher → back to 3D → quality.
 #include "core/pipeline/mesh_face.h"
 
 #include <chrono>
@@ -7,17 +7,13 @@
 
 #include "absl/strings/str_format.h"
 #include "core/boundary/loop_segments.h"
-#include "core/flatten/planar_frame.h"
+#include "core/flatten/face_chart.h"
 #include "core/front/mesh_planar_domain.h"
 #include "core/mesh/status_macros.h"
 #include "core/quality/measure_quality.h"
 
 namespace bicameral {
 namespace {
-
-// A face whose nodes lie within this share of its size from its plane is
-// planar: STL input carries float coordinates (relative error ~6e-8).
-constexpr double kPlanarTolerance = 1e-5;
 
 // The boundary nodes of a face, loop by loop, as the front mesher takes them.
 struct FaceLoops {
@@ -38,9 +34,9 @@ double signed_area(const std::vector<Vec2>& pts, const std::vector<int>& loop) {
   return 0.5 * a;
 }
 
-// The face's loops in its 2D frame, outer loop first and counter-clockwise,
+// The face's loops in its chart, outer loop first and counter-clockwise,
 // plus each face-interior source as an embedded node (no loop uses it).
-absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_index, const PlanarFrame& frame) {
+absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_index, const FaceChart& chart) {
   const TopoFace& face = prepared.topology.faces[face_index];
   BICAMERAL_ASSIGN_OR_RETURN(const auto loops, face_loop_nodes(face, prepared.boundary));
   FaceLoops out;
@@ -51,7 +47,7 @@ absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_i
       indices.push_back(static_cast<int>(out.node_ids.size()));
       out.node_ids.push_back(node.id);
       out.points3.push_back(node.point);
-      out.domain.points.push_back(frame.to_2d(node.point));
+      out.domain.points.push_back(chart.to_2d(node.point));
     }
     if (indices.size() < 3)
       return absl::InternalError(absl::StrFormat("face %d: a boundary loop has %d nodes", face.id, indices.size()));
@@ -73,24 +69,25 @@ absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_i
   for (const SourcePoint& src : prepared.virtual_geometry.sources)
     if (src.kind == SourceKind::kFacePoint && src.face == face_index) {
       out.embedded.push_back(src.position);
-      out.domain.points.push_back(frame.to_2d(src.position));
+      out.domain.points.push_back(chart.to_2d(src.position));
     }
   return out;
 }
 
-// The bicameral size field seen in a planar face's 2D frame.
-class PlanarSizeField2 final : public SizeField2 {
+// The bicameral size field seen in a face's chart: the 3D size at the
+// surface point, divided by the chart's stretch there.
+class ChartSizeField2 final : public SizeField2 {
  public:
-  PlanarSizeField2(const SourceSizeField& field, const PlanarFrame& frame) : field_(field), frame_(frame) {}
-  double size_at(const Vec2& p) const override { return field_.size_at(frame_.to_3d(p)); }
+  ChartSizeField2(const SourceSizeField& field, const FaceChart& chart) : field_(field), chart_(chart) {}
+  double size_at(const Vec2& q) const override { return field_.size_at(chart_.to_3d(q)) / chart_.stretch_at(q); }
 
  private:
   const SourceSizeField& field_;
-  const PlanarFrame& frame_;
+  const FaceChart& chart_;
 };
 
 FaceMesh to_face_mesh(const TopoFace& face, int face_index, const FaceLoops& loops, const TriMesh2& mesh2,
-                      const PlanarFrame& frame) {
+                      const FaceChart& chart) {
   FaceMesh out;
   out.face_id = face.id;
   out.element_type = ElementType::kTriangle;
@@ -105,7 +102,7 @@ FaceMesh to_face_mesh(const TopoFace& face, int face_index, const FaceLoops& loo
     } else {
       out.node_ids.push_back(base + static_cast<std::int64_t>(i - nb));
       const std::size_t k = i - nb;  // embedded sources keep their exact position
-      out.nodes.push_back(k < loops.embedded.size() ? loops.embedded[k] : frame.to_3d(mesh2.points[i]));
+      out.nodes.push_back(k < loops.embedded.size() ? loops.embedded[k] : chart.to_3d(mesh2.points[i]));
     }
   }
   out.elements.reserve(3 * mesh2.triangles.size());
@@ -120,12 +117,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const auto start = std::chrono::steady_clock::now();
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   const TopoFace& face = prepared.topology.faces.at(face_index);
-  auto frame = fit_planar_frame(prepared.surface, face.triangles, kPlanarTolerance);
-  if (!frame.ok())
-    return absl::Status(frame.status().code(), absl::StrFormat("face %d: %s", face.id, frame.status().message()));
-  BICAMERAL_ASSIGN_OR_RETURN(FaceLoops loops, face_loops(prepared, face_index, *frame));
+  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
+  BICAMERAL_ASSIGN_OR_RETURN(FaceLoops loops, face_loops(prepared, face_index, *chart));
 
-  const PlanarSizeField2 size(*prepared.size_field, *frame);
+  const ChartSizeField2 size(*prepared.size_field, *chart);
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? 3 : 0;
   auto mesh2 = mesh_planar_domain(loops.domain, size, front, cancel);
@@ -133,11 +128,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     return absl::Status(mesh2.status().code(), absl::StrFormat("face %d: %s", face.id, mesh2.status().message()));
 
   FaceResult result;
-  result.mesh = to_face_mesh(face, face_index, loops, *mesh2, *frame);
-  const Vec3 normal = frame->normal;
+  result.mesh = to_face_mesh(face, face_index, loops, *mesh2, *chart);
   result.quality = measure_quality(
       result.mesh, [&](const Vec3& p) { return prepared.size_field->size_at(p); },
-      [normal](const Vec3&) { return normal; });
+      [&](const Vec3& p) { return chart->normal_at(p); });
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

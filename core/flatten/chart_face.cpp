@@ -1,0 +1,35 @@
+// File: chart_face.cpp
+// Picks the chart of a face: planar faces skip the flattening solve.
+#include "absl/strings/str_format.h"
+#include "core/flatten/face_chart.h"
+#include "core/flatten/planar_frame.h"
+
+namespace bicameral {
+namespace {
+
+// A face whose nodes lie within this share of its size from its plane is
+// planar: STL input carries float coordinates (relative error ~6e-8).
+constexpr double kPlanarTolerance = 1e-5;
+
+class PlanarChart final : public FaceChart {
+ public:
+  explicit PlanarChart(const PlanarFrame& frame) : frame_(frame) {}
+  Vec2 to_2d(const Vec3& p) const override { return frame_.to_2d(p); }
+  Vec3 to_3d(const Vec2& q) const override { return frame_.to_3d(q); }
+  Vec3 normal_at(const Vec3&) const override { return frame_.normal; }
+  double stretch_at(const Vec2&) const override { return 1.0; }
+
+ private:
+  PlanarFrame frame_;
+};
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<FaceChart>> chart_face(const Surface& surface, const TopoFace& face) {
+  auto frame = fit_planar_frame(surface, face.triangles, kPlanarTolerance);
+  if (!frame.ok())
+    return absl::Status(frame.status().code(), absl::StrFormat("face %d: %s", face.id, frame.status().message()));
+  return std::unique_ptr<FaceChart>(new PlanarChart(*frame));
+}
+
+}  // namespace bicameral

@@ -1,0 +1,36 @@
+// File: face_chart.h
+// A face's chart: the 2D domain a face is meshed in, and the way back to the
+// surface. Planar faces use their own plane (planar_frame.h); curved faces
+// a flattening of their tessellation (DESIGN.md §5). The per-face job only
+// sees this interface, so chambers and the residual mesher work on curved
+// faces unchanged.
+#pragma once
+
+#include <memory>
+
+#include "absl/status/statusor.h"
+#include "core/geom/vec.h"
+#include "core/mesh/surface.h"
+#include "core/topology/topology.h"
+
+namespace bicameral {
+
+class FaceChart {
+ public:
+  virtual ~FaceChart() = default;
+  // Chart coordinates of a point of the face (a boundary node, a source).
+  virtual Vec2 to_2d(const Vec3& p) const = 0;
+  // The surface point of chart coordinates q inside the face's domain.
+  virtual Vec3 to_3d(const Vec2& q) const = 0;
+  // Outward unit normal of the face near the surface point p.
+  virtual Vec3 normal_at(const Vec3& p) const = 0;
+  // Length on the surface of a unit step in the chart at q (1 for planar
+  // faces): a size h in 3D is h / stretch_at(q) in the chart.
+  virtual double stretch_at(const Vec2& q) const = 0;
+};
+
+// The chart of one face: its plane when the face is planar, else a
+// flattening. Unimplemented (naming the face) where no chart is built yet.
+absl::StatusOr<std::unique_ptr<FaceChart>> chart_face(const Surface& surface, const TopoFace& face);
+
+}  // namespace bicameral
