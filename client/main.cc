@@ -17,6 +17,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
+#include "client/edge_plot.h"
 #include "client/local_spec.h"
 #include "client/report.h"
 #include "client/run_mesh.h"
@@ -29,7 +30,7 @@
 namespace {
 
 struct MeshArgs {
-  std::string input, output, server, request_file, vtk, obj, report, element, request_id;
+  std::string input, output, server, request_file, vtk, obj, report, element, request_id, edge_plot;
   bool embedded = false, no_smoothing = false, statistics_only = false;
   double global_size = 0, beta = 0, feature_angle = 0, deadline = 0;
   std::vector<std::string> locals;
@@ -65,6 +66,7 @@ absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI:
   }
   if (a.no_smoothing) request.mutable_options()->set_disable_smoothing(true);
   if (a.statistics_only) request.mutable_options()->set_statistics_only(true);
+  if (!a.edge_plot.empty()) request.mutable_options()->set_include_edge_discretization(true);
   if (!a.request_id.empty()) request.set_request_id(a.request_id);
   return request;
 }
@@ -85,6 +87,8 @@ absl::Status write_outputs(const MeshArgs& a, const bicameral::MeshOutcome& outc
     if (auto st = bicameral::write_vtk(outcome.faces, a.vtk); !st.ok()) return st;
   if (!a.obj.empty())
     if (auto st = bicameral::write_obj(outcome.faces, a.obj); !st.ok()) return st;
+  if (!a.edge_plot.empty())
+    if (auto st = bicameral::write_edge_plot(a.edge_plot, outcome.accepted); !st.ok()) return st;
   if (!a.report.empty())
     if (auto st = bicameral::write_report(a.report, a.input, a.embedded ? "embedded" : a.server, outcome); !st.ok())
       return st;
@@ -117,7 +121,7 @@ int run_mesh(const MeshArgs& a, CLI::App& mesh) {
               a.input.c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
               static_cast<unsigned long long>(s.elements()), s.wall_seconds(), q.min_angle(), q.min_angle_p1(),
               q.mean_min_angle(), static_cast<unsigned long long>(q.inverted()));
-  for (const auto* path : {&a.output, &a.vtk, &a.obj, &a.report})
+  for (const auto* path : {&a.output, &a.vtk, &a.obj, &a.report, &a.edge_plot})
     if (!path->empty()) std::printf("  wrote %s\n", path->c_str());
   return 0;
 }
@@ -142,6 +146,7 @@ int main(int argc, char** argv) {
   mesh->add_option("--vtk", a.vtk, "also write legacy VTK");
   mesh->add_option("--obj", a.obj, "also write OBJ");
   mesh->add_option("--report", a.report, "write the quality report (JSON)");
+  mesh->add_option("--edge-plot", a.edge_plot, "draw size law vs node spacing of the controlled edges (SVG)");
   mesh->add_option("--feature-angle", a.feature_angle, "face split angle for untagged input, degrees");
   mesh->add_option("--threads", a.threads, "embedded: worker threads (0 = one per core)");
   mesh->add_option("--deadline", a.deadline, "remote: call deadline, seconds (0 = none)");

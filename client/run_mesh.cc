@@ -92,10 +92,7 @@ absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int th
 
   MeshOutcome out;
   const std::string job_id = request.request_id().empty() ? "embedded" : request.request_id();
-  out.accepted.set_job_id(job_id);
-  out.accepted.set_face_count(static_cast<std::uint32_t>(p.topology.faces.size()));
-  out.accepted.set_edge_count(static_cast<std::uint32_t>(p.topology.edges.size()));
-  out.accepted.set_vertex_count(static_cast<std::uint32_t>(p.topology.vertices.size()));
+  accepted_to_proto(p, job_id, &out.accepted);
   SummaryBuilder summary(p.boundary.node_count);
   const int total = static_cast<int>(p.topology.faces.size());
   absl::Status st = mesh_all_faces(p, threads, nullptr, [&](FaceResult&& face) {

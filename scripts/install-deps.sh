@@ -19,13 +19,20 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 export DEBIAN_FRONTEND=noninteractive
 APT="$SUDO apt-get -o DPkg::Lock::Timeout=600 -y --no-install-recommends"
 
-runtime_pkgs=(libgrpc++1.51 libprotobuf32 libspdlog1.10 libopenmesh1 libtbb12 ca-certificates)
+# Runtime: the packages of every shared library the server and the CLI load
+# (ldd + dpkg -S; tests/deploy checks it), and python3-grpcio for the image's
+# HEALTHCHECK (clients/python/bicameral_client.py health).
+runtime_pkgs=(
+  libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9 libtbb12 libopenmesh1
+  ca-certificates python3 python3-grpcio python3-protobuf
+)
 build_pkgs=(
   build-essential cmake ninja-build pkg-config git
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler libabsl-dev
-  libspdlog-dev libopenmesh-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+  libspdlog-dev libopenmesh-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtbb-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   grpc-proto python3-grpcio python3-protobuf openssl
+  yamllint
 )
 bench_pkgs=(gmsh python3-gmsh)
 

@@ -171,8 +171,7 @@ absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in) {
   o.statistics_only = in.options().statistics_only();
   o.element_budget = in.options().element_budget();
   o.feature_angle_deg = in.surface().feature_angle_deg() == 0 ? 30.0 : in.surface().feature_angle_deg();
-  if (in.options().include_edge_discretization())
-    return absl::UnimplementedError("options.include_edge_discretization is not implemented yet");
+  o.include_edge_discretization = in.options().include_edge_discretization();
   return o;
 }
 
@@ -224,6 +223,26 @@ void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out
   for (int v : m.elements) out->add_elements(static_cast<std::uint32_t>(v));
   out->mutable_zones()->Reserve(static_cast<int>(m.zones.size()));
   for (Zone z : m.zones) out->add_zones(static_cast<std::uint32_t>(z));
+}
+
+void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_id, v1::Accepted* out) {
+  const Topology& topo = prepared.topology;
+  out->set_job_id(job_id);
+  out->set_face_count(static_cast<std::uint32_t>(topo.faces.size()));
+  out->set_edge_count(static_cast<std::uint32_t>(topo.edges.size()));
+  out->set_vertex_count(static_cast<std::uint32_t>(topo.vertices.size()));
+  if (!prepared.options.include_edge_discretization) return;
+  for (std::size_t e = 0; e < topo.edges.size(); ++e) {
+    const EdgeDiscretization& d = prepared.boundary.edges[e];
+    v1::EdgeDiscretization* edge = out->add_edges();
+    edge->set_edge_id(static_cast<int>(e));
+    for (auto id : d.node_ids) edge->add_node_ids(static_cast<std::uint64_t>(id));
+    for (double a : d.arc) edge->add_arc_lengths(a);
+    for (double t : d.target) edge->add_target_sizes(t);
+    for (auto n : d.virtual_vertex_nodes) edge->add_virtual_vertex_nodes(static_cast<std::uint32_t>(n));
+    for (int c : prepared.virtual_geometry.edge_controls[e]) edge->add_controls(static_cast<std::uint32_t>(c));
+    for (int f : topo.edges[e].faces) edge->add_face_ids(topo.faces[f].id);
+  }
 }
 
 void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::Summary* out) {

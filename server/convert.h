@@ -28,6 +28,8 @@ absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in);
 void quality_to_proto(const QualityStats& in, v1::Quality* out);
 // statistics_only drops the node and element arrays.
 void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out);
+// Counts, and every edge's discretization when the request asked for it.
+void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_id, v1::Accepted* out);
 void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::Summary* out);
 
 // The client side: a streamed face back into a core mesh (for the writers).

@@ -76,10 +76,7 @@ grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::
 
   v1::MeshEvent event;
   auto* accepted = event.mutable_accepted();
-  accepted->set_job_id(job_id);
-  accepted->set_face_count(faces);
-  accepted->set_edge_count(static_cast<std::uint32_t>(topo.edges.size()));
-  accepted->set_vertex_count(static_cast<std::uint32_t>(topo.vertices.size()));
+  accepted_to_proto(*state->prepared, job_id, accepted);
   accepted->mutable_limits()->set_max_input_triangles(limits_.pipeline.max_input_triangles);
   accepted->mutable_limits()->set_max_output_elements(limits_.pipeline.max_output_elements);
   accepted->mutable_limits()->set_max_message_bytes(limits_.max_message_bytes);

@@ -51,6 +51,7 @@ struct MeshOptions {
   bool smoothing = true;
   bool statistics_only = false;
   std::uint64_t element_budget = 0;  // 0 = no budget beyond the caller's limit
+  bool include_edge_discretization = false;
   double feature_angle_deg = 30.0;
 };
 

@@ -118,6 +118,34 @@ TEST_F(ServerTest, StreamsAcceptedFacesProgressAndSummary) {
   EXPECT_EQ(summary.quality().inverted(), 0u);
 }
 
+TEST_F(ServerTest, AcceptedCarriesTheEdgeDiscretizationTheFacesUse) {
+  v1::MeshRequest request = request_for("l_bracket.msh", 5.0);
+  request.mutable_options()->set_include_edge_discretization(true);
+  v1::LocalControl* c = request.mutable_sizing()->add_local_controls();
+  c->set_kind(v1::SOURCE_KIND_EDGE_POINT);
+  c->mutable_location()->set_x(40);
+  c->set_local_size(0.5);
+  c->set_radius(4);
+  CallResult r = call(server_->address(), request);
+  ASSERT_TRUE(r.status.ok()) << r.status.error_message();
+  const v1::Accepted& accepted = r.events.front().accepted();
+  ASSERT_EQ(accepted.edges_size(), static_cast<int>(accepted.edge_count()));
+  std::set<std::uint64_t> face_nodes;
+  for (const auto& e : r.events)
+    if (e.has_face()) face_nodes.insert(e.face().node_ids().begin(), e.face().node_ids().end());
+  int controlled = 0;
+  for (const auto& edge : accepted.edges()) {
+    EXPECT_EQ(edge.node_ids_size(), edge.arc_lengths_size());
+    EXPECT_EQ(edge.node_ids_size(), edge.target_sizes_size());
+    for (auto id : edge.node_ids()) EXPECT_TRUE(face_nodes.count(id)) << "edge node " << id << " not in any face";
+    if (edge.controls_size() > 0 && edge.face_ids_size() == 2) {
+      ++controlled;
+      EXPECT_EQ(edge.virtual_vertex_nodes_size(), 3);  // two soft points and the source
+    }
+  }
+  EXPECT_EQ(controlled, 1);
+}
+
 TEST_F(ServerTest, HealthServiceAnswersServing) {
   auto stub = grpc::health::v1::Health::NewStub(
       grpc::CreateChannel(server_->address(), grpc::InsecureChannelCredentials()));
@@ -208,6 +236,21 @@ TEST_F(ServerTest, CliReportsTheServersErrorAndExitsNonZero) {
                               server_->address() + " --global-size -3 > /dev/null 2>&1";
   const int status = std::system(command.c_str());
   EXPECT_NE(status, 0);
+}
+
+TEST(CliEmbedded, EdgePlotIsAnSvgWithOnePanelPerControlledEdge) {
+  const std::string svg = ::testing::TempDir() + "/fig19.svg";
+  const std::string command = std::string(BICAMERAL_CLI_BINARY) + " mesh " + data("plate.msh") +
+                              " --embedded --global-size 8 --local vertex@100,0,0:size=0.5,radius=5 --edge-plot " + svg +
+                              " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(svg);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("<svg"));
+  // cairo writes text as glyphs: count the panels by their frames instead.
+  std::size_t frames = 0;
+  for (std::size_t at = text.find("<path"); at != std::string::npos; at = text.find("<path", at + 1)) ++frames;
+  EXPECT_GT(frames, 2u);
 }
 
 TEST(CliEmbedded, MeshesWithoutAServerAndMatchesTheSameCounts) {
