@@ -3,10 +3,13 @@
 //   bicameral mesh INPUT -o OUT.msh [--server HOST:PORT | --embedded]
 //     --global-size S --element tri|quad [--beta B] [--local SPEC]...
 //     [--request FILE.json] [--vtk F] [--obj F] [--report F.json]
+//     [--png F] [--svg F] [--view DX,DY,DZ] [--image-size WxH]
+//   bicameral plot-size INPUT --line X0,Y0,Z0:X1,Y1,Z1 [sizing flags] --svg F [--json F]
 // Exit code 0 on success; otherwise the error (the server's message when
 // remote) on stderr and a non-zero code.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -19,6 +22,8 @@
 #include "absl/strings/str_format.h"
 #include "client/edge_plot.h"
 #include "client/local_spec.h"
+#include "client/plot_size.h"
+#include "client/render_mesh.h"
 #include "client/report.h"
 #include "client/run_mesh.h"
 #include "core/io/read_surface.h"
@@ -31,10 +36,13 @@ namespace {
 
 struct MeshArgs {
   std::string input, output, server, request_file, vtk, obj, report, element, request_id, edge_plot;
+  std::string png, svg, view, image_size, line, json;  // pictures (render_mesh.h, plot_size.h)
+  double bin = 0;
   bool embedded = false, no_smoothing = false, statistics_only = false;
   double global_size = 0, beta = 0, feature_angle = 0, deadline = 0;
   std::vector<std::string> locals;
   int threads = 0;
+  std::string tls_ca, tls_cert, tls_key, token_file;
 };
 
 absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI::App& mesh) {
@@ -92,6 +100,21 @@ absl::Status write_outputs(const MeshArgs& a, const bicameral::MeshOutcome& outc
   if (!a.report.empty())
     if (auto st = bicameral::write_report(a.report, a.input, a.embedded ? "embedded" : a.server, outcome); !st.ok())
       return st;
+  if (!a.png.empty() || !a.svg.empty()) {
+    bicameral::RenderOptions render;
+    render.title = a.input;
+    if (!a.view.empty()) {
+      auto view = bicameral::parse_view_direction(a.view);
+      if (!view.ok()) return view.status();
+      render.view = *view;
+    }
+    if (!a.image_size.empty())
+      if (auto st = bicameral::parse_image_size(a.image_size, &render); !st.ok()) return st;
+    if (!a.png.empty())
+      if (auto st = bicameral::write_mesh_png(a.png, outcome.faces, render); !st.ok()) return st;
+    if (!a.svg.empty())
+      if (auto st = bicameral::write_mesh_svg(a.svg, outcome.faces, render); !st.ok()) return st;
+  }
   return absl::OkStatus();
 }
 
@@ -103,8 +126,20 @@ int run_mesh(const MeshArgs& a, CLI::App& mesh) {
   }
   const bool tty = isatty(fileno(stdout));
   bicameral::ProgressFn progress = tty ? bicameral::ProgressFn(draw_progress) : nullptr;
-  auto outcome = a.embedded ? bicameral::mesh_embedded(*request, a.threads, progress)
-                            : bicameral::mesh_remote(a.server, *request, a.deadline, progress);
+  absl::StatusOr<bicameral::MeshOutcome> outcome = absl::UnknownError("not run");
+  if (a.embedded) {
+    outcome = bicameral::mesh_embedded(*request, a.threads, progress);
+  } else {
+    bicameral::ServerAddress server{a.server, a.tls_ca, a.tls_cert, a.tls_key, "", a.deadline};
+    if (!a.token_file.empty()) {
+      std::ifstream in(a.token_file);
+      if (!in || !std::getline(in, server.token)) {
+        std::cerr << "bicameral: --token-file " << a.token_file << ": cannot read\n";
+        return 2;
+      }
+    }
+    outcome = bicameral::mesh_remote(server, *request, progress);
+  }
   if (!outcome.ok()) {
     std::cerr << "bicameral: " << absl::StatusCodeToString(outcome.status().code()) << ": "
               << outcome.status().message() << "\n";
@@ -121,7 +156,43 @@ int run_mesh(const MeshArgs& a, CLI::App& mesh) {
               a.input.c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
               static_cast<unsigned long long>(s.elements()), s.wall_seconds(), q.min_angle(), q.min_angle_p1(),
               q.mean_min_angle(), static_cast<unsigned long long>(q.inverted()));
-  for (const auto* path : {&a.output, &a.vtk, &a.obj, &a.report, &a.edge_plot})
+  for (const auto* path : {&a.output, &a.vtk, &a.obj, &a.report, &a.edge_plot, &a.png, &a.svg})
+    if (!path->empty()) std::printf("  wrote %s\n", path->c_str());
+  return 0;
+}
+
+int run_plot_size(const MeshArgs& a, CLI::App& plot) {
+  auto request = build_request(a, plot);
+  if (!request.ok()) {
+    std::cerr << "bicameral: " << request.status().message() << "\n";
+    return 2;
+  }
+  auto line = bicameral::parse_size_line(a.line);
+  if (!line.ok()) {
+    std::cerr << "bicameral: " << line.status().message() << "\n";
+    return 2;
+  }
+  bicameral::SizePlotOptions options;
+  options.line = *line;
+  options.svg = a.svg;
+  options.json = a.json;
+  options.threads = a.threads;
+  options.bin = a.bin;
+  options.title = a.input;
+  auto result = bicameral::run_plot_size(*request, options);
+  if (!result.ok()) {
+    std::cerr << "bicameral: " << absl::StatusCodeToString(result.status().code()) << ": "
+              << result.status().message() << "\n";
+    return 1;
+  }
+  const auto& r = *result;
+  auto at = [](double x) { return std::isfinite(x) ? absl::StrFormat("%.2f", x) : std::string("never"); };
+  std::printf("%s: size along the line, first reach of 0.9 s_g = %.4g (distance from the line start):\n",
+              a.input.c_str(), 0.9 * r.global_size);
+  std::printf("  request target %s, request mesh %s (%zu edges); H-shock only target %s, H-shock only mesh %s (%zu edges)\n",
+              at(r.reach_target).c_str(), at(r.reach_mesh).c_str(), r.mesh_edges, at(r.reach_hshock_target).c_str(),
+              at(r.reach_hshock_mesh).c_str(), r.hshock_mesh_edges);
+  for (const auto* path : {&a.svg, &a.json})
     if (!path->empty()) std::printf("  wrote %s\n", path->c_str());
   return 0;
 }
@@ -151,9 +222,34 @@ int main(int argc, char** argv) {
   mesh->add_option("--threads", a.threads, "embedded: worker threads (0 = one per core)");
   mesh->add_option("--deadline", a.deadline, "remote: call deadline, seconds (0 = none)");
   mesh->add_option("--request-id", a.request_id, "id for the server's logs");
+  mesh->add_option("--tls-ca", a.tls_ca, "remote: PEM CA of the server certificate (enables TLS)");
+  mesh->add_option("--tls-cert", a.tls_cert, "remote: PEM client certificate (mutual TLS)");
+  mesh->add_option("--tls-key", a.tls_key, "remote: PEM client key (mutual TLS)");
+  mesh->add_option("--token-file", a.token_file, "remote: file with the bearer token");
   mesh->add_flag("--no-smoothing", a.no_smoothing, "skip the final smoothing");
   mesh->add_flag("--statistics-only", a.statistics_only, "return statistics only, no mesh");
+  mesh->add_option("--png", a.png, "draw the mesh coloured by quality (PNG)");
+  mesh->add_option("--svg", a.svg, "draw the mesh coloured by quality (SVG)");
+  mesh->add_option("--view", a.view, "--png/--svg view direction DX,DY,DZ towards the eye (default 1,1,1)");
+  mesh->add_option("--image-size", a.image_size, "--png/--svg size WxH (default 1000x800)");
+
+  MeshArgs p;  // plot-size: the sizing flags of mesh, a line and the picture
+  CLI::App* plot = app.add_subcommand("plot-size", "draw element size along a line: request vs H-shock only (SVG)");
+  plot->add_option("input", p.input, "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply")->required();
+  plot->add_option("--line", p.line, "the line X0,Y0,Z0:X1,Y1,Z1")->required();
+  plot->add_option("--svg", p.svg, "the plot (SVG)")->required();
+  plot->add_option("--json", p.json, "also write the curves and reach distances (JSON)");
+  plot->add_option("--bin", p.bin, "bin width of the realized-size median (default: line length / 80)");
+  plot->add_option("--global-size", p.global_size, "global element size s_g");
+  plot->add_option("--element", p.element, "element type")->check(CLI::IsMember({"tri", "quad"}));
+  plot->add_option("--beta", p.beta, "H-shock gradation bound (> 1; default 1.4)");
+  plot->add_option("--local", p.locals, "local control KIND@X,Y,Z:size=S,radius=R[,...] (repeatable)");
+  plot->add_option("--request", p.request_file, "MeshRequest in protobuf JSON; flags override it");
+  plot->add_option("--feature-angle", p.feature_angle, "face split angle for untagged input, degrees");
+  plot->add_option("--threads", p.threads, "worker threads (0 = one per core)");
+  plot->add_flag("--no-smoothing", p.no_smoothing, "skip the final smoothing");
   CLI11_PARSE(app, argc, argv);
+  if (plot->parsed()) return run_plot_size(p, *plot);
   if (mesh->parsed()) {
     if (!a.embedded && a.server.empty()) {
       std::cerr << "bicameral mesh: give --server HOST:PORT or --embedded\n";

@@ -9,7 +9,9 @@
 #include "absl/strings/str_format.h"
 #include "bicameral/v1/mesher.grpc.pb.h"
 #include "core/pipeline/mesh_surface.h"
+#include "server/chunk_face.h"
 #include "server/convert.h"
+#include "server/tls.h"
 
 namespace bicameral {
 namespace {
@@ -29,32 +31,64 @@ v1::FaceMesh stats_only(const v1::FaceMesh& face) {
 
 }  // namespace
 
-absl::StatusOr<MeshOutcome> mesh_remote(const std::string& server, const v1::MeshRequest& request,
-                                        double deadline_seconds, const ProgressFn& progress) {
+absl::StatusOr<std::shared_ptr<grpc::ChannelCredentials>> channel_credentials(const ServerAddress& server) {
+  if (server.tls_ca.empty()) {
+    if (!server.tls_cert.empty() || !server.tls_key.empty())
+      return absl::InvalidArgumentError("--tls-cert/--tls-key need --tls-ca");
+    return grpc::InsecureChannelCredentials();
+  }
+  grpc::SslCredentialsOptions options;
+  auto ca = read_pem("--tls-ca", server.tls_ca);
+  if (!ca.ok()) return ca.status();
+  options.pem_root_certs = *ca;
+  if (!server.tls_cert.empty() || !server.tls_key.empty()) {
+    auto cert = read_pem("--tls-cert", server.tls_cert);
+    if (!cert.ok()) return cert.status();
+    auto key = read_pem("--tls-key", server.tls_key);
+    if (!key.ok()) return key.status();
+    options.pem_cert_chain = *cert;
+    options.pem_private_key = *key;
+  }
+  return grpc::SslCredentials(options);
+}
+
+absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::MeshRequest& request,
+                                        const ProgressFn& progress) {
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(kMaxReceiveBytes);
   args.SetMaxSendMessageSize(kMaxReceiveBytes);
-  auto channel = grpc::CreateCustomChannel(server, grpc::InsecureChannelCredentials(), args);
+  auto credentials = channel_credentials(server);
+  if (!credentials.ok()) return credentials.status();
+  auto channel = grpc::CreateCustomChannel(server.target, *credentials, args);
   auto stub = v1::Mesher::NewStub(channel);
   grpc::ClientContext context;
-  if (deadline_seconds > 0)
+  if (!server.token.empty()) context.AddMetadata("authorization", "Bearer " + server.token);
+  if (server.deadline_seconds > 0)
     context.set_deadline(std::chrono::system_clock::now() +
-                         std::chrono::microseconds(static_cast<std::int64_t>(deadline_seconds * 1e6)));
+                         std::chrono::microseconds(static_cast<std::int64_t>(server.deadline_seconds * 1e6)));
   auto reader = stub->MeshSurface(&context, request);
   MeshOutcome out;
   v1::MeshEvent event;
+  v1::FaceMesh partial;  // the face being assembled from its chunks
   bool has_summary = false;
   while (reader->Read(&event)) {
     switch (event.event_case()) {
       case v1::MeshEvent::kAccepted: out.accepted = event.accepted(); break;
       case v1::MeshEvent::kFace: {
-        auto face = face_from_proto(event.face());
+        // Chunks of one face arrive in order; assemble before converting.
+        if (event.face().chunks() > 1) {
+          append_chunk(event.face(), &partial);
+          if (event.face().chunk() + 1 < event.face().chunks()) break;
+        } else {
+          partial = event.face();
+        }
+        auto face = face_from_proto(partial);
         if (!face.ok()) {
           context.TryCancel();
           return face.status();
         }
         out.faces.push_back(std::move(*face));
-        out.face_stats.push_back(stats_only(event.face()));
+        out.face_stats.push_back(stats_only(partial));
         break;
       }
       case v1::MeshEvent::kProgress:
@@ -71,7 +105,7 @@ absl::StatusOr<MeshOutcome> mesh_remote(const std::string& server, const v1::Mes
   if (!status.ok()) {
     absl::Status st = from_grpc_status(status);
     if (status.error_code() == grpc::StatusCode::UNAVAILABLE)
-      return absl::UnavailableError(absl::StrFormat("server %s: %s", server, status.error_message()));
+      return absl::UnavailableError(absl::StrFormat("server %s: %s", server.target, status.error_message()));
     return st;
   }
   if (!has_summary) return absl::DataLossError("the stream ended without a summary");

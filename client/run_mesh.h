@@ -23,9 +23,17 @@ struct MeshOutcome {
 
 using ProgressFn = std::function<void(int done, int total)>;
 
-// @param[in] deadline_seconds  0 = none
-absl::StatusOr<MeshOutcome> mesh_remote(const std::string& server, const v1::MeshRequest& request,
-                                        double deadline_seconds, const ProgressFn& progress);
+// How to reach a server: TLS when tls_ca is given (mutual TLS with a client
+// certificate and key), a bearer token when token is non-empty.
+struct ServerAddress {
+  std::string target;  // HOST:PORT
+  std::string tls_ca, tls_cert, tls_key;  // PEM file paths
+  std::string token;
+  double deadline_seconds = 0;  // 0 = none
+};
+
+absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::MeshRequest& request,
+                                        const ProgressFn& progress);
 
 // @param[in] threads  0 = one per core
 absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int threads, const ProgressFn& progress);

@@ -19,6 +19,7 @@
 #include "absl/flags/usage.h"
 #include "absl/strings/match.h"
 #include "server/mesher_service.h"
+#include "server/tls.h"
 
 ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "address:port to listen on (port 0 picks a free one)");
 ABSL_FLAG(int, threads, 0, "face worker threads shared by all calls (0 = one per core)");
@@ -28,6 +29,14 @@ ABSL_FLAG(std::uint64_t, max_output_elements, 50'000'000, "largest output mesh o
 ABSL_FLAG(int, grace_seconds, 10, "on SIGTERM/SIGINT, how long calls in flight may finish before they are cancelled");
 ABSL_FLAG(bool, allow_insecure_remote, false,
           "allow plaintext on a non-loopback address (inside a trusted cluster network)");
+ABSL_FLAG(std::string, tls_cert, "", "PEM server certificate (enables TLS)");
+ABSL_FLAG(std::string, tls_key, "", "PEM server private key");
+ABSL_FLAG(std::string, tls_client_ca, "", "PEM CA for client certificates (enables mutual TLS)");
+ABSL_FLAG(std::string, token_file, "", "file holding a bearer token every call must present");
+ABSL_FLAG(std::uint32_t, max_calls, 64, "calls in flight; more are refused with RESOURCE_EXHAUSTED");
+ABSL_FLAG(std::uint64_t, max_inflight_faces, 100'000, "face jobs queued or running over all calls");
+ABSL_FLAG(std::uint64_t, max_inflight_mb, 2048, "request bytes held by calls in flight, MiB");
+ABSL_FLAG(std::uint64_t, chunk_kb, 1024, "largest FaceMesh event, KiB (larger faces are streamed in chunks)");
 
 namespace {
 
@@ -39,6 +48,14 @@ bool is_loopback(const std::string& address) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Signals are taken by one thread with sigwait; block them before any
+  // thread starts (gRPC starts its own as soon as credentials are made).
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
   absl::SetProgramUsageMessage("bicameral-server --listen 127.0.0.1:50051 [--threads N]");
   absl::ParseCommandLine(argc, argv);
   auto logger = spdlog::stderr_color_mt("bicameral");
@@ -46,32 +63,44 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
 
   const std::string listen = absl::GetFlag(FLAGS_listen);
-  if (!is_loopback(listen) && !absl::GetFlag(FLAGS_allow_insecure_remote)) {
+  bicameral::TlsFiles tls{absl::GetFlag(FLAGS_tls_cert), absl::GetFlag(FLAGS_tls_key),
+                          absl::GetFlag(FLAGS_tls_client_ca)};
+  auto credentials = bicameral::server_credentials(tls);
+  if (!credentials.ok()) {
+    spdlog::error("{}", std::string(credentials.status().message()));
+    return 2;
+  }
+  bicameral::TokenAuth auth;
+  if (!absl::GetFlag(FLAGS_token_file).empty()) {
+    auto loaded = bicameral::TokenAuth::from_file(absl::GetFlag(FLAGS_token_file));
+    if (!loaded.ok()) {
+      spdlog::error("{}", std::string(loaded.status().message()));
+      return 2;
+    }
+    auth = std::move(*loaded);
+  }
+  if (!tls.enabled() && !is_loopback(listen) && !absl::GetFlag(FLAGS_allow_insecure_remote)) {
     spdlog::error("refusing plaintext on {}: not a loopback address (pass --allow_insecure_remote inside a "
                   "trusted network)",
                   listen);
     return 2;
   }
 
-  // Signals are taken by one thread with sigwait; block them everywhere else
-  // before any thread starts.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-
   bicameral::ServiceLimits limits;
   limits.max_message_bytes = absl::GetFlag(FLAGS_max_message_mb) << 20;
   limits.pipeline.max_input_triangles = absl::GetFlag(FLAGS_max_input_triangles);
   limits.pipeline.max_output_elements = absl::GetFlag(FLAGS_max_output_elements);
-  bicameral::MesherService service(absl::GetFlag(FLAGS_threads), limits);
+  limits.admission.max_calls = absl::GetFlag(FLAGS_max_calls);
+  limits.admission.max_faces = absl::GetFlag(FLAGS_max_inflight_faces);
+  limits.admission.max_bytes = absl::GetFlag(FLAGS_max_inflight_mb) << 20;
+  limits.chunk_bytes = absl::GetFlag(FLAGS_chunk_kb) << 10;
+  bicameral::MesherService service(absl::GetFlag(FLAGS_threads), limits, std::move(auth));
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(listen, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(listen, *credentials, &port);
   const int max_bytes = static_cast<int>(std::min<std::uint64_t>(limits.max_message_bytes, INT32_MAX));
   builder.SetMaxReceiveMessageSize(max_bytes);
   builder.SetMaxSendMessageSize(max_bytes);
@@ -83,13 +112,16 @@ int main(int argc, char** argv) {
   }
   std::printf("PORT %d\n", port);
   std::fflush(stdout);
-  spdlog::info("bicameral-server listening on {} (port {})", listen, port);
+  spdlog::info("bicameral-server listening on {} (port {}, {}{})", listen, port,
+               tls.enabled() ? (tls.client_ca.empty() ? "TLS" : "mutual TLS") : "plaintext",
+               absl::GetFlag(FLAGS_token_file).empty() ? "" : ", bearer token");
 
   std::thread signal_thread([&] {
     int sig = 0;
     sigwait(&signals, &sig);
     const int grace = absl::GetFlag(FLAGS_grace_seconds);
     spdlog::info("signal {}: draining {} call(s), at most {} s", sig, service.active_calls(), grace);
+    service.start_draining();
     server->GetHealthCheckService()->SetServingStatus(false);
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(grace));
   });

@@ -11,6 +11,7 @@
 #include "absl/strings/str_format.h"
 #include "core/pipeline/mesh_face.h"
 #include "core/pipeline/mesh_surface.h"
+#include "server/chunk_face.h"
 #include "server/convert.h"
 
 namespace bicameral {
@@ -24,7 +25,7 @@ struct CallState {
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<absl::StatusOr<FaceResult>> done;  // finished, not yet written
-  int running = 0;                                // jobs started or queued
+  int pending = 0;                                // jobs queued or running
 
   explicit CallState(CancelToken::Clock::time_point deadline) : cancel(deadline) {}
 };
@@ -36,40 +37,81 @@ CancelToken::Clock::time_point deadline_of(const grpc::ServerContext& context) {
   return CancelToken::Clock::now() + std::min<std::chrono::system_clock::duration>(remaining, cap);
 }
 
+// One face job: mesh it, never let an exception reach the pool thread.
+absl::StatusOr<FaceResult> run_face(const CallState& state, int face) {
+  try {
+    return mesh_face(*state.prepared, face, &state.cancel);
+  } catch (const std::bad_alloc&) {
+    return absl::ResourceExhaustedError(absl::StrFormat("face index %d: out of memory", face));
+  } catch (const std::exception& e) {  // a library threw: fail this call, keep serving
+    return absl::InternalError(absl::StrFormat("face index %d: %s", face, e.what()));
+  }
+}
+
 }  // namespace
 
-MesherService::MesherService(int threads, ServiceLimits limits)
-    : pool_(threads > 0 ? threads : tbb::task_arena::automatic), limits_(limits) {}
+MesherService::MesherService(int threads, ServiceLimits limits, TokenAuth auth)
+    : pool_(threads > 0 ? threads : tbb::task_arena::automatic),
+      limits_(limits),
+      auth_(std::move(auth)),
+      admission_(limits.admission) {}
+
+grpc::Status MesherService::GetStats(grpc::ServerContext* context, const v1::StatsRequest*,
+                                     v1::ServerStats* response) {
+  if (auto st = auth_.check(*context); !st.ok()) return to_grpc_status(st);
+  stats_.to_proto(admission_.calls(), response);
+  return grpc::Status::OK;
+}
 
 grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::MeshRequest* request,
                                         grpc::ServerWriter<v1::MeshEvent>* writer) {
   const auto start = std::chrono::steady_clock::now();
-  ++active_calls_;
-  struct Leave {
-    std::atomic<int>& n;
-    ~Leave() { --n; }
-  } leave{active_calls_};
+  ++stats_.calls_started;
   const std::string job_id = request->request_id().empty()
                                  ? absl::StrFormat("job-%d", next_job_.fetch_add(1))
                                  : request->request_id();
-  auto fail = [&](const absl::Status& st) {
-    spdlog::warn("[{}] rejected: {} {}", job_id, absl::StatusCodeToString(st.code()), std::string(st.message()));
-    return to_grpc_status(st);
-  };
+  grpc::Status status = mesh(context, *request, writer, job_id, start);
+  if (status.ok()) {
+    ++stats_.calls_succeeded;
+    stats_.record_latency(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  } else {
+    ++stats_.calls_failed;
+    const auto code = status.error_code();
+    if (code == grpc::StatusCode::CANCELLED || code == grpc::StatusCode::DEADLINE_EXCEEDED) ++stats_.calls_cancelled;
+    spdlog::warn("[{}] {} {}", job_id, absl::StatusCodeToString(static_cast<absl::StatusCode>(code)),
+                 status.error_message());
+  }
+  return status;
+}
 
-  auto surface = surface_from_proto(request->surface());
-  if (!surface.ok()) return fail(surface.status());
-  auto sizing = sizing_from_proto(request->sizing());
-  if (!sizing.ok()) return fail(sizing.status());
-  auto options = options_from_proto(*request);
-  if (!options.ok()) return fail(options.status());
+grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshRequest& request,
+                                 grpc::ServerWriter<v1::MeshEvent>* writer, const std::string& job_id,
+                                 std::chrono::steady_clock::time_point start) {
+  if (auto st = auth_.check(*context); !st.ok()) return to_grpc_status(st);
+  if (stats_.draining) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down");
+  auto ticket = admission_.admit(0, request.ByteSizeLong());
+  if (!ticket.ok()) {
+    ++stats_.calls_rejected;
+    return to_grpc_status(ticket.status());
+  }
+
+  auto surface = surface_from_proto(request.surface());
+  if (!surface.ok()) return to_grpc_status(surface.status());
+  auto sizing = sizing_from_proto(request.sizing());
+  if (!sizing.ok()) return to_grpc_status(sizing.status());
+  auto options = options_from_proto(request);
+  if (!options.ok()) return to_grpc_status(options.status());
 
   auto state = std::make_shared<CallState>(deadline_of(*context));
   auto prepared = prepare_surface(std::move(*surface), std::move(*sizing), *options, limits_.pipeline, &state->cancel);
-  if (!prepared.ok()) return fail(prepared.status());
+  if (!prepared.ok()) return to_grpc_status(prepared.status());
   state->prepared = *prepared;
   const auto& topo = state->prepared->topology;
   const int faces = static_cast<int>(topo.faces.size());
+  if (auto st = ticket->add_faces(faces); !st.ok()) {
+    ++stats_.calls_rejected;
+    return to_grpc_status(st);
+  }
   spdlog::info("[{}] accepted: {} triangles, {} faces, {} edges, about {} elements", job_id,
                state->prepared->surface.triangles.size(), faces, topo.edges.size(),
                state->prepared->estimated_elements);
@@ -82,21 +124,17 @@ grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::
   accepted->mutable_limits()->set_max_message_bytes(limits_.max_message_bytes);
   if (!writer->Write(event)) return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
 
-  state->running = faces;
+  state->pending = faces;
+  stats_.queued_faces += faces;
   for (int f = 0; f < faces; ++f) {
-    pool_.enqueue([state, f] {
-      // mesh_face polls the token itself: a cancelled call's queued faces end at once.
-      absl::StatusOr<FaceResult> result = absl::InternalError("face job did not run");
-      try {
-        result = mesh_face(*state->prepared, f, &state->cancel);
-      } catch (const std::bad_alloc&) {
-        result = absl::ResourceExhaustedError(absl::StrFormat("face index %d: out of memory", f));
-      } catch (const std::exception& e) {  // a library threw: fail this call, keep serving
-        result = absl::InternalError(absl::StrFormat("face index %d: %s", f, e.what()));
-      }
+    pool_.enqueue([state, f, stats = &stats_] {
+      --stats->queued_faces;
+      ++stats->running_faces;
+      absl::StatusOr<FaceResult> result = run_face(*state, f);
+      --stats->running_faces;
       std::lock_guard<std::mutex> lock(state->mutex);
       state->done.push_back(std::move(result));
-      --state->running;
+      --state->pending;
       state->ready.notify_one();
     });
   }
@@ -105,7 +143,7 @@ grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::
   absl::Status error;
   for (int written = 0; written < faces && error.ok();) {
     std::unique_lock<std::mutex> lock(state->mutex);
-    state->ready.wait_for(lock, std::chrono::milliseconds(20), [&] { return !state->done.empty(); });
+    state->ready.wait_for(lock, std::chrono::milliseconds(10), [&] { return !state->done.empty(); });
     if (context->IsCancelled()) {
       error = absl::CancelledError("the call was cancelled by the client");
       break;
@@ -119,11 +157,17 @@ grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::
       break;
     }
     summary.add(*result);
-    event.Clear();
-    face_to_proto(*result, state->prepared->options.statistics_only, event.mutable_face());
-    if (!writer->Write(event)) {
-      error = absl::CancelledError("the client went away");
-      break;
+    ++stats_.faces_meshed;
+    stats_.elements_meshed += result->mesh.element_count();
+    v1::FaceMesh face;
+    face_to_proto(*result, state->prepared->options.statistics_only, &face);
+    for (v1::FaceMesh& chunk : chunk_face(std::move(face), limits_.chunk_bytes)) {
+      event.Clear();
+      *event.mutable_face() = std::move(chunk);
+      if (!writer->Write(event)) {
+        error = absl::CancelledError("the client went away");
+        break;
+      }
     }
     ++written;
     event.Clear();
@@ -132,17 +176,25 @@ grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::
     writer->Write(event);
   }
   if (!error.ok()) {
-    // Stop the call's remaining faces; jobs already running poll the token.
+    // Stop the call's remaining faces: queued jobs end at their first token
+    // check, running ones at the mesher's next poll.
     state->cancel.cancel();
-    return fail(error);
+    // Hold the admission ticket until the jobs have really stopped, so the
+    // in-flight counts stay true; bounded, the jobs poll the token.
+    std::unique_lock<std::mutex> lock(state->mutex);
+    state->ready.wait_for(lock, std::chrono::seconds(10), [&] {
+      state->done.clear();
+      return state->pending == 0;
+    });
+    return to_grpc_status(error);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const SurfaceSummary total = summary.finish(wall);
+  const SurfaceSummary total =
+      summary.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   event.Clear();
   summary_to_proto(total, job_id, event.mutable_summary());
   writer->Write(event);
   spdlog::info("[{}] done: {} faces, {} elements, min angle {:.2f}, {:.3f} s", job_id, total.faces, total.elements,
-               total.quality.triangle.min_angle_deg.min, wall);
+               total.quality.triangle.min_angle_deg.min, total.wall_seconds);
   return grpc::Status::OK;
 }
 

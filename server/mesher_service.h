@@ -1,10 +1,12 @@
 // File: mesher_service.h
-// The bicameral.v1.Mesher service: translates the request, prepares the
-// surface, schedules one job per face on the shared worker pool and streams
-// each face as it finishes. No meshing logic lives here.
+// The bicameral.v1.Mesher service: checks the caller, admits the call,
+// translates the request, prepares the surface, schedules one job per face
+// on the shared worker pool and streams each face as it finishes. No
+// meshing logic lives here.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 
@@ -12,29 +14,43 @@
 
 #include "bicameral/v1/mesher.grpc.pb.h"
 #include "core/pipeline/prepared_surface.h"
+#include "server/admission.h"
+#include "server/auth.h"
+#include "server/server_stats.h"
 
 namespace bicameral {
 
 struct ServiceLimits {
   PipelineLimits pipeline;
+  AdmissionLimits admission;
   std::uint64_t max_message_bytes = 64ull << 20;
+  std::size_t chunk_bytes = 1u << 20;  // largest FaceMesh event
 };
 
 class MesherService final : public v1::Mesher::Service {
  public:
   // @param[in] threads  workers of the face pool shared by all calls (0 = all cores)
-  MesherService(int threads, ServiceLimits limits);
+  MesherService(int threads, ServiceLimits limits, TokenAuth auth);
 
   grpc::Status MeshSurface(grpc::ServerContext* context, const v1::MeshRequest* request,
                            grpc::ServerWriter<v1::MeshEvent>* writer) override;
+  grpc::Status GetStats(grpc::ServerContext* context, const v1::StatsRequest* request,
+                        v1::ServerStats* response) override;
 
-  // Calls in flight (for logs and the drain on shutdown).
-  int active_calls() const { return active_calls_.load(); }
+  // Refuse new calls from now on (SIGTERM); calls in flight go on.
+  void start_draining() { stats_.draining = true; }
+  std::uint32_t active_calls() const { return admission_.calls(); }
 
  private:
+  grpc::Status mesh(grpc::ServerContext* context, const v1::MeshRequest& request,
+                    grpc::ServerWriter<v1::MeshEvent>* writer, const std::string& job_id,
+                    std::chrono::steady_clock::time_point start);
+
   tbb::task_arena pool_;
   ServiceLimits limits_;
-  std::atomic<int> active_calls_{0};
+  TokenAuth auth_;
+  AdmissionControl admission_;
+  ServerStats stats_;
   std::atomic<std::uint64_t> next_job_{1};
 };
 

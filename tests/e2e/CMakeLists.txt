@@ -1,5 +1,5 @@
 # End-to-end tests against the real binaries on loopback.
-bicameral_test(NAME bicameral_e2e_test SOURCES server_test.cpp
+bicameral_test(NAME bicameral_e2e_test SOURCES server_test.cpp production_test.cpp
   LIBS bicameral_convert bicameral_io bicameral_health_proto)
 target_include_directories(bicameral_e2e_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bicameral_e2e_test PRIVATE

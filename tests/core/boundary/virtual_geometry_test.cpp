@@ -108,9 +108,15 @@ TEST_F(Fig19, SpacingFollowsTheLawOnBothIncidentEdges) {
       const double spacing = b - a, mid = 0.5 * (a + b);
       const EdgeSizeLaw& law = vg_.laws[0];
       // Away from the soft point (x = 5) and the kinks, within 10% of the law.
-      if (std::abs(mid - 5.0) > 1.0) EXPECT_NEAR(spacing / law.size_at(mid), 1.0, 0.10) << "x = " << mid;
-      if (b <= 5.0 + 1e-9) EXPECT_NEAR(spacing, 0.5, 0.05) << "x = " << mid;
-      if (a >= 27.0) EXPECT_NEAR(spacing, 8.0, 0.8) << "x = " << mid;
+      if (std::abs(mid - 5.0) > 1.0) {
+        EXPECT_NEAR(spacing / law.size_at(mid), 1.0, 0.10) << "x = " << mid;
+      }
+      if (b <= 5.0 + 1e-9) {
+        EXPECT_NEAR(spacing, 0.5, 0.05) << "x = " << mid;
+      }
+      if (a >= 27.0) {
+        EXPECT_NEAR(spacing, 8.0, 0.8) << "x = " << mid;
+      }
       // ∫ 1/h by the midpoint rule on fine pieces.
       for (int k = 0; k < 200; ++k) integral += spacing / 200 / law.size_at(a + (k + 0.5) * spacing / 200);
     }
