@@ -1,11 +1,13 @@
 # The 2D frontal-Delaunay mesher: validation, constrained Delaunay
-# triangulation of the boundary loops, frontal refinement, then smoothing.
+# triangulation of the boundary loops, frontal refinement, shape clean-up,
+# then smoothing (core/smooth, which only uses this folder's plain headers
+# tri_mesh2.h and size_field.h).
 add_library(bicameral_front STATIC
   constrained_delaunay.cpp
   frontal_insertion.cpp
   mesh_planar_domain.cpp
-  triangulation.cpp
   refine_shapes.cpp
+  triangulation.cpp
   validate_planar_domain.cpp)
 target_link_libraries(bicameral_front PUBLIC bicameral_mesh bicameral_geom bicameral_smooth
   absl::status absl::statusor absl::strings)

@@ -12,6 +12,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/status_macros.h"
 
 namespace bicameral {
 namespace {
@@ -82,78 +83,87 @@ absl::Status insert_nodes(const PlanarDomain& d, Triangulation* tri) {
   return absl::OkStatus();
 }
 
-// Makes a -> b an edge by flipping the edges it crosses (Sloan 1993).
-absl::Status recover_segment(Triangulation* tri, int a, int b, int loop, int seg) {
-  int t, i;
-  if (tri->find_edge(a, b, &t, &i)) {
-    tri->set_constrained(t, i, true);
-    return absl::OkStatus();
-  }
-  const Vec2& pa = tri->point(a);
-  const Vec2& pb = tri->point(b);
+using EdgeQueue = std::deque<std::pair<int, int>>;
+
+// The edges that segment a -> b crosses, in order from a, as vertex pairs
+// (right end, left end). InvalidArgument if a vertex lies on the segment.
+absl::Status crossed_edges(const Triangulation& tri, int a, int b, int loop, int seg, EdgeQueue* out) {
+  const Vec2& pa = tri.point(a);
+  const Vec2& pb = tri.point(b);
   // 1. The triangle of a's star that the segment leaves through.
-  int cur = tri->vertex_triangle(a), cross = -1;
-  for (int guard = 0; guard < (1 << 22); ++guard) {
-    const int k = tri->index_of(cur, a);
-    const int u = tri->vertex(cur, nxt(k)), w = tri->vertex(cur, prv(k));
+  int cur = tri.vertex_triangle(a), cross = -1;
+  for (int guard = 0; guard <= tri.num_slots() && cross < 0; ++guard) {
+    const int k = tri.index_of(cur, a);
+    const int u = tri.vertex(cur, nxt(k)), w = tri.vertex(cur, prv(k));
     for (int q : {u, w}) {
-      if (orient2d(pa, pb, tri->point(q)) == Orientation::kZero && between(pa, pb, tri->point(q)))
+      if (orient2d(pa, pb, tri.point(q)) == Orientation::kZero && between(pa, pb, tri.point(q)))
         return on_segment_error(q, loop, seg);
     }
-    if (orient2d(pa, tri->point(u), pb) == Orientation::kPositive &&
-        orient2d(pa, pb, tri->point(w)) == Orientation::kPositive) {
+    if (orient2d(pa, tri.point(u), pb) == Orientation::kPositive &&
+        orient2d(pa, pb, tri.point(w)) == Orientation::kPositive) {
       cross = k;
       break;
     }
-    cur = tri->neighbor(cur, nxt(k));  // next triangle counter-clockwise around a
+    cur = tri.neighbor(cur, nxt(k));  // next triangle counter-clockwise around a
     if (cur < 0) return absl::InternalError("CDT: open star around a loop node");
   }
   if (cross < 0) return absl::InternalError("CDT: segment start not found");
-  // 2. Walk along the segment collecting the crossed edges.
-  std::deque<std::pair<int, int>> queue;
-  int u = tri->vertex(cur, nxt(cross)), w = tri->vertex(cur, prv(cross));  // u right of a->b, w left
+  // 2. Walk along the segment through the triangles it crosses.
+  int u = tri.vertex(cur, nxt(cross)), w = tri.vertex(cur, prv(cross));  // u right of a->b, w left
   int edge = cross;
-  for (int guard = 0;; ++guard) {
-    if (guard > (1 << 24)) return absl::InternalError("CDT: segment walk did not end");
-    queue.emplace_back(u, w);
-    const int nb = tri->neighbor(cur, edge);
+  for (int guard = 0; guard <= tri.num_slots(); ++guard) {
+    out->emplace_back(u, w);
+    const int nb = tri.neighbor(cur, edge);
     if (nb < 0) return absl::InternalError("CDT: segment walk left the box");
-    const int j = tri->edge_to(nb, cur);
-    const int z = tri->vertex(nb, j);
-    if (z == b) break;
-    const Orientation o = orient2d(pa, pb, tri->point(z));
+    const int z = tri.vertex(nb, tri.edge_to(nb, cur));
+    if (z == b) return absl::OkStatus();
+    const Orientation o = orient2d(pa, pb, tri.point(z));
     if (o == Orientation::kZero) return on_segment_error(z, loop, seg);
     // nb = (z, w, u) counter-clockwise from z; the next crossed edge is
     // (z, w) if z is right of the segment, (u, z) if left.
     if (o == Orientation::kNegative) {
-      edge = tri->index_of(nb, u);  // edge opposite u = (z, w)
+      edge = tri.index_of(nb, u);  // edge opposite u = (z, w)
       u = z;
     } else {
-      edge = tri->index_of(nb, w);  // edge opposite w = (u, z)
+      edge = tri.index_of(nb, w);  // edge opposite w = (u, z)
       w = z;
     }
     cur = nb;
   }
-  // 3. Flip crossed edges until none is left.
-  const std::size_t bound = 1000 + 64 * queue.size() * queue.size();
-  for (std::size_t it = 0; !queue.empty(); ++it) {
-    if (it > bound) return absl::InternalError("CDT: segment recovery did not converge");
-    const auto [x, y] = queue.front();
-    queue.pop_front();
-    if (!tri->find_edge(x, y, &t, &i)) return absl::InternalError("CDT: lost a crossed edge");
-    if (!tri->flip(t, i)) {
-      queue.emplace_back(x, y);  // not convex yet: retry later
-      continue;
+  return absl::InternalError("CDT: segment walk did not end");
+}
+
+// Makes a -> b an edge by flipping the edges it crosses (Sloan 1993): a
+// crossed edge whose quadrilateral is convex is flipped; if the new diagonal
+// still crosses the segment it goes back in the queue, as do edges that
+// could not be flipped yet.
+absl::Status recover_segment(Triangulation* tri, int a, int b, int loop, int seg) {
+  int t, i;
+  if (!tri->find_edge(a, b, &t, &i)) {
+    EdgeQueue queue;
+    BICAMERAL_RETURN_IF_ERROR(crossed_edges(*tri, a, b, loop, seg, &queue));
+    const Vec2& pa = tri->point(a);
+    const Vec2& pb = tri->point(b);
+    const std::size_t bound = 1000 + 64 * queue.size() * queue.size();
+    for (std::size_t it = 0; !queue.empty(); ++it) {
+      if (it > bound) return absl::InternalError("CDT: segment recovery did not converge");
+      const auto [x, y] = queue.front();
+      queue.pop_front();
+      if (!tri->find_edge(x, y, &t, &i)) return absl::InternalError("CDT: lost a crossed edge");
+      if (!tri->flip(t, i)) {
+        queue.emplace_back(x, y);  // not convex yet: retry later
+        continue;
+      }
+      const int p = tri->vertex(t, 0), q = tri->vertex(t, 2);  // the new diagonal
+      if (p == a || p == b || q == a || q == b) continue;
+      const Vec2& pp = tri->point(p);
+      const Vec2& pq = tri->point(q);
+      if (opposite_sides(orient2d(pa, pb, pp), orient2d(pa, pb, pq)) &&
+          opposite_sides(orient2d(pp, pq, pa), orient2d(pp, pq, pb)))
+        queue.emplace_back(p, q);
     }
-    const int p = tri->vertex(t, 0), q = tri->vertex(t, 2);  // the new diagonal
-    if (p == a || p == b || q == a || q == b) continue;
-    const Vec2& pp = tri->point(p);
-    const Vec2& pq = tri->point(q);
-    if (opposite_sides(orient2d(pa, pb, pp), orient2d(pa, pb, pq)) &&
-        opposite_sides(orient2d(pp, pq, pa), orient2d(pp, pq, pb)))
-      queue.emplace_back(p, q);
+    if (!tri->find_edge(a, b, &t, &i)) return absl::InternalError("CDT: segment not recovered");
   }
-  if (!tri->find_edge(a, b, &t, &i)) return absl::InternalError("CDT: segment not recovered");
   tri->set_constrained(t, i, true);
   return absl::OkStatus();
 }

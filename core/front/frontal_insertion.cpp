@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 
 #include "absl/strings/str_cat.h"
 
@@ -50,7 +49,7 @@ class FrontalRefiner {
  private:
   void grow_slots();
   void classify(int t);
-  bool is_active(int t, int* edge) const;
+  bool is_active(int t) const;
   void push(int t);
   void push_if_active(int t);
   void accept(int t);  // abandon: accept without a point, activate neighbours
@@ -88,17 +87,13 @@ void FrontalRefiner::classify(int t) {
   state_[t] = ratio_[t] < opt_.accept_ratio ? kAccepted : kBad;
 }
 
-// Bad, with an edge on the boundary or next to an accepted triangle. Among
-// such edges prefer the one whose circumcentre side is the triangle's own.
-bool FrontalRefiner::is_active(int t, int* edge) const {
+// Bad, with an edge on the boundary or next to an accepted triangle.
+bool FrontalRefiner::is_active(int t) const {
   if (state_[t] != kBad) return false;
   const Triangulation::Tri& tr = tri_.tri(t);
   for (int i = 0; i < 3; ++i) {
     const int u = tr.n[i];
-    if (u < 0 || state_[u] == kAccepted) {
-      if (edge) *edge = i;
-      return true;
-    }
+    if (u < 0 || state_[u] == kAccepted) return true;
   }
   return false;
 }
@@ -112,7 +107,7 @@ void FrontalRefiner::push(int t) {
 }
 
 void FrontalRefiner::push_if_active(int t) {
-  if (is_active(t, nullptr)) push(t);
+  if (is_active(t)) push(t);
 }
 
 void FrontalRefiner::accept(int t) {
@@ -150,10 +145,8 @@ bool FrontalRefiner::new_point(int t, Vec2* p) const {
     double h = 0.5 * (vsize_[a] + vsize_[b]);
     // In a graded field the size at the edge is not the size where the
     // point lands: average it with the size there.
-    if (!(getenv("FR_MODE") && atoi(getenv("FR_MODE")) == 0)) {
-      const double h2 = size_.size_at(mid + kSqrt3Half * h * nrm);
-      if (h2 > 0.0 && std::isfinite(h2)) h = 0.5 * (h + h2);
-    }
+    const double h2 = size_.size_at(mid + kSqrt3Half * h * nrm);
+    if (h2 > 0.0 && std::isfinite(h2)) h = 0.5 * (h + h2);
     const double d = std::min(kSqrt3Half * h, q);
     *p = mid + d * nrm;
   }
@@ -228,7 +221,7 @@ absl::Status FrontalRefiner::run(const CancelToken* cancel, FrontalStats* stats)
     const int t = e.tri;
     if (!tri_.alive(t) || tri_.generation(t) != e.gen) continue;
     queued_[t] = 0;
-    if (!is_active(t, nullptr)) continue;
+    if (!is_active(t)) continue;
     if (static_cast<std::size_t>(tri_.num_vertices()) >= opt_.max_vertices)
       return absl::ResourceExhaustedError(
           absl::StrCat("the mesh needs more than ", opt_.max_vertices, " points (FrontOptions::max_points)"));

@@ -6,7 +6,9 @@
 // one gets a new point on the perpendicular bisector of its front edge, at
 // the height of an equilateral triangle of the local size (but no farther
 // than its circumcentre), inserted by Bowyer-Watson. The front of accepted
-// triangles thus advances from the boundary layer by layer.
+// triangles thus advances from the boundary layer by layer. The local size
+// is the mean of the edge's end sizes and the size where the point lands,
+// so that graded fields are followed rather than lagged.
 #pragma once
 
 #include <cstddef>

@@ -3,7 +3,6 @@
 #include "core/front/mesh_planar_domain.h"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "absl/strings/str_cat.h"
 #include "core/front/constrained_delaunay.h"
@@ -38,18 +37,16 @@ TriMesh2 export_mesh(const Triangulation& tri, int domain_points) {
   return mesh;
 }
 
-// Smoothing passes alternate with Delaunay flips: once a node moved, the
-// other diagonal of a quadrilateral may be the better one.
+// Smoothing, then Delaunay flips: once nodes moved, the other diagonal of
+// some quadrilaterals is the better one (the Delaunay one maximises the
+// smaller angle). Domain points are fixed.
 absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes, TriMesh2* mesh) {
   std::vector<bool> fixed(mesh->points.size(), false);
   for (int v = 0; v < np; ++v) fixed[v] = true;
-  if (getenv("FR_NOFLIP")) return smooth_mesh(*mesh, fixed, size, passes);
-  for (int pass = 0; pass < passes; ++pass) {
-    BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, 1));
-    for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
-    if (!tri->make_delaunay()) return absl::InternalError("Lawson flips did not converge");
-    *mesh = export_mesh(*tri, np);
-  }
+  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes));
+  for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
+  if (!tri->make_delaunay()) return absl::InternalError("Lawson flips did not converge");
+  *mesh = export_mesh(*tri, np);
   return absl::OkStatus();
 }
 
@@ -74,14 +71,10 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   }
   FrontalOptions fopt;
   fopt.max_vertices = options.max_points + 4;  // the box corners count in tri
-  if (getenv("FR_ACCEPT")) fopt.accept_ratio = atof(getenv("FR_ACCEPT"));
   BICAMERAL_RETURN_IF_ERROR(refine_frontal(&tri, &vsize, size, fopt, cancel));
-  if (!getenv("FR_NOSHAPE")) {
-    ShapeOptions sopt;
-    sopt.max_vertices = fopt.max_vertices;
-    if (getenv("FR_SHAPE")) sopt.min_angle_deg = atof(getenv("FR_SHAPE"));
-    BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
-  }
+  ShapeOptions sopt;
+  sopt.max_vertices = fopt.max_vertices;
+  BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
   TriMesh2 mesh = export_mesh(tri, np);
   if (options.smoothing_passes > 0)
     BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, &mesh));

@@ -1,8 +1,10 @@
 // File: mesh_planar_domain.h
 // The front mesher's public entry point: a planar domain and a size field in,
-// a conforming triangle mesh out. Pipeline: validate the loops, build their
-// constrained Delaunay triangulation, refine it frontally (frontal_insertion.h),
-// improve it by quality flips, then smooth the interior nodes.
+// a conforming triangle mesh out. Pipeline: validate the loops
+// (validate_planar_domain.h), build their constrained Delaunay triangulation
+// (constrained_delaunay.h), refine it frontally (frontal_insertion.h), split
+// the few badly shaped leftovers (refine_shapes.h), then smooth the interior
+// nodes (core/smooth) and restore the Delaunay diagonals.
 #pragma once
 
 #include <cstddef>

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace bicameral {
 namespace {
@@ -248,10 +247,6 @@ bool Triangulation::insert_vertex(int v, int containing, double min_sin) {
       if (vmark_[tris_[t].v[k]] != ep) return false;
     }
   }
-#ifdef BICAMERAL_CAVITY_STATS
-  { static long n = 0, tot = 0, mx = 0; ++n; tot += cavity_.size(); mx = std::max<long>(mx, cavity_.size());
-    if ((n & 16383) == 0) fprintf(stderr, "cavity avg %.2f max %ld\n", double(tot) / n, mx); }
-#endif
   for (int t : cavity_) kill_triangle(t);
   created_.clear();
   for (const CavityEdge& e : boundary_) {

@@ -15,6 +15,8 @@
 namespace bicameral {
 namespace {
 
+constexpr double kMaxCoordinate = 1e100;
+
 struct SegRef {
   int loop;
   int index;  // segment loop[index] -> loop[index + 1]
@@ -55,6 +57,9 @@ absl::Status check_indices(const PlanarDomain& d) {
   for (std::size_t i = 0; i < d.points.size(); ++i) {
     if (!std::isfinite(d.points[i].x()) || !std::isfinite(d.points[i].y()))
       return absl::InvalidArgumentError(absl::StrCat("point ", i, " has a non-finite coordinate"));
+    // The exact predicates need products that neither overflow nor underflow.
+    if (d.points[i].cwiseAbs().maxCoeff() > kMaxCoordinate)
+      return absl::InvalidArgumentError(absl::StrCat("point ", i, " has a coordinate beyond 1e100 in magnitude"));
   }
   std::vector<std::pair<int, int>> owner(d.points.size(), {-1, -1});
   for (std::size_t l = 0; l < d.loops.size(); ++l) {
@@ -173,9 +178,9 @@ absl::Status check_orientation(const PlanarDomain& d) {
       return absl::InvalidArgumentError(absl::StrCat("loop ", l, " segment ", best, ": the loop has zero area"));
     const bool want_ccw = l == 0;
     if ((o == Orientation::kPositive) != want_ccw)
-      return absl::InvalidArgumentError(absl::StrCat("loop ", l, " has the wrong orientation: ",
-                                                     want_ccw ? "the outer loop must be counter-clockwise"
-                                                              : "a hole must be clockwise"));
+      return absl::InvalidArgumentError(absl::StrCat("loop ", l, " segment ", best, ": the loop has the wrong orientation (",
+                                                     want_ccw ? "the outer loop must be counter-clockwise)"
+                                                              : "a hole must be clockwise)"));
   }
   return absl::OkStatus();
 }

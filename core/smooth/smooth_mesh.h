@@ -5,7 +5,8 @@
 // hard as the long ones on the coarse side, so the gradation is kept instead
 // of being flattened (in 1D the fixed point is exactly edge length = h).
 // A move is kept only if no incident triangle inverts or degenerates (exact
-// orient2d) and the worst incident triangle gets better; otherwise shorter
+// orient2d) and the worst incident triangle (by its smallest angle) gets
+// better; otherwise shorter
 // steps are tried, then the node stays.
 #pragma once
 

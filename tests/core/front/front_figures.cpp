@@ -15,7 +15,10 @@ using namespace bicameral::testing;
 
 namespace {
 
+const char* g_filter = nullptr;  // only cases whose name contains this
+
 void run(const char* name, const PlanarDomain& d, const SizeField2& h, int passes) {
+  if (g_filter != nullptr && std::string(name).find(g_filter) == std::string::npos) return;
   FrontOptions opt;
   opt.smoothing_passes = passes;
   // CPU time, not wall time: the figures should not depend on the load
@@ -37,7 +40,9 @@ void run(const char* name, const PlanarDomain& d, const SizeField2& h, int passe
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Usage: bicameral_front_figures [smoothing passes] [case filter]
   const int passes = argc > 1 ? std::atoi(argv[1]) : 3;
+  if (argc > 2) g_filter = argv[2];
   for (double h : {8.0, 2.0, 0.5}) {
     UniformSizeField2 f(h);
     run(("square h=" + std::to_string(h).substr(0, 3)).c_str(), square_domain(100, f), f, passes);

@@ -102,10 +102,13 @@ inline PlanarDomain wedge(double len, double deg, const SizeField2& h) {
 }
 
 inline double loop_area(const PlanarDomain& d, const std::vector<int>& loop) {
+  // Relative to the domain's first point: the shoelace formula on raw
+  // coordinates far from the origin would cancel catastrophically.
+  const Vec2 o = d.points[0];
   double a = 0;
   for (std::size_t k = 0; k < loop.size(); ++k) {
-    const Vec2& p = d.points[loop[k]];
-    const Vec2& q = d.points[loop[(k + 1) % loop.size()]];
+    const Vec2 p = d.points[loop[k]] - o;
+    const Vec2 q = d.points[loop[(k + 1) % loop.size()]] - o;
     a += p.x() * q.y() - q.x() * p.y();
   }
   return 0.5 * a;

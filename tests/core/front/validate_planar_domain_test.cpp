@@ -57,6 +57,9 @@ TEST(ValidatePlanarDomain, RejectsBadIndicesAndCoordinates) {
   d = square();
   d.points[1].x() = std::nan("");
   expect_invalid(d, "point 1 has a non-finite coordinate");
+  d = square();
+  d.points[2].y() = 1e200;
+  expect_invalid(d, "point 2 has a coordinate beyond 1e100");
 }
 
 TEST(ValidatePlanarDomain, RejectsRepeatedPoints) {
@@ -100,11 +103,11 @@ TEST(ValidatePlanarDomain, RejectsLoopsThatCrossOrTouch) {
 TEST(ValidatePlanarDomain, RejectsWrongOrientation) {
   PlanarDomain d = square();
   d.loops[0] = {3, 2, 1, 0};
-  expect_invalid(d, "loop 0 has the wrong orientation");
+  expect_invalid(d, "loop 0 segment 3: the loop has the wrong orientation");
   d = square();
   add_hole(&d, 3, 6);
   d.loops[1] = {d.loops[1][3], d.loops[1][2], d.loops[1][1], d.loops[1][0]};
-  expect_invalid(d, "loop 1 has the wrong orientation");
+  expect_invalid(d, "loop 1 segment 3: the loop has the wrong orientation");
 }
 
 TEST(ValidatePlanarDomain, RejectsZeroAreaLoop) {
