@@ -19,11 +19,11 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 export DEBIAN_FRONTEND=noninteractive
 APT="$SUDO apt-get -o DPkg::Lock::Timeout=600 -y --no-install-recommends"
 
-# Runtime: the packages of every shared library the server and the CLI load
-# (ldd + dpkg -S; tests/deploy checks it), and python3-grpcio for the image's
-# HEALTHCHECK (clients/python/bicameral_client.py health).
+# Runtime (docker/Dockerfile): the packages of every shared library the server
+# loads (ldd + dpkg -S; tests/deploy checks it), and python3-grpcio for the
+# image's HEALTHCHECK (clients/python/bicameral_client.py health).
 runtime_pkgs=(
-  libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9 libtbb12 libopenmesh1
+  libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9 libtbb12
   ca-certificates python3 python3-grpcio python3-protobuf
 )
 build_pkgs=(

@@ -1,0 +1,14 @@
+# kubectl apply -k deploy/   (set the namespace and the image here)
+apiVersion: kustomize.config.k8s.io/v1beta1
+kind: Kustomization
+namespace: bicameral
+resources:
+  - namespace.yaml
+  - deployment.yaml
+  - service.yaml
+  - hpa.yaml
+  - pdb.yaml
+images:
+  - name: bicameral/bicameral-server
+    newName: registry.example.com/bicameral/bicameral-server
+    newTag: 0.1.0
