@@ -24,7 +24,7 @@ APT="$SUDO apt-get -o DPkg::Lock::Timeout=600 -y --no-install-recommends"
 # image's HEALTHCHECK (clients/python/bicameral_client.py health).
 runtime_pkgs=(
   libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9 libtbb12
-  ca-certificates python3 python3-grpcio python3-protobuf
+  ca-certificates
 )
 build_pkgs=(
   build-essential cmake ninja-build pkg-config git

@@ -10,3 +10,8 @@ add_executable(bicameral-server main.cc)
 target_link_libraries(bicameral-server PRIVATE bicameral_service gRPC::grpc++_reflection
   absl::flags absl::flags_parse absl::flags_usage)
 install(TARGETS bicameral-server RUNTIME DESTINATION bin)
+
+# Container health probe (grpc.health.v1 Check), no Python needed.
+add_executable(bicameral-health health_probe.cc)
+target_link_libraries(bicameral-health PRIVATE bicameral_health_proto absl::flags absl::flags_parse)
+install(TARGETS bicameral-health RUNTIME DESTINATION bin)

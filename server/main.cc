@@ -36,6 +36,9 @@ ABSL_FLAG(std::string, token_file, "", "file holding a bearer token every call m
 ABSL_FLAG(std::uint32_t, max_calls, 64, "calls in flight; more are refused with RESOURCE_EXHAUSTED");
 ABSL_FLAG(std::uint64_t, max_inflight_faces, 100'000, "face jobs queued or running over all calls");
 ABSL_FLAG(std::uint64_t, max_inflight_mb, 2048, "request bytes held by calls in flight, MiB");
+ABSL_FLAG(int, max_connection_age_s, 0,
+          "close client connections after this many seconds (0 = never), so that round_robin clients find new "
+          "replicas");
 ABSL_FLAG(std::uint64_t, chunk_kb, 1024, "largest FaceMesh event, KiB (larger faces are streamed in chunks)");
 
 namespace {
@@ -104,6 +107,10 @@ int main(int argc, char** argv) {
   const int max_bytes = static_cast<int>(std::min<std::uint64_t>(limits.max_message_bytes, INT32_MAX));
   builder.SetMaxReceiveMessageSize(max_bytes);
   builder.SetMaxSendMessageSize(max_bytes);
+  if (absl::GetFlag(FLAGS_max_connection_age_s) > 0) {
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_MS, absl::GetFlag(FLAGS_max_connection_age_s) * 1000);
+    builder.AddChannelArgument(GRPC_ARG_MAX_CONNECTION_AGE_GRACE_MS, absl::GetFlag(FLAGS_grace_seconds) * 1000);
+  }
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {

@@ -4,7 +4,7 @@
 #   * two stages from debian:bookworm: `build`, then the runtime stage;
 #   * the build stage installs with scripts/install-deps.sh (the build list,
 #     as CI does) before it configures with `cmake --preset release` and builds
-#     `cmake --build --preset release --target bicameral-server bicameral`;
+#     `cmake --build --preset release --target bicameral-server bicameral-health bicameral`;
 #     the preset's binaryDir is build/release, where the COPY --from=build
 #     paths point, and both target names exist in the CMake sources;
 #   * the runtime stage installs with `scripts/install-deps.sh --runtime`,
@@ -53,8 +53,8 @@ expect "build stage's install is the build list (no --runtime, no --bench)" \
   bash -c '! grep -qE -- "install-deps\.sh[^&;]*--(runtime|bench)" <<<"$1"' _ "$install_line"
 configure_line=$(grep -nE '^RUN[[:space:]].*cmake[[:space:]]+--preset[[:space:]]+release([[:space:]]|$)' <<<"$build_stage" | head -1 || true)
 expect "build stage configures with 'cmake --preset release'" test -n "$configure_line"
-build_line=$(grep -nE 'cmake[[:space:]]+--build[[:space:]]+--preset[[:space:]]+release[[:space:]]+--target[[:space:]]+bicameral-server[[:space:]]+bicameral([[:space:]]|&|$)' <<<"$build_stage" | head -1 || true)
-expect "build stage builds 'cmake --build --preset release --target bicameral-server bicameral'" test -n "$build_line"
+build_line=$(grep -nE 'cmake[[:space:]]+--build[[:space:]]+--preset[[:space:]]+release[[:space:]]+--target[[:space:]]+bicameral-server[[:space:]]+bicameral-health[[:space:]]+bicameral([[:space:]]|&|$)' <<<"$build_stage" | head -1 || true)
+expect "build stage builds 'cmake --build --preset release --target bicameral-server bicameral-health bicameral'" test -n "$build_line"
 expect "install-deps.sh runs before the configure" \
   test "${install_line%%:*}" -lt "${configure_line%%:*}" 2>/dev/null
 expect "the install script is COPYed before it runs" \
