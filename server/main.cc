@@ -22,6 +22,7 @@
 #include "server/tls.h"
 
 ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "address:port to listen on (port 0 picks a free one)");
+ABSL_FLAG(std::string, log_level, "info", "trace, debug (a line per face), info, warn, error");
 ABSL_FLAG(int, threads, 0, "face worker threads shared by all calls (0 = one per core)");
 ABSL_FLAG(std::uint64_t, max_message_mb, 64, "largest request or response message, MiB");
 ABSL_FLAG(std::uint64_t, max_input_triangles, 5'000'000, "largest input surface, triangles");
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("bicameral");
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+  spdlog::set_level(spdlog::level::from_str(absl::GetFlag(FLAGS_log_level)));
 
   const std::string listen = absl::GetFlag(FLAGS_listen);
   bicameral::TlsFiles tls{absl::GetFlag(FLAGS_tls_cert), absl::GetFlag(FLAGS_tls_key),

@@ -157,6 +157,8 @@ grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshReq
       break;
     }
     summary.add(*result);
+    spdlog::debug("[{}] face {}: {} elements, min angle {:.2f}, {:.3f} s", job_id, result->mesh.face_id,
+                  result->mesh.element_count(), result->quality.triangle.min_angle_deg.min, result->seconds);
     ++stats_.faces_meshed;
     stats_.elements_meshed += result->mesh.element_count();
     v1::FaceMesh face;

@@ -7,6 +7,7 @@
 #include "core/front/constrained_delaunay.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <deque>
 #include <utility>
 
@@ -49,8 +50,39 @@ int scan_for(const Triangulation& tri, const Vec2& p) {
   return -1;
 }
 
-absl::Status insert_nodes(const PlanarDomain& d, Triangulation* tri) {
-  const int np = static_cast<int>(d.points.size());
+// Interleaves the bits of x and y (16 each) into a Morton code.
+std::uint32_t morton(std::uint32_t x, std::uint32_t y) {
+  std::uint32_t code = 0;
+  for (int b = 0; b < 16; ++b) code |= ((x >> b) & 1u) << (2 * b) | ((y >> b) & 1u) << (2 * b + 1);
+  return code;
+}
+
+std::vector<int> brio_order(const std::vector<Vec2>& pts, const Vec2& lo, const Vec2& hi) {
+  const int n = static_cast<int>(pts.size());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  // Deterministic shuffle (same mesh for the same input, every run).
+  std::uint64_t seed = 0x2545F4914F6CDD1Dull;
+  for (int i = n - 1; i > 0; --i) {
+    seed ^= seed << 13, seed ^= seed >> 7, seed ^= seed << 17;
+    std::swap(order[i], order[static_cast<int>(seed % static_cast<std::uint64_t>(i + 1))]);
+  }
+  std::vector<std::uint32_t> key(n);
+  const Vec2 span = (hi - lo).cwiseMax(Vec2(1e-300, 1e-300));
+  for (int i = 0; i < n; ++i) {
+    const Vec2 f = (pts[i] - lo).cwiseQuotient(span);
+    key[i] = morton(static_cast<std::uint32_t>(f.x() * 65535.0), static_cast<std::uint32_t>(f.y() * 65535.0));
+  }
+  // Rounds [n/2, n), [n/4, n/2), ... from the back; sort each by key.
+  for (int end = n; end > 0;) {
+    const int begin = end <= 64 ? 0 : end / 2;
+    std::sort(order.begin() + begin, order.begin() + end, [&](int a, int b) { return key[a] < key[b]; });
+    end = begin;
+  }
+  return order;
+}
+
+absl::Status insert_nodes(const PlanarDomain& d, Triangulation* tri, const CancelToken* cancel) {
   // Enclosing box, twice the extent away, so no node is near its hull.
   Vec2 lo = d.points[0], hi = d.points[0];
   for (const Vec2& p : d.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -63,17 +95,17 @@ absl::Status insert_nodes(const PlanarDomain& d, Triangulation* tri) {
   const int t0 = tri->add_triangle(b0, b1, b2), t1 = tri->add_triangle(b0, b2, b3);
   tri->set_neighbor(t0, 1, t1);  // t0 edge 1 = (b2, b0)
   tri->set_neighbor(t1, 2, t0);  // t1 edge 2 = (b0, b2)
-  // Loop nodes in loop order (each next to the last: short walks), then
-  // the interior points.
-  std::vector<char> done(np, 0);
-  std::vector<int> order;
-  order.reserve(np);
-  for (const auto& loop : d.loops)
-    for (int p : loop) order.push_back(p), done[p] = 1;
-  for (int p = 0; p < np; ++p)
-    if (!done[p]) order.push_back(p);
+  // Insertion order: a biased randomized insertion order (Amenta, Choi,
+  // Rote 2003): rounds of doubling size drawn at random, each round sorted
+  // along a Morton curve. Loop order would be shorter to walk, but boundary
+  // nodes are nearly collinear, and inserting them in order makes every
+  // cavity a fan over all earlier nodes: O(n^2) (half a second for the
+  // 5,000 nodes of a 100 x 100 plate at size 0.08).
+  const std::vector<int> order = brio_order(d.points, lo, hi);
   int hint = t0;
-  for (int v : order) {
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int v = order[k];
+    if ((k & 1023) == 1023 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     Triangulation::Location loc = tri->locate(tri->point(v), hint, 4 * tri->num_slots() + 64);
     int t = loc.kind == Triangulation::LocateKind::kInside ? loc.tri : scan_for(*tri, tri->point(v));
     if (t < 0 || !tri->insert_vertex(v, t))
@@ -233,16 +265,17 @@ absl::Status remove_exterior(const PlanarDomain& d, Triangulation* tri) {
 
 }  // namespace
 
-absl::Status build_constrained_delaunay(const PlanarDomain& domain, Triangulation* tri) {
+absl::Status build_constrained_delaunay(const PlanarDomain& domain, Triangulation* tri, const CancelToken* cancel) {
   *tri = Triangulation();
   tri->reserve(domain.points.size() + 4, 2 * domain.points.size() + 8);
-  absl::Status st = insert_nodes(domain, tri);
+  absl::Status st = insert_nodes(domain, tri, cancel);
   for (std::size_t l = 0; st.ok() && l < domain.loops.size(); ++l) {
+    if (cancel != nullptr) st = cancel->check();
     const auto& loop = domain.loops[l];
     for (std::size_t k = 0; st.ok() && k < loop.size(); ++k)
       st = recover_segment(tri, loop[k], loop[(k + 1) % loop.size()], static_cast<int>(l), static_cast<int>(k));
   }
-  if (st.ok() && !tri->make_delaunay()) st = absl::InternalError("CDT: Lawson flips did not converge");
+  if (st.ok()) st = tri->make_delaunay(cancel);
   if (st.ok()) st = remove_exterior(domain, tri);
   return st;
 }

@@ -9,6 +9,7 @@
 #include "absl/status/status.h"
 #include "core/front/planar_domain.h"
 #include "core/front/triangulation.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
@@ -20,9 +21,11 @@ namespace bicameral {
 //   Every loop segment is a constrained edge; the boundary edges of the
 //   domain have no neighbour.
 // \pre validate_planar_domain(domain).ok()
-// @return OK; InvalidArgument if a hole lies outside the outer loop or inside
+// @param[in]  cancel  optional; polled every thousand nodes and per loop
+// @return OK; the cancel token's status; InvalidArgument if a hole lies outside the outer loop or inside
 //   another hole, or an interior point lies outside the domain or on a
 //   segment; Internal if an invariant broke (a bug).
-absl::Status build_constrained_delaunay(const PlanarDomain& domain, Triangulation* tri);
+absl::Status build_constrained_delaunay(const PlanarDomain& domain, Triangulation* tri,
+                                        const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "absl/strings/str_cat.h"
+#include "core/mesh/status_macros.h"
 
 namespace bicameral {
 namespace {
@@ -17,6 +18,10 @@ inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
 inline int prv(int i) { return i == 0 ? 2 : i - 1; }
 
 constexpr double kSqrt3Half = 0.86602540378443864676;
+
+// Triangles created or removed between two cancel polls, at most (plus one
+// step's worth).
+constexpr std::size_t kPollWork = 4096;
 
 enum State : std::uint8_t { kBad = 0, kAccepted = 1 };
 
@@ -65,6 +70,10 @@ class FrontalRefiner {
   std::vector<std::uint32_t> queued_;  // generation + 1 while in the heap
   std::vector<HeapEntry> heap_;
   FrontalStats stats_;
+  // Work since the last cancel poll, in triangles touched: early cavities
+  // (points inserted into the boundary's long slivers) hold thousands of
+  // triangles each, so a poll every N steps alone would be far too rare.
+  std::size_t work_ = 0;
 };
 
 void FrontalRefiner::grow_slots() {
@@ -169,7 +178,9 @@ absl::Status FrontalRefiner::step(const HeapEntry& e) {
   if (!(h > 0.0) || !std::isfinite(h))
     return absl::InvalidArgumentError(absl::StrCat("the size field returned ", h, " at (", p.x(), ", ", p.y(), ")"));
   const int v = tri_.add_vertex(p);
-  if (!tri_.insert_vertex(v, loc.tri)) {
+  const bool inserted = tri_.insert_vertex(v, loc.tri);
+  work_ += tri_.cavity().size();  // also filled when the insertion is refused
+  if (!inserted) {
     tri_.pop_vertex();
     accept(t);
     return absl::OkStatus();
@@ -201,8 +212,10 @@ absl::Status FrontalRefiner::step(const HeapEntry& e) {
 
 absl::Status FrontalRefiner::run(const CancelToken* cancel, FrontalStats* stats) {
   grow_slots();
-  for (int t = 0; t < tri_.num_slots(); ++t)
+  for (int t = 0; t < tri_.num_slots(); ++t) {
+    if ((t & 16383) == 16383 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     if (tri_.alive(t)) classify(t);
+  }
   for (int t = 0; t < tri_.num_slots(); ++t)
     if (tri_.alive(t)) push_if_active(t);
   // Each step either inserts a point (bounded by max_vertices) or accepts a
@@ -211,7 +224,10 @@ absl::Status FrontalRefiner::run(const CancelToken* cancel, FrontalStats* stats)
   absl::Status st;
   for (std::size_t it = 0; !heap_.empty(); ++it) {
     if (it > bound) return absl::InternalError("frontal refinement exceeded its step bound");
-    if ((it & 4095) == 0 && cancel != nullptr) {
+    // Poll every 256 steps, or sooner after big cavities: about 20 us of
+    // work between polls at most, so a cancel stops the run in well under 10 ms.
+    if (cancel != nullptr && ((it & 255) == 0 || work_ >= kPollWork)) {
+      work_ = 0;
       st = cancel->check();
       if (!st.ok()) return st;
     }

@@ -39,7 +39,7 @@ struct FrontalStats {
 // @param[in,out] vertex_size  #V local size at each vertex of tri (entries of
 //                             unused vertices are ignored); extended for new points
 // @param[in]     size         the size field (asked once per new point)
-// @param[in]     cancel       polled every few thousand steps; may be null
+// @param[in]     cancel       polled every few hundred steps and after big cavities; may be null
 // @param[out]    stats        optional counters
 // @return OK; ResourceExhausted past options.max_vertices; InvalidArgument if
 //   the size field returns a non-finite or non-positive size; the cancel

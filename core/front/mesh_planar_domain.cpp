@@ -17,15 +17,18 @@ namespace bicameral {
 namespace {
 
 // Copies the live triangles out; drops the four enclosing-box vertices that
-// build_constrained_delaunay put right after the domain's points.
-TriMesh2 export_mesh(const Triangulation& tri, int domain_points) {
-  TriMesh2 mesh;
+// build_constrained_delaunay put right after the domain's points. Polls the
+// cancel token (may be null): a copy of millions of triangles is not instant.
+absl::Status export_mesh(const Triangulation& tri, int domain_points, const CancelToken* cancel, TriMesh2* out) {
+  TriMesh2& mesh = *out;
+  mesh = TriMesh2();
   const int box_end = domain_points + 4;
   mesh.points.reserve(tri.num_vertices() - 4);
   for (int v = 0; v < tri.num_vertices(); ++v)
     if (v < domain_points || v >= box_end) mesh.points.push_back(tri.point(v));
   mesh.triangles.reserve(tri.num_slots());
   for (int t = 0; t < tri.num_slots(); ++t) {
+    if ((t & 65535) == 65535 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     if (!tri.alive(t)) continue;
     std::array<int, 3> tr;
     for (int k = 0; k < 3; ++k) {
@@ -34,20 +37,20 @@ TriMesh2 export_mesh(const Triangulation& tri, int domain_points) {
     }
     mesh.triangles.push_back(tr);
   }
-  return mesh;
+  return absl::OkStatus();
 }
 
 // Smoothing, then Delaunay flips: once nodes moved, the other diagonal of
 // some quadrilaterals is the better one (the Delaunay one maximises the
 // smaller angle). Domain points are fixed.
-absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes, TriMesh2* mesh) {
+absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes,
+                             const CancelToken* cancel, TriMesh2* mesh) {
   std::vector<bool> fixed(mesh->points.size(), false);
   for (int v = 0; v < np; ++v) fixed[v] = true;
-  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes));
+  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes, cancel));
   for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
-  if (!tri->make_delaunay()) return absl::InternalError("Lawson flips did not converge");
-  *mesh = export_mesh(*tri, np);
-  return absl::OkStatus();
+  BICAMERAL_RETURN_IF_ERROR(tri->make_delaunay(cancel));
+  return export_mesh(*tri, np, cancel, mesh);
 }
 
 }  // namespace
@@ -62,7 +65,8 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
     return absl::ResourceExhaustedError(absl::StrCat("the domain has ", np, " points, more than max_points = ",
                                                      options.max_points));
   Triangulation tri;
-  BICAMERAL_RETURN_IF_ERROR(build_constrained_delaunay(domain, &tri));
+  BICAMERAL_RETURN_IF_ERROR(build_constrained_delaunay(domain, &tri, cancel));
+  if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   std::vector<double> vsize(tri.num_vertices(), 0.0);
   for (int v = 0; v < np; ++v) {
     vsize[v] = size.size_at(domain.points[v]);
@@ -75,9 +79,10 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   ShapeOptions sopt;
   sopt.max_vertices = fopt.max_vertices;
   BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
-  TriMesh2 mesh = export_mesh(tri, np);
+  TriMesh2 mesh;
+  BICAMERAL_RETURN_IF_ERROR(export_mesh(tri, np, cancel, &mesh));
   if (options.smoothing_passes > 0)
-    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, &mesh));
+    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, cancel, &mesh));
   return mesh;
 }
 

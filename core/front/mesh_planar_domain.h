@@ -26,7 +26,8 @@ struct FrontOptions {
 //                     points no loop uses, which become fixed interior nodes
 // @param[in] size     target edge length field, > 0 on the domain
 // @param[in] options  bounds and smoothing
-// @param[in] cancel   optional; polled every few thousand insertions
+// @param[in] cancel   optional; polled in every phase, often enough that a
+//                     cancel stops the run within a few milliseconds
 // @return the mesh: points[0 .. domain.points.size()) are the domain's points
 //   unchanged and in order, new interior points follow; triangles are
 //   counter-clockwise (orient2d kPositive), tile the domain exactly, and every

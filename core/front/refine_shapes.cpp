@@ -44,10 +44,13 @@ class ShapeRefiner {
       : tri_(tri), vsize_(vsize), size_(size), opt_(opt), limit_(std::sin(opt.min_angle_deg * kDegToRad)) {}
 
   absl::Status run(const CancelToken* cancel) {
-    for (int t = 0; t < tri_.num_slots(); ++t) consider(t);
+    for (int t = 0; t < tri_.num_slots(); ++t) {
+      if ((t & 16383) == 16383 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+      consider(t);
+    }
     const std::size_t bound = 4 * queue_.size() + 1024;
     for (std::size_t it = 0; it < queue_.size() && it < bound; ++it) {
-      if ((it & 4095) == 4095 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+      if ((it & 255) == 255 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
       const auto [t, gen] = queue_[it];
       if (!tri_.alive(t) || tri_.generation(t) != gen) continue;
       absl::Status st = try_split(t);

@@ -311,7 +311,9 @@ bool Triangulation::flip(int t, int i) {
   return true;
 }
 
-bool Triangulation::make_delaunay() {
+bool Triangulation::make_delaunay() { return make_delaunay(nullptr).ok(); }
+
+absl::Status Triangulation::make_delaunay(const CancelToken* cancel) {
   std::vector<std::pair<int, int>>& stack = flip_stack_;
   stack.clear();
   for (int t = 0; t < num_slots(); ++t)
@@ -319,7 +321,11 @@ bool Triangulation::make_delaunay() {
       for (int i = 0; i < 3; ++i) stack.emplace_back(t, i);
   const std::size_t bound = 100 * stack.size() + (std::size_t{1} << 20);
   for (std::size_t it = 0; !stack.empty(); ++it) {
-    if (it > bound) return false;
+    if (it > bound) return absl::InternalError("Lawson flips did not converge");
+    if ((it & 8191) == 8191 && cancel != nullptr) {
+      absl::Status st = cancel->check();
+      if (!st.ok()) return st;
+    }
     const auto [t, i] = stack.back();
     stack.pop_back();
     const int u = tris_[t].n[i];
@@ -330,7 +336,7 @@ bool Triangulation::make_delaunay() {
     if (!flip(t, i)) continue;
     stack.emplace_back(t, 0), stack.emplace_back(t, 2), stack.emplace_back(u, 0), stack.emplace_back(u, 1);
   }
-  return true;
+  return absl::OkStatus();
 }
 
 }  // namespace bicameral

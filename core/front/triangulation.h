@@ -19,8 +19,10 @@
 #include <utility>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "core/geom/predicates.h"
 #include "core/geom/vec.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
@@ -97,6 +99,9 @@ class Triangulation {
   // also maximises the smallest angle over the flips). Returns false if a
   // flip budget proportional to the size was exhausted.
   bool make_delaunay();
+  // The same, polling `cancel` (may be null) every few thousand edges:
+  // OK, the token's status, or Internal if the flip budget ran out.
+  absl::Status make_delaunay(const CancelToken* cancel);
 
   // Sine of the smallest angle of triangle (a, b, c) (0 if degenerate).
   static double min_angle_sine(const Vec2& a, const Vec2& b, const Vec2& c);

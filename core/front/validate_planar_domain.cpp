@@ -123,16 +123,27 @@ absl::Status check_intersections(const PlanarDomain& d) {
   const auto cell = [&](double v, double lo, double extent, int n) {
     return std::clamp(static_cast<int>((v - lo) / extent * n), 0, n - 1);
   };
-  std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx) * ny);
+  // Only occupied cells are stored, as (cell, segment) pairs sorted by cell:
+  // a boundary touches O(n) cells of the nx * ny grid, and allocating the
+  // whole grid (1.5M buckets for a 100 x 100 plate at size 0.08) cost
+  // hundreds of milliseconds.
+  std::vector<std::pair<std::int64_t, int>> entries;
+  entries.reserve(2 * segs.size());
   for (std::size_t s = 0; s < segs.size(); ++s) {
     Vec2 a, b;
     ends(segs[s], &a, &b);
     const int i0 = cell(std::min(a.x(), b.x()), xmin, ex, nx), i1 = cell(std::max(a.x(), b.x()), xmin, ex, nx);
     const int j0 = cell(std::min(a.y(), b.y()), ymin, ey, ny), j1 = cell(std::max(a.y(), b.y()), ymin, ey, ny);
     for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) grid[static_cast<std::size_t>(j) * nx + i].push_back(static_cast<int>(s));
+      for (int i = i0; i <= i1; ++i) entries.emplace_back(static_cast<std::int64_t>(j) * nx + i, static_cast<int>(s));
   }
-  for (const auto& bucket : grid) {
+  std::sort(entries.begin(), entries.end());
+  std::vector<int> bucket;
+  for (std::size_t first = 0; first < entries.size();) {
+    std::size_t last = first;
+    bucket.clear();
+    while (last < entries.size() && entries[last].first == entries[first].first) bucket.push_back(entries[last++].second);
+    first = last;
     for (std::size_t x = 0; x < bucket.size(); ++x) {
       for (std::size_t y = x + 1; y < bucket.size(); ++y) {
         const SegRef& s = segs[bucket[x]];

@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/status_macros.h"
 
 namespace bicameral {
 namespace {
@@ -42,9 +43,16 @@ struct Stars {
   std::vector<int> nbr_start, nbrs;  // CSR: neighbour nodes of each node
 };
 
-Stars build_stars(const TriMesh2& mesh) {
+// Nodes (or triangles) handled between two cancel polls.
+constexpr std::size_t kPollEvery = 8192;
+
+absl::Status poll(const CancelToken* cancel, std::size_t i) {
+  return (cancel != nullptr && i % kPollEvery == kPollEvery - 1) ? cancel->check() : absl::OkStatus();
+}
+
+absl::Status build_stars(const TriMesh2& mesh, const CancelToken* cancel, Stars* out) {
   const int n = static_cast<int>(mesh.points.size());
-  Stars s;
+  Stars& s = *out;
   s.tri_start.assign(n + 1, 0);
   for (const auto& t : mesh.triangles)
     for (int v : t) ++s.tri_start[v + 1];
@@ -59,6 +67,8 @@ Stars build_stars(const TriMesh2& mesh) {
   s.nbrs.reserve(s.tris.size());
   std::vector<int> seen(n, -1);
   for (int v = 0; v < n; ++v) {
+    absl::Status st = poll(cancel, static_cast<std::size_t>(v));
+    if (!st.ok()) return st;
     for (int k = s.tri_start[v]; k < s.tri_start[v + 1]; ++k) {
       for (int w : mesh.triangles[s.tris[k]]) {
         if (w == v || seen[w] == v) continue;
@@ -68,7 +78,7 @@ Stars build_stars(const TriMesh2& mesh) {
     }
     s.nbr_start[v + 1] = static_cast<int>(s.nbrs.size());
   }
-  return s;
+  return absl::OkStatus();
 }
 
 class Smoother {
@@ -127,7 +137,8 @@ class Smoother {
 
 }  // namespace
 
-absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes) {
+absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
+                         const CancelToken* cancel) {
   const std::size_t n = mesh.points.size();
   if (fixed.size() != n)
     return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: fixed has ", fixed.size(), " flags for ", n, " points"));
@@ -140,16 +151,20 @@ absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const S
   if (passes == 0) return absl::OkStatus();
   std::vector<double> h(n, 1.0);
   for (std::size_t v = 0; v < n; ++v) {
+    BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
     h[v] = size.size_at(mesh.points[v]);
     if (!(h[v] > 0.0) || !std::isfinite(h[v]))
       return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: the size field returned ", h[v], " at node ", v));
   }
-  const Stars stars = build_stars(mesh);
+  Stars stars;
+  BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
   Smoother smoother(mesh, stars, h);
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t moved = 0;
-    for (std::size_t v = 0; v < n; ++v)
+    for (std::size_t v = 0; v < n; ++v) {
+      BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
       if (!fixed[v]) moved += smoother.relax(static_cast<int>(v));
+    }
     if (moved == 0) break;
   }
   return absl::OkStatus();

@@ -15,6 +15,7 @@
 #include "absl/status/status.h"
 #include "core/front/size_field.h"
 #include "core/front/tri_mesh2.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
@@ -23,9 +24,12 @@ namespace bicameral {
 //                        chamber nodes)
 // @param[in]     size    target edge length field (asked once per node)
 // @param[in]     passes  sweeps over the nodes, 0 .. 100 (0 = nothing)
+// @param[in]     cancel  optional; polled every few thousand nodes
 // @return OK; InvalidArgument if fixed has the wrong length, passes is out
 //   of range, a triangle index is out of range, or the size field returns a
-//   non-finite or non-positive value.
-absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes);
+//   non-finite or non-positive value; the cancel token's status (the mesh is
+//   then valid but partly smoothed).
+absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
+                         const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

@@ -1,0 +1,3 @@
+bicameral_test(NAME bicameral_residual_test
+  SOURCES residual_size_field_test.cpp
+  LIBS bicameral_residual)
