@@ -16,23 +16,29 @@ namespace bicameral {
 namespace {
 
 // Options this version accepts but does not build are refused, never ignored.
-// Local controls shape the boundary and the size field; the layered chamber
-// options need the chamber mesher, which is not built yet.
+// Triangle chambers (core/chamber) build every layer function, both triangle
+// shapes, circle and square zones and the lattice direction. Still refused:
+// quads (the all-quad residual mesher is not built), quad transition layers,
+// and layer functions of edge-based chambers: their layers start from the
+// boundary nodes, which the edge size law spaces at s_l (or g) and which the
+// neighbour face shares, so layers at other radii would need the boundary
+// discretization itself to place nodes at those radii.
 absl::Status check_implemented(const SizingRequest& sizing) {
   if (sizing.element_type == ElementType::kQuad)
     return absl::UnimplementedError("sizing.element_type = ELEMENT_TYPE_QUAD is not implemented yet");
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const LocalControl& c = sizing.local_controls[i];
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
-    auto unimplemented = [&](const char* field) {
+    if (c.transition_layers != 1)
+      return absl::UnimplementedError(
+          absl::StrFormat("%s.transition_layers is not implemented yet (quad chambers only)", path));
+    const bool layered = c.layer_function != LayerFunction::kConstant || c.layer_count != 0;
+    if (layered && c.kind != SourceKind::kFacePoint)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.%s is not implemented yet (it needs the layered chamber mesher)", path, field));
-    };
-    if (c.shape != ChamberShape::kDefault) return unimplemented("shape");
-    if (c.layer_function != LayerFunction::kConstant || c.layer_count != 0) return unimplemented("layers");
-    if (c.triangle_shape != TriangleShape::kEquilateral) return unimplemented("triangle_shape");
-    if (c.direction != Vec3::Zero()) return unimplemented("direction");
-    if (c.transition_layers != 1) return unimplemented("transition_layers");
+          "%s.layers is not implemented for vertex and edge sources yet: their layers start from the boundary "
+          "nodes, which follow the edge size law (s_l or the size function); use a face source, or "
+          "size_function for a graded chamber",
+          path));
   }
   return absl::OkStatus();
 }

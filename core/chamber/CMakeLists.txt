@@ -1,0 +1,16 @@
+# Local chambers (chamber I): layered templates around each source, their
+# advance layer by layer with collision, and the hand-off to the residual.
+add_library(bicameral_chamber STATIC
+  chamber_clearance.cpp
+  chamber_layers.cpp
+  chamber_size_field.cpp
+  chamber_template.cpp
+  face_chambers.cpp
+  grow_chambers.cpp
+  lattice_patterns.cpp
+  relax_chambers.cpp
+  residual_domains.cpp
+  row_patterns.cpp
+  tidy_clusters.cpp)
+target_link_libraries(bicameral_chamber PUBLIC
+  bicameral_mesh bicameral_geom bicameral_sizing bicameral_boundary bicameral_flatten bicameral_front absl::str_format)

@@ -1,0 +1,140 @@
+// File: chamber_layers.cpp
+#include "core/chamber/chamber_layers.h"
+
+#include <cmath>
+
+#include "absl/strings/str_format.h"
+
+namespace bicameral {
+namespace {
+
+// Node spacing along a front per unit of layer thickness. An isosceles
+// triangle of base b and height t has all angles >= 50° for b/t in
+// [0.93, 1.68]; a front between layers of thickness t1 and t2 serves both
+// at b = 1.2·sqrt(t1·t2), the middle of that range (geometric mean) for
+// thickness ratios up to about 1.8 (equilateral: 1.155).
+constexpr double kSpacingPerThickness = 1.2;
+
+// Layer count for a profile whose mean thickness is `mean`.
+absl::StatusOr<int> count_for(double radius, double mean, int requested) {
+  if (requested > 0) return std::min(requested, kMaxChamberLayers);
+  const double n = std::round(radius / mean);
+  if (!(n <= kMaxChamberLayers))
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "a chamber of radius %g with layers about %g thick needs more than %d layers", radius, mean,
+        kMaxChamberLayers));
+  return std::max(1, static_cast<int>(n));
+}
+
+// Thickness profile of the shaped functions on u in [0, 1].
+double shape_of(LayerFunction f, double u) {
+  switch (f) {
+    case LayerFunction::kRamp: return u;
+    case LayerFunction::kSinusoidal: return 0.5 * (1 - std::cos(M_PI * u));
+    case LayerFunction::kParabolic: return u * u;
+    case LayerFunction::kConstant:
+    case LayerFunction::kFibonacci:
+    case LayerFunction::kExplicit: return 0;
+  }
+  return 0;
+}
+
+absl::StatusOr<std::vector<double>> thicknesses(const LocalChamber& c) {
+  const double R = c.radius, s = c.size;
+  std::vector<double> t;
+  switch (c.layer_function) {
+    case LayerFunction::kConstant: {
+      if (c.end_size > 0) {
+        // g(r) linear from s to end_size: each layer as thick as g at its middle.
+        const double slope = (c.end_size - s) / R;
+        double r = 0;
+        for (int k = 0; r < R && k < kMaxChamberLayers; ++k) {
+          const double g0 = s + slope * r;
+          // Spacing g(r + t/2) along the front, so t = g(r + t/2) / kSpacingPerThickness,
+          // solved for t; a steep g (|slope| >= 1) takes g(r).
+          const double q = 1 / kSpacingPerThickness;
+          t.push_back(std::abs(slope) < 1 ? q * g0 / (1 - 0.5 * q * slope) : q * g0);
+          r += t.back();
+        }
+        if (r < R) return absl::ResourceExhaustedError("the chamber size function needs too many layers");
+        break;
+      }
+      auto n = count_for(R, s, c.layer_count);
+      if (!n.ok()) return n.status();
+      t.assign(*n, R / *n);
+      break;
+    }
+    case LayerFunction::kRamp:
+    case LayerFunction::kSinusoidal:
+    case LayerFunction::kParabolic: {
+      const double e = c.end_size > 0 ? c.end_size : 3 * s;
+      // Mean of s + (e - s)·shape(u) over u: 1/2 for ramp and sinusoidal, 1/3 parabolic.
+      const double mean = s + (e - s) * (c.layer_function == LayerFunction::kParabolic ? 1.0 / 3 : 0.5);
+      auto n = count_for(R, mean, c.layer_count);
+      if (!n.ok()) return n.status();
+      for (int k = 0; k < *n; ++k)
+        t.push_back(s + (e - s) * shape_of(c.layer_function, *n == 1 ? 0.0 : k / (*n - 1.0)));
+      break;
+    }
+    case LayerFunction::kFibonacci: {
+      int n = c.layer_count;
+      if (n <= 0) {
+        // As many layers as make the first one closest to s_l.
+        double sum = 2, best = std::abs(R / 2 - s), a = 1, b = 1;
+        n = 2;
+        for (int k = 3; k < 90; ++k) {
+          const double next = a + b;
+          a = b, b = next, sum += next;
+          if (std::abs(R / sum - s) < best) best = std::abs(R / sum - s), n = k;
+        }
+      }
+      n = std::min(n, 90);  // F_90 is near the top of exact doubles
+      double a = 0, b = 1;
+      for (int k = 0; k < n; ++k) {
+        t.push_back(b);
+        const double next = a + b;
+        a = b, b = next;
+      }
+      break;
+    }
+    case LayerFunction::kExplicit: {
+      double previous = 0;
+      for (double r : c.layer_radii) {
+        if (!std::isfinite(r) || r <= previous || r > R * (1 + 1e-12))
+          return absl::InvalidArgumentError(
+              absl::StrFormat("layer radius %g must be increasing within (0, %g]", r, R));
+        t.push_back(r - previous);
+        previous = r;
+      }
+      if (t.size() > static_cast<std::size_t>(kMaxChamberLayers))
+        return absl::ResourceExhaustedError("too many explicit layer radii");
+      return t;  // not rescaled
+    }
+  }
+  // Fill R exactly.
+  double sum = 0;
+  for (double x : t) sum += x;
+  for (double& x : t) x *= R / sum;
+  return t;
+}
+
+}  // namespace
+
+absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber) {
+  if (!std::isfinite(chamber.radius) || chamber.radius <= 0 || !std::isfinite(chamber.size) || chamber.size <= 0)
+    return absl::InvalidArgumentError(
+        absl::StrFormat("chamber radius %g and size %g must be finite and > 0", chamber.radius, chamber.size));
+  auto t = thicknesses(chamber);
+  if (!t.ok()) return t.status();
+  ChamberLayers out;
+  double r = 0;
+  for (std::size_t k = 0; k < t->size(); ++k) {
+    r += (*t)[k];
+    out.radii.push_back(r);
+    out.sizes.push_back(kSpacingPerThickness * (k + 1 < t->size() ? std::sqrt((*t)[k] * (*t)[k + 1]) : (*t)[k]));
+  }
+  if (chamber.layer_function != LayerFunction::kExplicit) out.radii.back() = chamber.radius;
+  return out;
+}
+
+}  // namespace bicameral

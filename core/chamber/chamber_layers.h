@@ -1,0 +1,54 @@
+// File: chamber_layers.h
+// Where the fronts of a face-interior chamber stand after each advance (the
+// layer radii) and how far apart the nodes are along each front, from the
+// control's layer thickness function and chamber size function g(r).
+//
+// Layer k (k = 1..N) lies between radii r_{k-1} and r_k (r_0 = 0, the
+// source) and has thickness t_k = r_k - r_{k-1}; r_N = R unless explicit
+// radii end earlier.
+//   constant     t_k = R / N                       (N = round(R / s_l) by default)
+//   ramp         t_k ~ s + (e - s)·u               u = (k - 1) / (N - 1)
+//   sinusoidal   t_k ~ s + (e - s)·(1 - cos(pi·u)) / 2
+//   parabolic    t_k ~ s + (e - s)·u²
+//   fibonacci    t_k = R·F_k / (F_1 + ... + F_N)   F = 1, 1, 2, 3, 5, 8, ... (the paper's eq. 8:
+//                                                  R = 10, N = 6 gives radii 0.5, 1, 2, 3.5, 6, 10)
+//   explicit     the given radii
+// For ramp, sinusoidal and parabolic, s = s_l and e = g(R) when a linear
+// chamber size function is given, else e = 3·s_l (the thickness triples
+// across the chamber); the profile is scaled so that the layers fill R
+// exactly.
+//
+// The node spacing along front k is 1.2 × the geometric mean of the
+// thicknesses of the two layers it separates (1.2·sqrt(t_k·t_{k+1}),
+// 1.2·t_N for the last): the base-to-height ratio of both layers' triangles
+// then stays in the range where all their angles are >= 50° (see
+// chamber_layers.cpp), for thickness ratios up to about 1.8. A constant
+// layer function with a linear g(r) makes the layers g / 1.2 thick, so
+// that the spacing along each front is g.
+#pragma once
+
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/chamber/local_chamber.h"
+
+namespace bicameral {
+
+struct ChamberLayers {
+  std::vector<double> radii;  // #N increasing front radii r_1..r_N (chart units)
+  std::vector<double> sizes;  // #N node spacing along front k
+};
+
+// Upper bound on the layers of one chamber: no input may make the advance
+// loop run longer than this.
+inline constexpr int kMaxChamberLayers = 100000;
+
+// @param[in] chamber  radius, size, end_size, layer_function, layer_count,
+//                     layer_radii (the rest is ignored)
+// @return the layers; InvalidArgument for a radius or size that is not
+//         finite and positive, explicit radii that are not increasing within
+//         (0, R]; ResourceExhausted when more than kMaxChamberLayers layers
+//         would be needed.
+absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber);
+
+}  // namespace bicameral

@@ -1,0 +1,79 @@
+// File: chamber_size_field.cpp
+#include "core/chamber/chamber_size_field.h"
+
+#include <algorithm>
+
+#include "core/sizing/combined_size.h"
+
+namespace bicameral {
+
+bool has_layers(const LocalControl& c) {
+  return c.kind == SourceKind::kFacePoint && (c.layer_function != LayerFunction::kConstant || c.layer_count != 0);
+}
+
+absl::StatusOr<std::unique_ptr<ChamberSizeField>> ChamberSizeField::create(const SizingRequest& sizing,
+                                                                          const VirtualGeometry& vg) {
+  bool any = false;
+  for (const LocalControl& c : sizing.local_controls) any = any || has_layers(c);
+  if (!any) return std::unique_ptr<ChamberSizeField>();
+  std::unique_ptr<ChamberSizeField> f(new ChamberSizeField());
+  f->global_size_ = sizing.global_size;
+  for (std::size_t i = 0; i < sizing.local_controls.size() && i < vg.laws.size(); ++i) {
+    const LocalControl& c = sizing.local_controls[i];
+    f->sources_.push_back(vg.sources[i].position);
+    if (!has_layers(c)) {
+      f->laws_.push_back(vg.laws[i]);
+      f->layered_of_.push_back(nullptr);
+      f->reach_.push_back(vg.laws[i].reaches_global_at());
+      continue;
+    }
+    LocalChamber lc;
+    lc.radius = c.radius;
+    lc.size = c.local_size;
+    lc.end_size = c.chamber_end_size;
+    lc.layer_function = c.layer_function;
+    lc.layer_count = c.layer_count;
+    lc.layer_radii = c.layer_radii;
+    auto layers = chamber_layers(lc);
+    if (!layers.ok()) return layers.status();
+    EdgeSizeLawParams p = vg.laws[i].params();
+    p.local_size = layers->sizes.back();
+    p.chamber_end_size.reset();
+    auto law = EdgeSizeLaw::create(p);
+    if (!law.ok()) return law.status();
+    auto layered = std::make_unique<Layered>();
+    layered->source = vg.sources[i].position;
+    layered->radius = layers->radii.back();
+    layered->layers = *std::move(layers);
+    f->laws_.push_back(*law);
+    f->reach_.push_back(law->reaches_global_at());
+    f->layered_of_.push_back(layered.get());
+    f->layered_.push_back(std::move(layered));
+  }
+  return f;
+}
+
+double ChamberSizeField::size_at(const Vec3& p) const {
+  SizeCombiner combiner(global_size_);
+  for (std::size_t k = 0; k < laws_.size(); ++k) {
+    const double d = (p - sources_[k]).norm();
+    const Layered* l = layered_of_[k];
+    if (l != nullptr && d <= l->radius) {
+      // Front spacing, linear in the radius between consecutive fronts.
+      const auto& r = l->layers.radii;
+      const auto& s = l->layers.sizes;
+      const std::size_t j = std::lower_bound(r.begin(), r.end(), d) - r.begin();
+      if (j == 0) {
+        combiner.add(s[0]);
+      } else {
+        const double u = (d - r[j - 1]) / (r[j] - r[j - 1]);
+        combiner.add((1 - u) * s[j - 1] + u * s[j]);
+      }
+      continue;
+    }
+    if (d < reach_[k]) combiner.add(laws_[k].size_at(d));
+  }
+  return combiner.result();
+}
+
+}  // namespace bicameral

@@ -1,0 +1,207 @@
+// File: chamber_template.cpp
+// The rays of a chamber and the choice of pattern (see chamber_template.h).
+#include "core/chamber/chamber_template.h"
+
+#include <cmath>
+
+#include "absl/strings/str_format.h"
+#include "core/chamber/chamber_layers.h"
+#include "core/chamber/template_patterns.h"
+
+namespace bicameral {
+namespace {
+
+constexpr double kTwoPi = 2 * M_PI;
+
+// Counter-clockwise angle from u to v in [0, 2π).
+double ccw_angle(const Vec2& u, const Vec2& v) {
+  double a = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+  return a < 0 ? a + kTwoPi : a;
+}
+
+// The smallest angle of the sector lattice's triangles for sector angle β.
+double lattice_min_angle(double beta) { return std::min(beta, 0.5 * (M_PI - beta)); }
+
+// Share of the template's triangles inside the zone with all angles >= 50°,
+// plus a small weight on the worst one.
+double template_score(const ChamberTemplate& t, const LocalChamber& c) {
+  int good = 0, count = 0;
+  double worst = 180;
+  for (const TemplateTriangle& tr : t.triangles) {
+    const Vec2 &a = t.nodes[tr.nodes[0]].point, &b = t.nodes[tr.nodes[1]].point, &d = t.nodes[tr.nodes[2]].point;
+    if (((a + b + d) / 3 - c.source).norm() > c.radius) continue;
+    const double angle = min_angle_deg(a, b, d);
+    ++count, good += angle >= 50, worst = std::min(worst, angle);
+  }
+  return count ? static_cast<double>(good) / count + 1e-4 * worst : 0;
+}
+
+}  // namespace
+
+double min_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+  if (la <= 0 || lb <= 0 || lc <= 0) return 0;
+  auto angle = [](double opp, double s1, double s2) {
+    return std::acos(std::clamp((s1 * s1 + s2 * s2 - opp * opp) / (2 * s1 * s2), -1.0, 1.0));
+  };
+  const double m = std::min({angle(la, lb, lc), angle(lb, lc, la), angle(lc, la, lb)});
+  return m * 180.0 / M_PI;
+}
+
+ChamberRays::ChamberRays(const LocalChamber& chamber, const std::vector<Vec2>& domain_points, int sectors)
+    : sectors_(std::max(1, sectors)), chamber_(&chamber), points_(&domain_points) {
+  source_ = domain_points[chamber.source_point];
+  opening_ = ccw_angle(side_point(chamber.side_b, 1) - source_, side_point(chamber.side_a, 1) - source_);
+}
+
+ChamberRays::ChamberRays(const LocalChamber& chamber, int sectors, std::vector<double> radii)
+    : source_(chamber.source), sectors_(std::max(3, sectors)), closed_(true), opening_(kTwoPi),
+      theta0_(std::atan2(chamber.direction.y(), chamber.direction.x())), radii_(std::move(radii)),
+      chamber_(&chamber) {}
+
+const std::vector<int>* ChamberRays::side(int r) const {
+  if (closed_) return nullptr;
+  if (r == 0) return &chamber_->side_b;
+  if (r == sectors_) return &chamber_->side_a;
+  return nullptr;
+}
+
+Vec2 ChamberRays::side_point(const std::vector<int>& s, int k) const {
+  const int n = static_cast<int>(s.size());
+  if (k <= n) return (*points_)[s[k - 1]];
+  const Vec2 last = (*points_)[s[n - 1]];
+  const Vec2 prev = n >= 2 ? (*points_)[s[n - 2]] : source_;
+  return last + static_cast<double>(k - n) * (last - prev);
+}
+
+Vec2 ChamberRays::point(int r, int k) const {
+  if (closed_) {
+    const std::size_t n = radii_.size();
+    double radius = k <= static_cast<int>(n) ? radii_[k - 1]
+                                             : radii_[n - 1] + (k - static_cast<double>(n)) *
+                                                                   (radii_[n - 1] - (n >= 2 ? radii_[n - 2] : 0.0));
+    const double theta = theta0_ + kTwoPi * (r % sectors_) / sectors_;
+    return source_ + radius * Vec2(std::cos(theta), std::sin(theta));
+  }
+  if (const auto* s = side(r)) return side_point(*s, k);
+  const Vec2 pb = side_point(chamber_->side_b, k) - source_;
+  const Vec2 pa = side_point(chamber_->side_a, k) - source_;
+  // Opening of this front, kept near the opening at the source when the sides curve.
+  double open = ccw_angle(pb, pa);
+  if (open - opening_ > M_PI) open -= kTwoPi;
+  if (opening_ - open > M_PI) open += kTwoPi;
+  const double u = static_cast<double>(r) / sectors_;
+  const double theta = std::atan2(pb.y(), pb.x()) + u * open;
+  const double radius = (1 - u) * pb.norm() + u * pa.norm();
+  return source_ + radius * Vec2(std::cos(theta), std::sin(theta));
+}
+
+int ChamberRays::domain_point(int r, int k) const {
+  const auto* s = side(r);
+  if (s == nullptr || k > static_cast<int>(s->size())) return -1;
+  return (*s)[k - 1];
+}
+
+bool ChamberRays::forbidden(int r, int k) const {
+  const auto* s = side(r);
+  return s != nullptr && k > static_cast<int>(s->size());
+}
+
+int ChamberRays::fronts_to_cover(double radius) const {
+  // The middle of a sector's chord is cos(β/2) as far from S as its ends.
+  const double beta = std::min(opening_ / sectors_, 2 * M_PI / 3);
+  const double shrink = std::cos(0.5 * beta);
+  if (closed_) {
+    int k = 1;
+    while (k < kMaxChamberLayers && (point(0, k) - source_).norm() * shrink < radius) ++k;
+    return std::min(k + 1, kMaxChamberLayers);
+  }
+  const int n = static_cast<int>(std::max(chamber_->side_a.size(), chamber_->side_b.size()));
+  return std::min(static_cast<int>(std::ceil(n / shrink)) + 1, kMaxChamberLayers);
+}
+
+int add_ray_node(const ChamberRays& rays, int r, int k, ChamberTemplate& out) {
+  TemplateNode node;
+  node.point = rays.point(r, k);
+  node.domain_point = rays.domain_point(r, k);
+  node.forbidden = rays.forbidden(r, k);
+  out.nodes.push_back(node);
+  return static_cast<int>(out.nodes.size()) - 1;
+}
+
+namespace {
+
+absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
+  const bool lattice = c.layer_function == LayerFunction::kConstant && c.end_size <= 0;
+  if (c.triangle_shape == TriangleShape::kRight || lattice) {
+    // Even spacing: s_l, or R / N when the layer count is given.
+    const double h = c.layer_count > 0 ? c.radius / c.layer_count : c.size;
+    const double span = c.radius / h;
+    if (!(span < kMaxChamberLayers)) return absl::ResourceExhaustedError("the chamber has too many layers");
+    std::vector<double> radii;
+    const int n = static_cast<int>(std::ceil(span * 1.5)) + 2;
+    for (int k = 1; k <= n; ++k) radii.push_back(k * h);
+    if (c.triangle_shape == TriangleShape::kRight) {
+      const ChamberRays rays(c, 4, std::move(radii));
+      return square_grid_pattern(rays, std::min(n, static_cast<int>(std::ceil(span)) + 2));
+    }
+    const ChamberRays rays(c, 6, std::move(radii));
+    return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
+  }
+  auto layers = chamber_layers(c);
+  if (!layers.ok()) return layers.status();
+  const int fronts = static_cast<int>(layers->radii.size());
+  const ChamberRays rays(c, 6, layers->radii);
+  return rows_pattern(rays, layers->sizes, fronts);
+}
+
+absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::vector<Vec2>& points) {
+  if (c.source_point < 0 || c.side_a.empty() || c.side_b.empty())
+    return absl::InvalidArgumentError("an edge-based chamber needs boundary nodes on both sides of its source");
+  const ChamberRays probe(c, points, 1);
+  const double alpha = probe.opening();
+  if (!(alpha > 1e-6 && alpha < kTwoPi - 1e-6))
+    return absl::InvalidArgumentError(absl::StrFormat("degenerate opening %g rad at the chamber's source", alpha));
+  if (c.triangle_shape == TriangleShape::kRight) {
+    const ChamberRays rays(c, points, std::max(1, static_cast<int>(std::lround(alpha / (0.5 * M_PI)))));
+    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius));
+  }
+  int best = 1;
+  for (int m = 2; m <= 8; ++m)
+    if (lattice_min_angle(alpha / m) > lattice_min_angle(alpha / best)) best = m;
+  const bool even = c.end_size <= 0;
+  if (even && lattice_min_angle(alpha / best) >= 48.0 * M_PI / 180) {
+    const ChamberRays rays(c, points, best);
+    return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
+  }
+  // Rows: the sector count whose template scores best (share of triangles
+  // with all angles >= 50°, then the worst angle).
+  absl::StatusOr<ChamberTemplate> best_rows = absl::InternalError("no rows template");
+  double best_score = -1;
+  const int m0 = std::max(1, static_cast<int>(std::lround(alpha / (M_PI / 3))));
+  for (int m = std::max(1, m0 - 1); m <= m0 + 1; ++m) {
+    const ChamberRays rays(c, points, m);
+    const int fronts = rays.fronts_to_cover(c.radius);
+    // Spacing along front k: the boundary's own spacing there (the edge law).
+    auto spacing = [&](int r, int k) {
+      return (rays.point(r, k) - (k == 1 ? rays.source() : rays.point(r, k - 1))).norm();
+    };
+    std::vector<double> sizes;
+    for (int k = 1; k <= fronts; ++k) sizes.push_back(0.5 * (spacing(0, k) + spacing(m, k)));
+    auto t = rows_pattern(rays, sizes, fronts);
+    if (!t.ok()) return t.status();
+    const double score = template_score(*t, c);
+    if (score > best_score) best_score = score, best_rows = std::move(t);
+  }
+  return best_rows;
+}
+
+}  // namespace
+
+absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,
+                                                       const std::vector<Vec2>& domain_points) {
+  if (chamber.kind == SourceKind::kFacePoint) return interior_template(chamber);
+  return edge_template(chamber, domain_points);
+}
+
+}  // namespace bicameral

@@ -1,0 +1,101 @@
+// File: face_chambers.cpp
+#include "core/chamber/face_chambers.h"
+
+#include <cmath>
+
+namespace bicameral {
+namespace {
+
+LocalChamber base_chamber(const LoopSegment& seg, const LocalControl& control, const Vec3& source,
+                          const FaceChart& chart) {
+  LocalChamber c;
+  c.control = seg.control;
+  c.kind = control.kind;
+  c.source = chart.to_2d(source);
+  const double stretch = chart.stretch_at(c.source);
+  c.radius = control.radius / stretch;
+  c.size = control.local_size / stretch;
+  c.end_size = control.chamber_end_size > 0 ? control.chamber_end_size / stretch : 0;
+  c.shape = control.shape == ChamberShape::kSquare ? ChamberShape::kSquare : ChamberShape::kCircle;
+  const Vec2 d = chart.to_2d(source + control.direction) - c.source;
+  c.direction = d.norm() > 0 ? Vec2(d / d.norm()) : Vec2::UnitX();
+  c.triangle_shape = control.triangle_shape;
+  c.layer_function = control.layer_function;
+  c.layer_count = control.layer_count;
+  for (double r : control.layer_radii) c.layer_radii.push_back(r / stretch);
+  return c;
+}
+
+// Position in seg.nodes of the source node, or -1 when the segment lacks it.
+int source_position(const LoopSegment& seg, const std::vector<LoopNode>& loop, const Vec3& source, double radius) {
+  int best = -1;
+  double best_d = INFINITY;
+  for (std::size_t i = 0; i < seg.nodes.size(); ++i) {
+    const double d = (loop[seg.nodes[i]].point - source).norm();
+    if (d < best_d) best_d = d, best = static_cast<int>(i);
+  }
+  // The discretization puts a node exactly on every source; anything farther
+  // than rounding means the source is not on this loop.
+  return best_d <= 1e-9 * std::max(1.0, radius) + 1e-12 * source.norm() ? best : -1;
+}
+
+// A side follows the boundary only while it stays nearly straight seen from
+// the source (within kSideTurn of its first node's direction): the fronts
+// are laid on rays from the source, and past a corner of the boundary they
+// would fold. The nodes beyond are left to the residual.
+constexpr double kSideTurnDeg = 30.0;
+
+void trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec2>& points) {
+  if (side.empty()) return;
+  const Vec2 first = points[side[0]] - source;
+  const double limit = std::cos(kSideTurnDeg * M_PI / 180);
+  for (std::size_t k = 1; k < side.size(); ++k) {
+    const Vec2 d = points[side[k]] - source;
+    if (first.dot(d) < limit * first.norm() * d.norm()) {
+      side.resize(k);
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<LocalChamber> face_chambers(const std::vector<LoopSegment>& segments,
+                                        const std::vector<std::vector<LoopNode>>& loops,
+                                        const std::vector<int>& first_point, const VirtualGeometry& vg,
+                                        const std::vector<LocalControl>& controls, const FaceChart& chart,
+                                        const std::vector<Vec2>& points) {
+  std::vector<LocalChamber> out;
+  for (const LoopSegment& seg : segments) {
+    const LocalControl& control = controls[seg.control];
+    const Vec3 source = vg.sources[seg.control].position;
+    if (seg.loop < 0) {
+      LocalChamber c = base_chamber(seg, control, source, chart);
+      c.kind = SourceKind::kFacePoint;
+      out.push_back(std::move(c));
+      continue;
+    }
+    const auto& loop = loops[seg.loop];
+    const int p = source_position(seg, loop, source, control.radius);
+    if (p < 0) continue;
+    LocalChamber c = base_chamber(seg, control, source, chart);
+    auto point_of = [&](int pos) { return first_point[seg.loop] + seg.nodes[pos]; };
+    c.source_point = point_of(p);
+    const int n = static_cast<int>(seg.nodes.size());
+    if (seg.whole_loop) {
+      // The whole loop is in the zone: each side takes half of it.
+      for (int k = 1; k <= (n - 1) / 2; ++k) c.side_b.push_back(point_of((p + k) % n));
+      for (int k = 1; k <= n / 2 - 1; ++k) c.side_a.push_back(point_of((p - k + n) % n));
+    } else {
+      for (int i = p + 1; i < n; ++i) c.side_b.push_back(point_of(i));
+      for (int i = p - 1; i >= 0; --i) c.side_a.push_back(point_of(i));
+    }
+    trim_side(c.side_a, c.source, points);
+    trim_side(c.side_b, c.source, points);
+    if (c.side_a.empty() || c.side_b.empty()) continue;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace bicameral

@@ -1,0 +1,111 @@
+// File: lattice_patterns.cpp
+// The two regular patterns of template_patterns.h: the sector triangle
+// lattice (equilateral for 60° sectors) and the square grid (right
+// isosceles triangles). Both are exact subdivisions, so every node but the
+// source has the valence of the regular lattice.
+#include <cmath>
+
+#include "absl/strings/str_format.h"
+#include "core/chamber/template_patterns.h"
+
+namespace bicameral {
+namespace {
+
+int add_center(const ChamberRays& rays, ChamberTemplate& out) {
+  TemplateNode c;
+  c.point = rays.source();
+  c.domain_point = rays.center_point();
+  out.nodes.push_back(c);
+  out.center = static_cast<int>(out.nodes.size()) - 1;
+  return out.center;
+}
+
+int add_free_node(const Vec2& p, ChamberTemplate& out) {
+  TemplateNode n;
+  n.point = p;
+  out.nodes.push_back(n);
+  return static_cast<int>(out.nodes.size()) - 1;
+}
+
+absl::Status check_budget(std::size_t triangles) {
+  if (triangles > kMaxTemplateTriangles)
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "a chamber template would have %d triangles, more than %d", triangles, kMaxTemplateTriangles));
+  return absl::OkStatus();
+}
+
+// Ray nodes of fronts 1..fronts: nodes[r][k - 1]; a closed chamber's ray m is ray 0.
+std::vector<std::vector<int>> ray_nodes(const ChamberRays& rays, int fronts, ChamberTemplate& out) {
+  const int m = rays.sectors();
+  std::vector<std::vector<int>> nodes(m + 1);
+  for (int r = 0; r <= m; ++r) {
+    if (r == m && rays.closed()) {
+      nodes[m] = nodes[0];
+      break;
+    }
+    for (int k = 1; k <= fronts; ++k) nodes[r].push_back(add_ray_node(rays, r, k, out));
+  }
+  return nodes;
+}
+
+}  // namespace
+
+absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays, int fronts) {
+  const int m = rays.sectors();
+  if (auto st = check_budget(static_cast<std::size_t>(m) * fronts * fronts); !st.ok()) return st;
+  ChamberTemplate out;
+  const int center = add_center(rays, out);
+  const auto ray = ray_nodes(rays, fronts, out);
+  // Front k, sector s: node i of its chord (i = 0 .. k) is row[s][i].
+  std::vector<std::vector<int>> previous;  // front k - 1
+  for (int k = 1; k <= fronts; ++k) {
+    std::vector<std::vector<int>> row(m);
+    for (int s = 0; s < m; ++s) {
+      const int a = ray[s][k - 1], b = ray[s + 1][k - 1];
+      row[s].push_back(a);
+      for (int i = 1; i < k; ++i) {
+        const double u = static_cast<double>(i) / k;
+        row[s].push_back(add_free_node((1 - u) * out.nodes[a].point + u * out.nodes[b].point, out));
+      }
+      row[s].push_back(b);
+    }
+    for (int s = 0; s < m; ++s) {
+      auto lower = [&](int i) { return k == 1 ? center : previous[s][i]; };
+      const auto& upper = row[s];
+      for (int i = 0; i < k; ++i) out.triangles.push_back({{lower(i), upper[i], upper[i + 1]}, k});
+      for (int i = 0; i + 1 < k; ++i) out.triangles.push_back({{lower(i), upper[i + 1], lower(i + 1)}, k});
+    }
+    previous = std::move(row);
+  }
+  out.layers = fronts;
+  return out;
+}
+
+absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts) {
+  const int m = rays.sectors();
+  if (auto st = check_budget(2 * static_cast<std::size_t>(m) * fronts * fronts); !st.ok()) return st;
+  ChamberTemplate out;
+  const int center = add_center(rays, out);
+  const auto ray = ray_nodes(rays, fronts, out);
+  const Vec2 S = rays.source();
+  for (int s = 0; s < m; ++s) {
+    // grid[i][j]: i steps along ray s, j along ray s + 1.
+    std::vector<std::vector<int>> grid(fronts + 1, std::vector<int>(fronts + 1, -1));
+    grid[0][0] = center;
+    for (int k = 1; k <= fronts; ++k) grid[k][0] = ray[s][k - 1], grid[0][k] = ray[s + 1][k - 1];
+    for (int i = 1; i <= fronts; ++i)
+      for (int j = 1; j <= fronts; ++j)
+        grid[i][j] = add_free_node(out.nodes[grid[i][0]].point + out.nodes[grid[0][j]].point - S, out);
+    for (int i = 0; i < fronts; ++i)
+      for (int j = 0; j < fronts; ++j) {
+        // The diagonal that points away from the source: eight triangles meet at an interior S.
+        const int layer = std::max(i, j) + 1;
+        out.triangles.push_back({{grid[i][j], grid[i + 1][j], grid[i + 1][j + 1]}, layer});
+        out.triangles.push_back({{grid[i][j], grid[i + 1][j + 1], grid[i][j + 1]}, layer});
+      }
+  }
+  out.layers = fronts;
+  return out;
+}
+
+}  // namespace bicameral

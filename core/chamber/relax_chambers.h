@@ -1,0 +1,35 @@
+// File: relax_chambers.h
+// Relaxation of the chamber nodes that neither the boundary nor the residual
+// sees. Where a template is not an exact lattice (the rows pattern: corners
+// near 90°, layer functions, graded g(r)), front-to-front zipping leaves
+// dislocations whose triangles are skewed. Each free node moves towards the
+// mean of its "ideal apexes" — for every incident triangle (v, a, b), the
+// point that makes it equilateral on its edge (a, b) — and the move is kept
+// only if no incident triangle inverts and the star improves: more of its
+// triangles reach 50° (without any falling below 40°), or as many with the
+// worst angle kept and the star closer to equilateral. Between sweeps,
+// interior edges of a chamber are flipped where the other diagonal brings
+// the edge counts of the four nodes closer to ideal (6 inside; at a front
+// or boundary node, one more than its angle holds at 60°) or raises the
+// pair's smallest angle. Exact equilateral lattices are fixed points (every
+// ideal apex is the node itself, every valence ideal), so they never change.
+// Boundary nodes are fixed. Nodes on the chambers' fronts (free edges, which
+// the residual will be meshed against) move at most front_share × their
+// shortest free edge from where the advance put them, so the gap the
+// advance kept clear for the residual (grow_chambers.h) stays open; nothing
+// else is meshed yet, so the residual simply takes the relaxed fronts.
+#pragma once
+
+#include "core/chamber/local_chamber.h"
+
+namespace bicameral {
+
+struct RelaxOptions {
+  int passes = 40;           // hard cap on relax-and-flip rounds
+  double front_share = 0.15;  // front nodes' move limit (0 .. 0.25 of their edge)
+};
+
+// @param[in,out] chambers  kept chamber triangles; new interior nodes move
+void relax_chambers(ChamberMesh& chambers, const RelaxOptions& options = {});
+
+}  // namespace bicameral

@@ -1,0 +1,83 @@
+// Layer radii of the thickness functions (chamber_layers.h).
+#include "core/chamber/chamber_layers.h"
+
+#include <gtest/gtest.h>
+
+namespace bicameral {
+namespace {
+
+LocalChamber chamber(LayerFunction f, double radius, double size, int count = 0) {
+  LocalChamber c;
+  c.radius = radius;
+  c.size = size;
+  c.layer_function = f;
+  c.layer_count = count;
+  return c;
+}
+
+TEST(ChamberLayers, FibonacciIsThePapersEquationEight) {
+  // Total thickness 2L = 20 in 6 layers: radii 0.5, 1, 2, 3.5, 6, 10.
+  auto layers = chamber_layers(chamber(LayerFunction::kFibonacci, 10, 0.5, 6));
+  ASSERT_TRUE(layers.ok()) << layers.status();
+  const std::vector<double> expected{0.5, 1, 2, 3.5, 6, 10};
+  ASSERT_EQ(layers->radii.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(layers->radii[k], expected[k], 1e-12);
+}
+
+TEST(ChamberLayers, FibonacciCountDefaultsToTheFirstLayerClosestToTheLocalSize) {
+  auto layers = chamber_layers(chamber(LayerFunction::kFibonacci, 10, 0.5));
+  ASSERT_TRUE(layers.ok());
+  EXPECT_EQ(layers->radii.size(), 6u);
+}
+
+TEST(ChamberLayers, ConstantFillsTheRadiusEvenly) {
+  auto layers = chamber_layers(chamber(LayerFunction::kConstant, 5, 0.5));
+  ASSERT_TRUE(layers.ok());
+  ASSERT_EQ(layers->radii.size(), 10u);
+  for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(layers->radii[k], 0.5 * (k + 1), 1e-12);
+}
+
+TEST(ChamberLayers, ShapedFunctionsGrowMonotonicallyAndEndAtR) {
+  for (LayerFunction f : {LayerFunction::kRamp, LayerFunction::kSinusoidal, LayerFunction::kParabolic}) {
+    auto layers = chamber_layers(chamber(f, 10, 0.5));
+    ASSERT_TRUE(layers.ok());
+    EXPECT_NEAR(layers->radii.back(), 10, 1e-12);
+    double previous = 0, thickness = 0;
+    for (double r : layers->radii) {
+      EXPECT_GE(r - previous, thickness - 1e-12);  // never thinner than the layer before
+      thickness = r - previous;
+      previous = r;
+    }
+    EXPECT_GT(layers->radii.size(), 2u);
+  }
+}
+
+TEST(ChamberLayers, ExplicitRadiiAreKeptAndCheckedAgainstR) {
+  LocalChamber c = chamber(LayerFunction::kExplicit, 5, 0.5);
+  c.layer_radii = {1, 2.5, 5};
+  auto layers = chamber_layers(c);
+  ASSERT_TRUE(layers.ok());
+  EXPECT_EQ(layers->radii, c.layer_radii);
+  c.layer_radii = {1, 0.5};
+  EXPECT_EQ(chamber_layers(c).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(ChamberLayers, LinearSizeFunctionThickensTheLayers) {
+  LocalChamber c = chamber(LayerFunction::kConstant, 10, 0.5);
+  c.end_size = 1.5;
+  auto layers = chamber_layers(c);
+  ASSERT_TRUE(layers.ok());
+  const auto& r = layers->radii;
+  ASSERT_GT(r.size(), 3u);
+  EXPECT_NEAR(r.back(), 10, 1e-12);
+  EXPECT_LT(r[0], 0.7);
+  EXPECT_GT(r.back() - r[r.size() - 2], 1.0);
+}
+
+TEST(ChamberLayers, HugeLayerCountsAreRefused) {
+  EXPECT_EQ(chamber_layers(chamber(LayerFunction::kConstant, 1e9, 1e-3)).status().code(),
+            absl::StatusCode::kResourceExhausted);
+}
+
+}  // namespace
+}  // namespace bicameral

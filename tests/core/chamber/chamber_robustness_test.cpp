@@ -1,0 +1,59 @@
+// Many chambers at once, near each other, the boundary and the hole: every
+// face stays valid (tiles its polygon, conforms, nothing inverted) and no
+// chamber element is a sliver.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/core/chamber/chamber_test_support.h"
+
+namespace bicameral {
+namespace {
+
+TEST(ChamberRobustness, PseudoRandomSourcesKeepEveryFaceValid) {
+  const Surface plate = testing::sample("plate.msh"), hole = testing::sample("plate_hole.msh");
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int trials = std::getenv("BICAMERAL_CHAMBER_TRIALS") ? std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIALS")) : 40;
+  for (int trial = 0; trial < trials; ++trial) {
+    const bool on_hole = trial % 2 == 1;
+    const Surface& s = on_hole ? hole : plate;
+    const double w = on_hole ? 120 : 100, h = on_hole ? 80 : 100;
+    std::vector<LocalControl> controls;
+    const int n = 1 + trial % 4;
+    for (int i = 0; i < n; ++i) {
+      const double size = 0.3 + 1.2 * u(rng), radius = size * (4 + 12 * u(rng));
+      const int kind = static_cast<int>(u(rng) * 3);
+      Vec3 at(u(rng) * w, u(rng) * h, 0);
+      if (on_hole && (at - Vec3(60, 40, 0)).norm() < 16) at = Vec3(60 + 17, 40, 0);
+      LocalControl c = testing::control(SourceKind::kFacePoint, at, size, radius);
+      if (kind == 1) {  // a corner
+        c.kind = SourceKind::kFaceVertex;
+        c.location = Vec3(u(rng) < 0.5 ? 0 : w, u(rng) < 0.5 ? 0 : h, 0);
+      } else if (kind == 2) {  // a point inside a straight edge
+        c.kind = SourceKind::kEdgePoint;
+        c.location = Vec3(0.1 * w + 0.8 * w * u(rng), u(rng) < 0.5 ? 0 : h, 0);
+      }
+      if (u(rng) < 0.2) c.chamber_end_size = size * (0.5 + 2 * u(rng));
+      controls.push_back(c);
+    }
+    const double global_size = 4 + 4 * u(rng);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    if (std::getenv("BICAMERAL_CHAMBER_TRIAL") && trial != std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIAL"))) continue;
+    if (std::getenv("BICAMERAL_CHAMBER_TRIAL"))
+      for (const auto& c : controls)
+        std::printf("kind %d at (%g, %g) size %g radius %g end %g, s_g %g\n", static_cast<int>(c.kind), c.location.x(),
+                    c.location.y(), c.local_size, c.radius, c.chamber_end_size, global_size);
+    auto m = testing::run(s, global_size, controls);
+    ASSERT_EQ(m.faces.size(), 1u);
+    testing::expect_valid_face(*m.prepared, m.faces[0]);
+    const FaceMesh& f = m.faces[0].mesh;
+    for (std::size_t e = 0; e < f.element_count(); ++e)
+      if (f.zones[e] == Zone::kChamber) {
+        EXPECT_GE(testing::min_angle(f, e), 20.0) << "chamber element " << e;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace bicameral
