@@ -1,0 +1,172 @@
+// File: mesh_planar_domain_quads_test.cpp
+// The all-quad mesher: quads only, CCW, area conserved, domain points kept,
+// every boundary segment split at its exact midpoint, no inverted quad, and
+// quality bounds on the issue 5 cases (square at boundary spacing 8 and 2,
+// square with a square hole, L-shape). Prints the numbers it measures.
+#include "core/residual/mesh_planar_domain_quads.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "core/mesh/cancel.h"
+#include "tests/core/front/test_domains.h"
+
+namespace bicameral {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Appends a polygon loop with an even number of segments on every side,
+// spaced about `spacing`.
+void add_even_loop(PlanarDomain* d, const std::vector<Vec2>& corners, double spacing) {
+  std::vector<int> loop;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const Vec2 a = corners[i], b = corners[(i + 1) % corners.size()];
+    int n = std::max(2, static_cast<int>(std::lround((b - a).norm() / spacing)));
+    if (n % 2 != 0) ++n;
+    for (int k = 0; k < n; ++k) {
+      loop.push_back(static_cast<int>(d->points.size()));
+      d->points.push_back(a + (b - a) * (static_cast<double>(k) / n));
+    }
+  }
+  d->loops.push_back(loop);
+}
+
+struct QuadStats {
+  double min_sj = 1, p1_sj = 1, mean_sj = 0, min_angle = 180, max_angle = 0;
+  int inverted = 0;
+  double area = 0;
+};
+
+QuadStats measure_quads(const QuadMesh2& m) {
+  QuadStats s;
+  std::vector<double> sj;
+  for (const auto& Q : m.quads) {
+    const std::array<Vec2, 4> q = {m.points[Q[0]], m.points[Q[1]], m.points[Q[2]], m.points[Q[3]]};
+    const double j = quad_scaled_jacobian2(q);
+    if (!(j > 0)) ++s.inverted;
+    sj.push_back(j);
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 e1 = q[(k + 1) % 4] - q[k], e2 = q[(k + 3) % 4] - q[k];
+      const double ang = std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2)) * 180 / kPi;
+      s.min_angle = std::min(s.min_angle, ang);
+      s.max_angle = std::max(s.max_angle, ang);
+    }
+    const Vec2 d1 = q[2] - q[0], d2 = q[3] - q[1];
+    s.area += 0.5 * (d1.x() * d2.y() - d1.y() * d2.x());
+  }
+  std::sort(sj.begin(), sj.end());
+  s.min_sj = sj.front();
+  s.p1_sj = sj[sj.size() / 100];
+  for (double j : sj) s.mean_sj += j;
+  s.mean_sj /= sj.size();
+  return s;
+}
+
+// Quads only, the domain's nodes first and unchanged, each boundary segment
+// split once at its midpoint, every interior edge shared by two quads.
+void expect_valid(const QuadMesh2& m, const PlanarDomain& d) {
+  ASSERT_GE(m.points.size(), d.points.size());
+  for (std::size_t i = 0; i < d.points.size(); ++i) EXPECT_EQ(m.points[i], d.points[i]);
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& Q : m.quads) {
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_GE(Q[k], 0);
+      ASSERT_LT(Q[k], static_cast<int>(m.points.size()));
+      ++directed[{Q[k], Q[(k + 1) % 4]}];
+    }
+  }
+  int boundary_half_edges = 0;
+  for (const auto& [e, c] : directed) {
+    EXPECT_EQ(c, 1);
+    if (directed.count({e.second, e.first}) == 0) ++boundary_half_edges;
+  }
+  std::size_t segments = 0;
+  for (const auto& loop : d.loops) segments += loop.size();
+  EXPECT_EQ(boundary_half_edges, static_cast<int>(2 * segments));
+  for (const auto& loop : d.loops) {
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const int a = loop[k], b = loop[(k + 1) % loop.size()];
+      // a -> mid -> b must be two boundary edges, mid the exact midpoint.
+      bool found = false;
+      for (const auto& [e, c] : directed) {
+        if (e.first != a) continue;
+        const int mid = e.second;
+        if (directed.count({mid, b}) && m.points[mid] == 0.5 * (d.points[a] + d.points[b])) found = true;
+      }
+      EXPECT_TRUE(found) << "segment " << a << "->" << b;
+    }
+  }
+}
+
+QuadStats run_case(const char* name, const PlanarDomain& d, double spacing, double expected_area) {
+  const UniformSizeField2 quad_size(spacing / 2);
+  absl::StatusOr<QuadMesh2> m = mesh_planar_domain_quads(d, quad_size, QuadOptions{});
+  EXPECT_TRUE(m.ok()) << m.status();
+  if (!m.ok()) return {};
+  expect_valid(*m, d);
+  const QuadStats s = measure_quads(*m);
+  EXPECT_NEAR(s.area, expected_area, 1e-9 * expected_area);
+  std::printf("[quads] %-16s quads %7zu  SJ min %.3f p1 %.3f mean %.3f  angle min %.1f max %.1f  inverted %d\n",
+              name, m->quads.size(), s.min_sj, s.p1_sj, s.mean_sj, s.min_angle, s.max_angle, s.inverted);
+  EXPECT_EQ(s.inverted, 0);
+  return s;
+}
+
+TEST(MeshPlanarDomainQuads, SquareSpacing8) {
+  PlanarDomain d;
+  add_even_loop(&d, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 8);
+  const QuadStats s = run_case("square h=8", d, 8, 1e4);
+  EXPECT_GT(s.min_sj, 0.5);
+  EXPECT_GT(s.min_angle, 35);
+  EXPECT_LT(s.max_angle, 145);
+}
+
+TEST(MeshPlanarDomainQuads, SquareSpacing2) {
+  PlanarDomain d;
+  add_even_loop(&d, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 2);
+  const QuadStats s = run_case("square h=2", d, 2, 1e4);
+  EXPECT_GT(s.min_sj, 0.5);
+  EXPECT_GT(s.min_angle, 35);
+  EXPECT_LT(s.max_angle, 145);
+}
+
+TEST(MeshPlanarDomainQuads, SquareWithSquareHole) {
+  PlanarDomain d;
+  add_even_loop(&d, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 8);
+  add_even_loop(&d, {{30, 30}, {30, 70}, {70, 70}, {70, 30}}, 8);  // clockwise
+  const QuadStats s = run_case("square hole h=8", d, 8, 1e4 - 1600);
+  EXPECT_GT(s.min_sj, 0.5);
+  EXPECT_GT(s.min_angle, 35);
+  EXPECT_LT(s.max_angle, 145);
+}
+
+TEST(MeshPlanarDomainQuads, LShape) {
+  PlanarDomain d;
+  add_even_loop(&d, {{0, 0}, {100, 0}, {100, 50}, {50, 50}, {50, 100}, {0, 100}}, 8);
+  const QuadStats s = run_case("L-shape h=8", d, 8, 7500);
+  EXPECT_GT(s.min_sj, 0.5);
+  EXPECT_GT(s.min_angle, 35);
+  EXPECT_LT(s.max_angle, 145);
+}
+
+TEST(MeshPlanarDomainQuads, BadOptionsAndCancel) {
+  PlanarDomain d;
+  add_even_loop(&d, {{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 2);
+  const UniformSizeField2 h(1);
+  QuadOptions bad;
+  bad.triangle_size_factor = 0;
+  EXPECT_EQ(mesh_planar_domain_quads(d, h, bad).status().code(), absl::StatusCode::kInvalidArgument);
+  bad = QuadOptions{};
+  bad.smoothing_passes = 101;
+  EXPECT_EQ(mesh_planar_domain_quads(d, h, bad).status().code(), absl::StatusCode::kInvalidArgument);
+  CancelToken cancel;
+  cancel.cancel();
+  EXPECT_EQ(mesh_planar_domain_quads(d, h, QuadOptions{}, &cancel).status().code(), absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace bicameral
