@@ -1,7 +1,9 @@
 // File: chart_face.cpp
-// Picks the chart of a face: planar faces skip the flattening solve.
+// Picks the chart of a face: planar faces keep their own plane and skip the
+// flattening solve; curved faces are flattened (flatten_face.h).
 #include "absl/strings/str_format.h"
 #include "core/flatten/face_chart.h"
+#include "core/flatten/flattened_chart.h"
 #include "core/flatten/planar_frame.h"
 
 namespace bicameral {
@@ -27,9 +29,12 @@ class PlanarChart final : public FaceChart {
 
 absl::StatusOr<std::unique_ptr<FaceChart>> chart_face(const Surface& surface, const TopoFace& face) {
   auto frame = fit_planar_frame(surface, face.triangles, kPlanarTolerance);
-  if (!frame.ok())
+  if (frame.ok()) return std::unique_ptr<FaceChart>(new PlanarChart(*frame));
+  if (frame.status().code() != absl::StatusCode::kFailedPrecondition)
     return absl::Status(frame.status().code(), absl::StrFormat("face %d: %s", face.id, frame.status().message()));
-  return std::unique_ptr<FaceChart>(new PlanarChart(*frame));
+  auto flattening = flatten_face(surface, face);  // its errors name the face
+  if (!flattening.ok()) return flattening.status();
+  return std::unique_ptr<FaceChart>(new FlattenedChart(*flattening));
 }
 
 }  // namespace bicameral

@@ -29,8 +29,13 @@ class FaceChart {
   virtual double stretch_at(const Vec2& q) const = 0;
 };
 
-// The chart of one face: its plane when the face is planar, else a
-// flattening. Unimplemented (naming the face) where no chart is built yet.
+// The chart of one face: its plane when the face is planar (no solve), else
+// the flattening of its tessellation (flatten_face.h, flattened_chart.h).
+// @return the chart; FailedPrecondition naming the face when a curved face
+//         is not a disc with holes: a closed face without boundary
+//         (sphere-like, "face N cannot be flattened: it is closed ..."), a
+//         face with a handle, in several pieces, or pinched; Internal when
+//         every flattening attempt folds.
 absl::StatusOr<std::unique_ptr<FaceChart>> chart_face(const Surface& surface, const TopoFace& face);
 
 }  // namespace bicameral

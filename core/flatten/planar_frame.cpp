@@ -39,10 +39,9 @@ absl::StatusOr<PlanarFrame> fit_planar_frame(const Surface& surface, const std::
     for (int k = 0; k < 3; ++k)
       deviation = std::max(deviation, std::abs((surface.nodes[surface.triangles[t][k]] - frame.origin).dot(frame.normal)));
   if (deviation > relative_tolerance * diagonal)
-    return absl::UnimplementedError(absl::StrFormat(
-        "the face is not planar (a node lies %.6g from its best plane, %.3g of its size); curved faces are not "
-        "meshed by this version yet",
-        deviation, deviation / diagonal));
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "the face is not planar (a node lies %.6g from its best plane, %.3g of its size)", deviation,
+        deviation / diagonal));
   return frame;
 }
 

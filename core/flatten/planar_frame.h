@@ -25,8 +25,9 @@ struct PlanarFrame {
 // @param[in] triangles  indices into surface.triangles of one face
 // @param[in] relative_tolerance  largest node distance from the plane, as a
 //            share of the face's bounding-box diagonal
-// @return the frame; Unimplemented for a face that is not planar (curved
-//         faces are not meshed by this version), naming the deviation.
+// @return the frame; FailedPrecondition for a face that is not planar
+//         (chart_face then flattens it), naming the deviation; Internal for
+//         a face without area.
 absl::StatusOr<PlanarFrame> fit_planar_frame(const Surface& surface, const std::vector<int>& triangles,
                                              double relative_tolerance);
 

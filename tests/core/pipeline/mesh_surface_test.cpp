@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -148,16 +149,15 @@ TEST(MeshSurface, QuadRequestIsUnimplemented) {
   EXPECT_NE(prepared.status().message().find("sizing.element_type"), std::string::npos);
 }
 
-TEST(MeshSurface, CurvedFaceIsUnimplementedNamingTheFace) {
-  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/curved_plate.msh");
-  ASSERT_TRUE(surface.ok());
-  SizingRequest sizing;
-  sizing.global_size = 5;
-  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
-  ASSERT_TRUE(prepared.ok()) << prepared.status();
-  auto face = mesh_face(**prepared, 0);
-  EXPECT_EQ(face.status().code(), absl::StatusCode::kUnimplemented);
-  EXPECT_NE(face.status().message().find("face 1"), std::string::npos);
+TEST(MeshSurface, CurvedPlateNodesLieOnTheCylinder) {
+  // Quarter cylinder of radius 50 about the z axis, tessellated at 3: the
+  // input's chords sag by at most 3^2 / (8 * 50) = 0.0225 from the cylinder.
+  Meshed m = mesh_sample("curved_plate.msh", 4.0);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& mesh = m.faces[0].mesh;
+  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+  EXPECT_GT(mesh.element_count(), 300u);
+  for (const Vec3& p : mesh.nodes) EXPECT_NEAR(std::hypot(p.x(), p.y()), 50.0, 0.03);
 }
 
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {

@@ -1,0 +1,55 @@
+// File: measure_fidelity.h
+// Geometric fidelity of a face mesh to the input, and the distortion of the
+// face's chart (issue 6, part 5): how far the output leaves the input
+// surface, how far the input lies from the output, and how much the map
+// between chart and surface bends angles and areas.
+#pragma once
+
+#include <cstddef>
+
+#include "core/flatten/face_chart.h"
+#include "core/mesh/face_mesh.h"
+#include "core/mesh/surface.h"
+#include "core/topology/topology.h"
+
+namespace bicameral {
+
+struct ChartFidelity {
+  // Of the face's input triangles (length unit); the *_relative fields
+  // below are shares of it.
+  double bounding_box_diagonal = 0;
+  // Largest distance from an output node to the face's input triangles:
+  // how exactly mapping back puts nodes on the surface (rounding only).
+  double max_node_distance = 0;
+  double max_node_distance_relative = 0;
+  // Largest distance from an input node of the face to the output
+  // elements: the chordal error of the flat output elements over the
+  // curved input (about h²/8R across a curvature radius R at size h).
+  double max_vertex_distance = 0;
+  double max_vertex_distance_relative = 0;
+
+  // The chart over the face's input triangles, each mapped by to_2d of its
+  // three nodes; J is the 3D/2D Jacobian with singular values σ1 >= σ2.
+  std::size_t triangles = 0;          // input triangles measured
+  std::size_t flipped_triangles = 0;  // not counter-clockwise in the chart (exact orient2d)
+  // Angle distortion σ1/σ2 (1: conformal; a chart circle becomes an ellipse
+  // of this aspect ratio): largest, and mean weighted by surface area.
+  double max_angle_distortion = 1;
+  double mean_angle_distortion = 1;
+  // Area distortion max(r, 1/r), r = (area3/area2) / (Σ area3 / Σ area2)
+  // (1: the chart scales every triangle's area alike): largest and mean
+  // weighted by surface area.
+  double max_area_distortion = 1;
+  double mean_area_distortion = 1;
+};
+
+// @param[in] surface  the input surface
+// @param[in] face     the face (its input triangles)
+// @param[in] mesh     the face's output mesh (triangles, or quads split in two)
+// @param[in] chart    the chart the face was meshed in
+// @return the statistics; zero distances for an empty mesh. O((n + m) log)
+//         with a 3D grid over each triangle set.
+ChartFidelity measure_fidelity(const Surface& surface, const TopoFace& face, const FaceMesh& mesh,
+                               const FaceChart& chart);
+
+}  // namespace bicameral
