@@ -20,6 +20,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
+#include "client/bench_load.h"
 #include "client/edge_plot.h"
 #include "client/local_spec.h"
 #include "client/plot_size.h"
@@ -88,6 +89,20 @@ void draw_progress(int done, int total) {
   std::fflush(stdout);
 }
 
+// --png / --svg settings, checked before anything is meshed.
+absl::StatusOr<bicameral::RenderOptions> render_options(const MeshArgs& a) {
+  bicameral::RenderOptions render;
+  render.title = a.input;
+  if (!a.view.empty()) {
+    auto view = bicameral::parse_view_direction(a.view);
+    if (!view.ok()) return view.status();
+    render.view = *view;
+  }
+  if (!a.image_size.empty())
+    if (auto st = bicameral::parse_image_size(a.image_size, &render); !st.ok()) return st;
+  return render;
+}
+
 absl::Status write_outputs(const MeshArgs& a, const bicameral::MeshOutcome& outcome) {
   if (!a.output.empty())
     if (auto st = bicameral::write_msh41(outcome.faces, a.output); !st.ok()) return st;
@@ -101,24 +116,21 @@ absl::Status write_outputs(const MeshArgs& a, const bicameral::MeshOutcome& outc
     if (auto st = bicameral::write_report(a.report, a.input, a.embedded ? "embedded" : a.server, outcome); !st.ok())
       return st;
   if (!a.png.empty() || !a.svg.empty()) {
-    bicameral::RenderOptions render;
-    render.title = a.input;
-    if (!a.view.empty()) {
-      auto view = bicameral::parse_view_direction(a.view);
-      if (!view.ok()) return view.status();
-      render.view = *view;
-    }
-    if (!a.image_size.empty())
-      if (auto st = bicameral::parse_image_size(a.image_size, &render); !st.ok()) return st;
+    auto render = render_options(a);
+    if (!render.ok()) return render.status();
     if (!a.png.empty())
-      if (auto st = bicameral::write_mesh_png(a.png, outcome.faces, render); !st.ok()) return st;
+      if (auto st = bicameral::write_mesh_png(a.png, outcome.faces, *render); !st.ok()) return st;
     if (!a.svg.empty())
-      if (auto st = bicameral::write_mesh_svg(a.svg, outcome.faces, render); !st.ok()) return st;
+      if (auto st = bicameral::write_mesh_svg(a.svg, outcome.faces, *render); !st.ok()) return st;
   }
   return absl::OkStatus();
 }
 
 int run_mesh(const MeshArgs& a, CLI::App& mesh) {
+  if (auto render = render_options(a); !render.ok()) {
+    std::cerr << "bicameral: " << render.status().message() << "\n";
+    return 2;
+  }
   auto request = build_request(a, mesh);
   if (!request.ok()) {
     std::cerr << "bicameral: " << request.status().message() << "\n";
@@ -248,7 +260,21 @@ int main(int argc, char** argv) {
   plot->add_option("--feature-angle", p.feature_angle, "face split angle for untagged input, degrees");
   plot->add_option("--threads", p.threads, "worker threads (0 = one per core)");
   plot->add_flag("--no-smoothing", p.no_smoothing, "skip the final smoothing");
+  bicameral::LoadOptions load;
+  CLI::App* bench = app.add_subcommand("bench-load", "bounded load test against a loopback server");
+  bench->add_option("--server", load.server, "loopback server HOST:PORT")->required();
+  bench->add_option("--calls", load.calls, "total calls");
+  bench->add_option("--concurrency", load.concurrency, "parallel workers");
+  bench->add_option("--max-seconds", load.max_seconds, "stop starting calls after this many seconds");
+  bench->add_option("--bad-share", load.bad_share, "share of invalid requests (expected rejections)");
+  bench->add_option("--input", load.inputs, "parts to cycle through (repeatable)")->required();
+  bench->add_option("--global-size", load.sizes, "global size per --input (repeatable, same order)")->required();
   CLI11_PARSE(app, argc, argv);
+  if (bench->parsed()) {
+    const absl::Status st = bicameral::run_load(load);
+    if (!st.ok()) std::cerr << "bicameral: " << st.message() << "\n";
+    return st.ok() ? 0 : 1;
+  }
   if (plot->parsed()) return run_plot_size(p, *plot);
   if (mesh->parsed()) {
     if (!a.embedded && a.server.empty()) {

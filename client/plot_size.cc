@@ -79,6 +79,15 @@ void vertical(cairo_t* cr, const Axes& a, double x) {
   cairo_stroke(cr);
 }
 
+// 1, 2 or 5 times a power of ten, at least `raw`.
+double nice_step(double raw) {
+  if (!(raw > 0) || !std::isfinite(raw)) return 1;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
 std::string at(double x) { return std::isfinite(x) ? absl::StrFormat("%.2f", x) : std::string("never"); }
 
 struct Drawing {
@@ -112,10 +121,18 @@ absl::Status draw_svg(const std::string& path, const Drawing& d) {
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, a.px(0), a.py(a.y_max), a.px(a.x_max) - a.px(0), a.py(0) - a.py(a.y_max));
   cairo_stroke(cr);
-  for (int i = 0; i <= 6; ++i) {
-    const double x = a.x_max * i / 6, y = a.y_max * i / 6;
-    text(cr, a.px(x) - 12, a.py(0) + 16, absl::StrFormat("%.3g", x), 10);
-    text(cr, a.px(0) - 40, a.py(y) + 4, absl::StrFormat("%.3g", y), 10);
+  const double xs = nice_step(a.x_max / 6), ys = nice_step(a.y_max / 6);
+  for (double x = 0; x <= a.x_max * (1 + 1e-9); x += xs) {
+    cairo_move_to(cr, a.px(x), a.py(0));
+    cairo_line_to(cr, a.px(x), a.py(0) + 4);
+    cairo_stroke(cr);
+    text(cr, a.px(x) - 10, a.py(0) + 16, absl::StrFormat("%g", x), 10);
+  }
+  for (double y = 0; y <= a.y_max * (1 + 1e-9); y += ys) {
+    cairo_move_to(cr, a.px(0) - 4, a.py(y));
+    cairo_line_to(cr, a.px(0), a.py(y));
+    cairo_stroke(cr);
+    text(cr, a.px(0) - 36, a.py(y) + 4, absl::StrFormat("%g", y), 10);
   }
   const Vec3 &p0 = d.line.from, &p1 = d.line.to;
   text(cr, a.px(0) + 120, kHeight - 20,

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
@@ -29,6 +30,9 @@ struct Drawn {
   double depth = 0;    // larger is nearer the eye
   double quality = 0;  // min angle (deg) for triangles, scaled Jacobian for quads
   bool chamber = false;
+  // For a chamber element: bit c set when edge c (corner c to c+1) bounds
+  // the chamber zone (no other chamber element shares it).
+  unsigned zone_edges = 0;
 };
 
 // Orthographic camera: screen x = right, screen y = up (flipped on the page).
@@ -74,6 +78,10 @@ Scene build_scene(const std::vector<FaceMesh>& faces, const Camera& camera) {
   for (const FaceMesh& face : faces) {
     const int k = face.nodes_per_element();
     const std::size_t n = face.element_count();
+    // (edge key, element in scene, edge) for the chamber elements: edges
+    // seen once bound the zone.
+    std::vector<std::tuple<std::int64_t, std::int64_t, std::size_t, int>> chamber_edges;
+    const bool ids = face.node_ids.size() == face.nodes.size();
     for (std::size_t e = 0; e < n; ++e) {
       Drawn d;
       d.corner_count = k;
@@ -111,7 +119,23 @@ Scene build_scene(const std::vector<FaceMesh>& faces, const Camera& camera) {
       scene.quality_min = std::min(scene.quality_min, d.quality);
       d.chamber = e < face.zones.size() && face.zones[e] == Zone::kChamber;
       scene.chamber += d.chamber;
+      if (d.chamber)
+        for (int c = 0; c < k; ++c) {
+          const int i = face.elements[e * k + c], j = face.elements[e * k + (c + 1) % k];
+          std::int64_t a = ids ? face.node_ids[i] : i, b = ids ? face.node_ids[j] : j;
+          if (a > b) std::swap(a, b);
+          chamber_edges.emplace_back(a, b, scene.elements.size(), c);
+        }
       scene.elements.push_back(d);
+    }
+    std::sort(chamber_edges.begin(), chamber_edges.end());
+    for (std::size_t i = 0; i < chamber_edges.size();) {
+      std::size_t j = i + 1;
+      while (j < chamber_edges.size() && std::get<0>(chamber_edges[j]) == std::get<0>(chamber_edges[i]) &&
+             std::get<1>(chamber_edges[j]) == std::get<1>(chamber_edges[i]))
+        ++j;
+      if (j == i + 1) scene.elements[std::get<2>(chamber_edges[i])].zone_edges |= 1u << std::get<3>(chamber_edges[i]);
+      i = j;
     }
   }
   scene.mean_edge = edge_count ? edge_sum / edge_count : 0;
@@ -151,6 +175,13 @@ void draw(cairo_t* cr, const std::vector<FaceMesh>& faces, const RenderOptions& 
   // dense meshes are filled with a same-colour hairline so that no seams
   // of background shine through between the sub-pixel elements.
   const bool outlines = scene.mean_edge * scale >= 4.0;
+  // Chamber elements are the small ones: their own outlines need more room.
+  double chamber_edge = 0;
+  for (const Drawn& d : scene.elements)
+    if (d.chamber) chamber_edge += (d.corners[1] - d.corners[0]).norm() / scene.chamber;
+  const bool chamber_outlines = chamber_edge * scale >= 7.0;
+  // The zone boundary: thick, but never wider than half a chamber element.
+  const double zone_line = std::clamp(0.5 * chamber_edge * scale, 0.8, 1.6);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const Drawn& d : scene.elements) {
     for (int c = 0; c < d.corner_count; ++c) {
@@ -168,18 +199,31 @@ void draw(cairo_t* cr, const std::vector<FaceMesh>& faces, const RenderOptions& 
       cairo_set_line_width(cr, 0.6);
     }
     cairo_stroke(cr);
-  }
-  // Chamber elements on top, outlined in black.
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, outlines ? 1.2 : 0.8);
-  for (const Drawn& d : scene.elements) {
     if (!d.chamber) continue;
-    for (int c = 0; c < d.corner_count; ++c) {
-      const Vec2 q = page(d.corners[c]);
-      (c ? cairo_line_to : cairo_move_to)(cr, q.x(), q.y());
+    // Chamber elements: a thin black outline where they are big enough to
+    // show it, and the zone's boundary in a thick one (drawn with the
+    // element, so that nearer faces still hide it).
+    if (chamber_outlines) {
+      for (int c = 0; c < d.corner_count; ++c) {
+        const Vec2 q = page(d.corners[c]);
+        (c ? cairo_line_to : cairo_move_to)(cr, q.x(), q.y());
+      }
+      cairo_close_path(cr);
+      cairo_set_source_rgba(cr, 0, 0, 0, 0.7);
+      cairo_set_line_width(cr, 0.6);
+      cairo_stroke(cr);
     }
-    cairo_close_path(cr);
-    cairo_stroke(cr);
+    if (d.zone_edges) {
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_set_line_width(cr, zone_line);
+      for (int c = 0; c < d.corner_count; ++c) {
+        if (!(d.zone_edges & (1u << c))) continue;
+        const Vec2 q0 = page(d.corners[c]), q1 = page(d.corners[(c + 1) % d.corner_count]);
+        cairo_move_to(cr, q0.x(), q0.y());
+        cairo_line_to(cr, q1.x(), q1.y());
+      }
+      cairo_stroke(cr);
+    }
   }
 
   // Legend: what is drawn, in words.
@@ -204,7 +248,8 @@ void draw(cairo_t* cr, const std::vector<FaceMesh>& faces, const RenderOptions& 
   cairo_set_line_width(cr, 1.2);
   cairo_stroke(cr);
   text(cr, kMargin + 20, 71,
-       scene.chamber ? absl::StrFormat("black outline: local-chamber element (zone 1), %d of them", scene.chamber)
+       scene.chamber ? absl::StrFormat("black outline: local-chamber (zone 1) boundary%s; %d chamber elements",
+                                       chamber_outlines ? " and elements" : "", scene.chamber)
                      : std::string("black outline: local-chamber element (zone 1); none in this mesh"),
        11);
 

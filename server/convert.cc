@@ -262,6 +262,10 @@ absl::StatusOr<FaceMesh> face_from_proto(const v1::FaceMesh& in) {
   if (in.coordinates_size() != 3 * in.node_ids_size() || in.elements_size() % k != 0 ||
       (in.zones_size() != 0 && in.zones_size() * k != in.elements_size()))
     return absl::DataLossError(absl::StrFormat("face %d: inconsistent array sizes in the streamed mesh", in.face_id()));
+  m.node_ids.reserve(static_cast<std::size_t>(in.node_ids_size()));
+  m.nodes.reserve(static_cast<std::size_t>(in.node_ids_size()));
+  m.elements.reserve(static_cast<std::size_t>(in.elements_size()));
+  m.zones.reserve(static_cast<std::size_t>(in.elements_size() / k));
   for (int i = 0; i < in.node_ids_size(); ++i) {
     m.node_ids.push_back(static_cast<std::int64_t>(in.node_ids(i)));
     m.nodes.emplace_back(in.coordinates(3 * i), in.coordinates(3 * i + 1), in.coordinates(3 * i + 2));

@@ -5,8 +5,17 @@
 // through space, which on a planar face is the in-plane distance; along the
 // edges that carry a source, the boundary profile measures arc length
 // instead (build_virtual_geometry.cpp), and both agree on straight edges.
+//
+// Look-ups are cheap however many controls there are: a uniform grid of
+// cells over the sources' zones of influence lists, per cell, the controls
+// whose reach (the distance beyond which a law is s_g) can touch it, so a
+// query visits only those; a point outside every zone costs one cell test.
+// The result is exactly the scan over all controls (min and max do not
+// depend on the order, and candidates are tested with the same distance).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/geom/vec.h"
@@ -24,10 +33,22 @@ class SourceSizeField {
   double global_size() const { return global_size_; }
 
  private:
+  void build_locator();
+
   std::vector<EdgeSizeLaw> laws_;
   std::vector<Vec3> sources_;
   std::vector<double> reach_;  // beyond this distance a law is s_g
   double global_size_;
+
+  // The cell locator: cells of side cell_ from origin_, dims_ per axis;
+  // the controls of cell c are cell_items_[cell_start_[c] .. cell_start_[c+1]).
+  // Controls whose reach is not finite are in unbounded_ and always tested.
+  Vec3 origin_ = Vec3::Zero();
+  double cell_ = 1.0;
+  std::array<long long, 3> dims_{0, 0, 0};
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<std::uint32_t> cell_items_;
+  std::vector<std::uint32_t> unbounded_;
 };
 
 }  // namespace bicameral
