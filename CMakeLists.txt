@@ -13,6 +13,7 @@ endif()
 option(BICAMERAL_CORE_ONLY "Build only core/ and its tests" OFF)
 option(BICAMERAL_BUILD_TESTS "Build the tests" ON)
 option(BICAMERAL_BUILD_BENCH "Build the benchmarks" ON)
+option(BICAMERAL_FUZZ "Build the libFuzzer targets (clang; see the fuzz preset)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror=switch -Werror=return-type)
 
@@ -37,6 +38,10 @@ if(NOT BICAMERAL_CORE_ONLY)
   add_subdirectory(clients/python)
 endif()
 
+if(BICAMERAL_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+endif()
 if(BICAMERAL_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)
