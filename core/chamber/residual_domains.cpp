@@ -1,4 +1,5 @@
 // File: residual_domains.cpp
+#include "core/geom/polygon_area.h"
 #include "core/chamber/residual_domains.h"
 
 #include <algorithm>
@@ -14,15 +15,6 @@ namespace {
 
 std::uint64_t directed(int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); }
 
-double signed_area(const std::vector<Vec2>& pts, const std::vector<int>& loop) {
-  double a = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Vec2& p = pts[loop[i]];
-    const Vec2& q = pts[loop[(i + 1) % loop.size()]];
-    a += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * a;
-}
 
 // Winding number of loop around q, with exact side tests (q on no edge).
 int winding(const std::vector<Vec2>& pts, const std::vector<int>& loop, const Vec2& q) {
@@ -92,16 +84,16 @@ absl::StatusOr<std::vector<ResidualDomain>> residual_domains(const PlanarDomain&
   // The chambers and the residual must tile the face: overlapping chamber
   // triangles (a fold) would count twice.
   double face_area = 0, chamber_area = 0, residual_area = 0;
-  for (const auto& loop : face.loops) face_area += signed_area(ch.points, loop);
-  for (const auto& t : ch.triangles) chamber_area += signed_area(ch.points, {t[0], t[1], t[2]});
-  for (const auto& loop : loops) residual_area += signed_area(ch.points, loop);
+  for (const auto& loop : face.loops) face_area += loop_signed_area(ch.points, loop);
+  for (const auto& t : ch.triangles) chamber_area += loop_signed_area(ch.points, {t[0], t[1], t[2]});
+  for (const auto& loop : loops) residual_area += loop_signed_area(ch.points, loop);
   if (std::abs(face_area - chamber_area - residual_area) > 1e-9 * std::abs(face_area))
     return absl::InternalError(absl::StrFormat("chambers (area %.17g) and residual (%.17g) do not tile the face (%.17g)",
                                                chamber_area, residual_area, face_area));
   std::vector<int> outer, holes;
   std::vector<double> area(loops.size());
   for (std::size_t l = 0; l < loops.size(); ++l) {
-    area[l] = signed_area(ch.points, loops[l]);
+    area[l] = loop_signed_area(ch.points, loops[l]);
     if (loops[l].size() < 3 || area[l] == 0) return absl::InternalError("a residual boundary loop has no area");
     (area[l] > 0 ? outer : holes).push_back(static_cast<int>(l));
   }

@@ -1,6 +1,7 @@
 // File: mesh_face.cpp
 // One face: chart → node loops in 2D → local chambers (when the face has
 // any) → front mesher on the residual → back to 3D → quality.
+#include "core/geom/polygon_area.h"
 #include "core/pipeline/mesh_face.h"
 
 #include <chrono>
@@ -32,15 +33,6 @@ struct FaceLoops {
   std::vector<Vec3> embedded;          // exact 3D position of each embedded (source) node
 };
 
-double signed_area(const std::vector<Vec2>& pts, const std::vector<int>& loop) {
-  double a = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Vec2& p = pts[loop[i]];
-    const Vec2& q = pts[loop[(i + 1) % loop.size()]];
-    a += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * a;
-}
 
 // The face's loops in its chart, outer loop first and counter-clockwise,
 // plus each face-interior source as an embedded node (no loop uses it).
@@ -59,7 +51,7 @@ absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_i
     }
     if (indices.size() < 3)
       return absl::InternalError(absl::StrFormat("face %d: a boundary loop has %d nodes", face.id, indices.size()));
-    areas.push_back(signed_area(out.domain.points, indices));
+    areas.push_back(loop_signed_area(out.domain.points, indices));
     out.domain.loops.push_back(std::move(indices));
   }
   // The outer loop encloses the largest area and runs counter-clockwise.
