@@ -32,7 +32,7 @@ build_pkgs=(
   libspdlog-dev libopenmesh-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtbb-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   grpc-proto python3-grpcio python3-protobuf openssl
-  yamllint
+  yamllint clang libclang-rt-14-dev
 )
 bench_pkgs=(gmsh python3-gmsh)
 
