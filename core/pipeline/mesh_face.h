@@ -23,8 +23,10 @@ struct FaceResult {
 inline constexpr int kFaceIdShift = 36;
 
 // @param[in] face_index  index into prepared.topology.faces
-// @return the face mesh; Unimplemented for a curved face, FailedPrecondition
-//         for an unmeshable face, Cancelled/DeadlineExceeded from the token.
+// @return the face mesh; FailedPrecondition naming the face for a closed,
+//         handled, multi-piece or pinched face (or any other unmeshable face),
+//         Internal if every flattening folds,
+//         Cancelled/DeadlineExceeded from the token.
 absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index,
                                      const CancelToken* cancel = nullptr);
 
