@@ -2,6 +2,7 @@
 // The frontal-Delaunay refinement loop (see frontal_insertion.h). A max-heap
 // of active triangles keyed by normalised circumradius, with lazy deletion:
 // an entry is stale when its slot's generation changed since the push.
+#include "core/geom/circumcenter.h"
 #include "core/front/frontal_insertion.h"
 
 #include <algorithm>
@@ -32,17 +33,6 @@ struct HeapEntry {
   bool operator<(const HeapEntry& o) const { return key < o.key; }
 };
 
-// Circumcentre of (a, b, c), computed relative to a for accuracy; false if
-// the triangle is (numerically) flat.
-bool circumcenter(const Vec2& a, const Vec2& b, const Vec2& c, Vec2* center) {
-  const double bx = b.x() - a.x(), by = b.y() - a.y();
-  const double cx = c.x() - a.x(), cy = c.y() - a.y();
-  const double d = 2.0 * (bx * cy - by * cx);
-  if (!(std::fabs(d) > 0.0)) return false;
-  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-  *center = Vec2(a.x() + (cy * b2 - by * c2) / d, a.y() + (bx * c2 - cx * b2) / d);
-  return std::isfinite(center->x()) && std::isfinite(center->y());
-}
 
 class FrontalRefiner {
  public:

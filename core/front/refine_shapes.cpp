@@ -1,5 +1,6 @@
 // File: refine_shapes.cpp
 // Circumcentre insertion for badly shaped triangles (see refine_shapes.h).
+#include "core/geom/circumcenter.h"
 #include "core/front/refine_shapes.h"
 
 #include <cmath>
@@ -28,15 +29,6 @@ int smallest_angle_vertex(const Triangulation& tri, int t) {
   return k;
 }
 
-bool circumcenter(const Vec2& a, const Vec2& b, const Vec2& c, Vec2* center) {
-  const double bx = b.x() - a.x(), by = b.y() - a.y();
-  const double cx = c.x() - a.x(), cy = c.y() - a.y();
-  const double d = 2.0 * (bx * cy - by * cx);
-  if (!(std::fabs(d) > 0.0)) return false;
-  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-  *center = Vec2(a.x() + (cy * b2 - by * c2) / d, a.y() + (bx * c2 - cx * b2) / d);
-  return std::isfinite(center->x()) && std::isfinite(center->y());
-}
 
 class ShapeRefiner {
  public:
