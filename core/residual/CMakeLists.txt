@@ -4,6 +4,7 @@ add_library(bicameral_residual STATIC
   background_mesh.cpp
   march_sizes.cpp
   mesh_planar_domain_quads.cpp
-  residual_size_field.cpp)
+  residual_size_field.cpp
+  split_into_quads.cpp)
 target_link_libraries(bicameral_residual PUBLIC bicameral_front bicameral_mesh bicameral_geom
   absl::status absl::statusor absl::strings)

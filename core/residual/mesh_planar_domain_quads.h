@@ -27,16 +27,9 @@
 #include "core/front/planar_domain.h"
 #include "core/front/size_field.h"
 #include "core/mesh/cancel.h"
+#include "core/residual/split_into_quads.h"
 
 namespace bicameral {
-
-struct QuadMesh2 {
-  // points[0 .. domain.points.size()) are the domain's, unchanged, in order;
-  // then one midpoint per triangle edge (boundary midpoints included), then
-  // one centroid per triangle.
-  std::vector<Vec2> points;
-  std::vector<std::array<int, 4>> quads;  // counter-clockwise
-};
 
 struct QuadOptions {
   FrontOptions front;                 // for the triangulation (its own smoothing included)
@@ -52,9 +45,5 @@ struct QuadOptions {
 //   inverted (never expected: the split of a CCW triangle is CCW).
 absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, const SizeField2& size,
                                                    const QuadOptions& options, const CancelToken* cancel = nullptr);
-
-// Scaled Jacobian of a planar quad: min over corners of
-// cross(next - p, prev - p) / (|next - p| |prev - p|); <= 0 means inverted.
-double quad_scaled_jacobian2(const std::array<Vec2, 4>& q);
 
 }  // namespace bicameral

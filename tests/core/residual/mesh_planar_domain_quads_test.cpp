@@ -1,7 +1,7 @@
 // File: mesh_planar_domain_quads_test.cpp
 // The all-quad mesher: quads only, CCW, area conserved, domain points kept,
 // every boundary segment split at its exact midpoint, no inverted quad, and
-// quality bounds on the issue 5 cases (square at boundary spacing 8 and 2,
+// issue 5's quality targets on its cases (square at boundary spacing 8 and 2,
 // square with a square hole, L-shape). Prints the numbers it measures.
 #include "core/residual/mesh_planar_domain_quads.h"
 
@@ -116,22 +116,26 @@ QuadStats run_case(const char* name, const PlanarDomain& d, double spacing, doub
   return s;
 }
 
+// Issue 5's all-quad targets (Gmsh's Blossom gives about 0.71 / 47° / 135°
+// on the same plates).
+void expect_issue5_quad_targets(const QuadStats& s) {
+  EXPECT_GE(s.min_sj, 0.75);
+  EXPECT_GE(s.min_angle, 50);
+  EXPECT_LE(s.max_angle, 130);
+}
+
 TEST(MeshPlanarDomainQuads, SquareSpacing8) {
   PlanarDomain d;
   add_even_loop(&d, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 8);
   const QuadStats s = run_case("square h=8", d, 8, 1e4);
-  EXPECT_GT(s.min_sj, 0.5);
-  EXPECT_GT(s.min_angle, 35);
-  EXPECT_LT(s.max_angle, 145);
+  expect_issue5_quad_targets(s);
 }
 
 TEST(MeshPlanarDomainQuads, SquareSpacing2) {
   PlanarDomain d;
   add_even_loop(&d, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 2);
   const QuadStats s = run_case("square h=2", d, 2, 1e4);
-  EXPECT_GT(s.min_sj, 0.5);
-  EXPECT_GT(s.min_angle, 35);
-  EXPECT_LT(s.max_angle, 145);
+  expect_issue5_quad_targets(s);
 }
 
 TEST(MeshPlanarDomainQuads, SquareWithSquareHole) {
@@ -139,18 +143,14 @@ TEST(MeshPlanarDomainQuads, SquareWithSquareHole) {
   add_even_loop(&d, {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, 8);
   add_even_loop(&d, {{30, 30}, {30, 70}, {70, 70}, {70, 30}}, 8);  // clockwise
   const QuadStats s = run_case("square hole h=8", d, 8, 1e4 - 1600);
-  EXPECT_GT(s.min_sj, 0.5);
-  EXPECT_GT(s.min_angle, 35);
-  EXPECT_LT(s.max_angle, 145);
+  expect_issue5_quad_targets(s);
 }
 
 TEST(MeshPlanarDomainQuads, LShape) {
   PlanarDomain d;
   add_even_loop(&d, {{0, 0}, {100, 0}, {100, 50}, {50, 50}, {50, 100}, {0, 100}}, 8);
   const QuadStats s = run_case("L-shape h=8", d, 8, 7500);
-  EXPECT_GT(s.min_sj, 0.5);
-  EXPECT_GT(s.min_angle, 35);
-  EXPECT_LT(s.max_angle, 145);
+  expect_issue5_quad_targets(s);
 }
 
 TEST(MeshPlanarDomainQuads, BadOptionsAndCancel) {

@@ -1,0 +1,315 @@
+// File: split_into_quads.cpp
+#include "core/residual/split_into_quads.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+
+namespace bicameral {
+namespace {
+
+double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+double quad_sj(const QuadMesh2& m, int q) {
+  const auto& Q = m.quads[q];
+  return quad_scaled_jacobian2({m.points[Q[0]], m.points[Q[1]], m.points[Q[2]], m.points[Q[3]]});
+}
+
+double worst_sj(const QuadMesh2& m, const std::vector<int>& incident) {
+  double w = 1.0;
+  for (int q : incident) w = std::min(w, quad_sj(m, q));
+  return w;
+}
+
+// Moves node i to where its worst incident quad is best, searching a
+// pattern of 8 directions with a shrinking step (bounded: 24 rounds).
+void optimize_node(QuadMesh2& m, int i, const std::vector<int>& incident, double scale) {
+  static const double kDir[8][2] = {{1, 0}, {0.7071, 0.7071}, {0, 1}, {-0.7071, 0.7071},
+                                    {-1, 0}, {-0.7071, -0.7071}, {0, -1}, {0.7071, -0.7071}};
+  double best = worst_sj(m, incident);
+  double step = 0.2 * scale;
+  for (int round = 0; round < 24 && step > 1e-3 * scale; ++round) {
+    const Vec2 p = m.points[i];
+    Vec2 best_point = p;
+    for (const auto& d : kDir) {
+      m.points[i] = p + step * Vec2(d[0], d[1]);
+      const double w = worst_sj(m, incident);
+      if (w > best) best = w, best_point = m.points[i];
+    }
+    m.points[i] = best_point;
+    if (best_point == p) step *= 0.5;
+  }
+}
+
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Interior angle of quad q at its corner k, degrees.
+double corner_angle(const QuadMesh2& m, int q, int k) {
+  const auto& Q = m.quads[q];
+  const Vec2 p = m.points[Q[k]];
+  const Vec2 e1 = m.points[Q[(k + 1) % 4]] - p, e2 = m.points[Q[(k + 3) % 4]] - p;
+  return std::atan2(cross2(e1, e2), e1.dot(e2)) * 180.0 / kPi;
+}
+
+int corner_of(const std::array<int, 4>& Q, int v) {
+  for (int k = 0; k < 4; ++k)
+    if (Q[k] == v) return k;
+  return -1;
+}
+
+struct Incidence {
+  std::vector<std::vector<int>> quads;  // per node
+  void remove(int v, int q) {
+    auto& list = quads[v];
+    list.erase(std::remove(list.begin(), list.end(), q), list.end());
+  }
+};
+
+// A fixed node shared by too many quads has too small corners there, and no
+// smoothing can open them: on a straight boundary k quads share 180°, at a
+// 90° corner two quads get 45° each. Swapping the diagonal of the hexagon
+// formed by two of its quads (i a b x | i x c d → a b x c | c d i a, or
+// b x c d | d i a b) takes one quad away from it. A swap is kept only if,
+// after the hexagon's free nodes are re-optimized, the worst quad around
+// them is better than before. Bounded: each fixed node is visited once.
+void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc, double min_angle) {
+  const int n = static_cast<int>(m.points.size());
+  for (int i = 0; i < n; ++i) {
+    // A free node with 5 or more quads averages under 72° per corner; a fixed
+    // one can be crowded with 2.
+    if (inc.quads[i].size() < (fixed[i] ? 2u : 5u)) continue;
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      // Of the incident quad pairs with a corner below min_angle at i, the
+      // one with the smallest summed corner angle.
+      int q1 = -1, q2 = -1;
+      double best_sum = 180.0;  // the merged corner must stay convex
+      for (int qa : inc.quads[i]) {
+        const auto& A = m.quads[qa];
+        const int x = A[(corner_of(A, i) + 3) % 4];  // A = (i, a, b, x)
+        for (int qb : inc.quads[i]) {
+          const auto& B = m.quads[qb];
+          if (qb == qa || B[(corner_of(B, i) + 1) % 4] != x) continue;  // B = (i, x, c, d)
+          // x loses a quad: with fewer than 3 left it would be a flat node.
+          if (fixed[x] || inc.quads[x].size() < 4 || fixed[A[(corner_of(A, i) + 2) % 4]] ||
+              fixed[B[(corner_of(B, i) + 2) % 4]])
+            continue;
+          const double ta = corner_angle(m, qa, corner_of(A, i)), tb = corner_angle(m, qb, corner_of(B, i));
+          if (std::min(ta, tb) < min_angle && ta + tb < best_sum) best_sum = ta + tb, q1 = qa, q2 = qb;
+        }
+      }
+      if (q1 < 0) break;
+      const auto A = m.quads[q1], B = m.quads[q2];
+      const int ka = corner_of(A, i), kb = corner_of(B, i);
+      const int a = A[(ka + 1) % 4], b = A[(ka + 2) % 4], x = A[(ka + 3) % 4];
+      const int c = B[(kb + 2) % 4], d = B[(kb + 3) % 4];
+      const std::array<int, 6> hex = {i, a, b, x, c, d};
+      std::vector<int> around;  // quads touching the hexagon's nodes
+      for (int v : hex) around.insert(around.end(), inc.quads[v].begin(), inc.quads[v].end());
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      // Compared worst first, then the next worst, and so on: a swap that
+      // opens one crowded corner while a bad quad elsewhere in the hexagon's
+      // ring stays as it is still counts as better.
+      auto ranked = [&] {
+        std::vector<double> v;
+        for (int q : around) v.push_back(std::round(quad_sj(m, q) * 1e3) / 1e3);
+        std::sort(v.begin(), v.end());
+        return v;
+      };
+      const std::vector<double> before = ranked();
+      std::array<Vec2, 6> saved;
+      for (int k = 0; k < 6; ++k) saved[k] = m.points[hex[k]];
+      auto relink = [&](const std::array<int, 4>& n1, const std::array<int, 4>& n2) {
+        for (int v : hex) inc.remove(v, q1), inc.remove(v, q2);
+        m.quads[q1] = n1, m.quads[q2] = n2;
+        for (int v : n1) inc.quads[v].push_back(q1);
+        for (int v : n2) inc.quads[v].push_back(q2);
+      };
+      std::vector<double> best = before;
+      int best_option = -1;
+      std::array<Vec2, 6> best_points = saved;
+      const std::array<std::array<std::array<int, 4>, 2>, 2> options = {{{{{a, b, x, c}, {c, d, i, a}}},
+                                                                          {{{b, x, c, d}, {d, i, a, b}}}}};
+      for (int o = 0; o < 2; ++o) {
+        relink(options[o][0], options[o][1]);
+        // The new quads usually start folded: untangle the free nodes by
+        // plain averaging over their quad edges first.
+        for (int round = 0; round < 6; ++round)
+          for (int v : hex) {
+            if (fixed[v]) continue;
+            Vec2 sum = Vec2::Zero();
+            int count = 0;
+            for (int q : inc.quads[v]) {
+              const auto& Q = m.quads[q];
+              const int kk = corner_of(Q, v);
+              sum += m.points[Q[(kk + 1) % 4]] + m.points[Q[(kk + 3) % 4]];
+              count += 2;
+            }
+            m.points[v] = sum / count;
+          }
+        for (int round = 0; round < 3; ++round)
+          for (int k = 0; k < 6; ++k)
+            if (!fixed[hex[k]]) {
+              double scale = 0;
+              for (int q : inc.quads[hex[k]]) {
+                const auto& Q = m.quads[q];
+                const int kk = corner_of(Q, hex[k]);
+                scale += (m.points[Q[(kk + 1) % 4]] - m.points[hex[k]]).norm();
+              }
+              scale /= static_cast<double>(inc.quads[hex[k]].size());
+              // Max-min from wherever the averaging left it, folded or not:
+              // the swap is judged (and refused if still folded) below.
+              optimize_node(m, hex[k], inc.quads[hex[k]], scale);
+            }
+        std::vector<double> after = ranked();
+        if (after.front() > 0.0 && after > best) {
+          best = std::move(after), best_option = o;
+          for (int k = 0; k < 6; ++k) best_points[k] = m.points[hex[k]];
+        }
+        relink(A, B);
+        for (int k = 0; k < 6; ++k) m.points[hex[k]] = saved[k];
+      }
+      if (best_option < 0) break;
+      relink(options[best_option][0], options[best_option][1]);
+      for (int k = 0; k < 6; ++k) m.points[hex[k]] = best_points[k];
+    }
+  }
+}
+}  // namespace
+
+double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
+  double w = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 e1 = q[(k + 1) % 4] - q[k];
+    const Vec2 e2 = q[(k + 3) % 4] - q[k];
+    const double l = e1.norm() * e2.norm();
+    if (!(l > 0.0)) return -1.0;
+    w = std::min(w, cross2(e1, e2) / l);
+  }
+  return w;
+}
+
+absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<SegmentMidpoint>& given,
+                                           const CancelToken* cancel) {
+  QuadMesh2 out;
+  const std::size_t nt = tri.triangles.size();
+  out.points = tri.points;
+  out.points.reserve(tri.points.size() + given.size() + 2 * nt);
+  out.quads.reserve(3 * nt);
+  out.parent.reserve(3 * nt);
+  std::unordered_map<std::uint64_t, int> midpoint;
+  midpoint.reserve(2 * nt + given.size());
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    midpoint.emplace(edge_key(given[i].a, given[i].b), static_cast<int>(out.points.size()));
+    out.points.push_back(given[i].point);
+  }
+  std::size_t given_used = 0;
+  auto mid = [&](int a, int b) {
+    auto [it, inserted] = midpoint.try_emplace(edge_key(a, b), static_cast<int>(out.points.size()));
+    if (inserted) {
+      out.points.push_back(0.5 * (tri.points[a] + tri.points[b]));  // a + b is symmetric: both sides agree
+    } else if (it->second < static_cast<int>(tri.points.size() + given.size())) {
+      ++given_used;
+    }
+    return it->second;
+  };
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (cancel != nullptr && (t & 4095) == 0) {
+      if (absl::Status s = cancel->check(); !s.ok()) return s;
+    }
+    const auto [a, b, c] = tri.triangles[t];
+    const int mab = mid(a, b), mbc = mid(b, c), mca = mid(c, a);
+    const int g = static_cast<int>(out.points.size());
+    out.points.push_back((tri.points[a] + tri.points[b] + tri.points[c]) / 3.0);
+    out.quads.push_back({a, mab, g, mca});
+    out.quads.push_back({b, mbc, g, mab});
+    out.quads.push_back({c, mca, g, mbc});
+    for (int k = 0; k < 3; ++k) out.parent.push_back(static_cast<int>(t));
+  }
+  // A boundary segment belongs to exactly one triangle, so each given
+  // midpoint is looked up exactly once.
+  if (given_used != given.size())
+    return absl::InvalidArgumentError(absl::StrCat("split_into_quads: ", given.size() - given_used, " of ",
+                                                   given.size(), " given midpoints lie on no triangle edge"));
+  return out;
+}
+
+absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int passes, const CancelToken* cancel) {
+  if (passes < 0 || passes > 100)
+    return absl::InvalidArgumentError(absl::StrCat("smoothing passes must be in [0, 100], got ", passes));
+  const int n = static_cast<int>(m.points.size());
+  Incidence inc;
+  inc.quads.resize(n);
+  std::vector<std::vector<int>> neighbours(n);
+  auto link = [&] {
+    for (auto& v : inc.quads) v.clear();
+    for (auto& v : neighbours) v.clear();
+    for (int q = 0; q < static_cast<int>(m.quads.size()); ++q) {
+      for (int k = 0; k < 4; ++k) {
+        const int a = m.quads[q][k], b = m.quads[q][(k + 1) % 4];
+        inc.quads[a].push_back(q);
+        neighbours[a].push_back(b);
+        neighbours[b].push_back(a);
+      }
+    }
+    for (auto& v : neighbours) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    }
+  };
+  link();
+  const auto& incident = inc.quads;
+  constexpr double kGoodEnough = 0.8;
+  const int swap_pass = passes / 2;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (pass == swap_pass && pass > 0) {
+      swap_crowded_corners(m, fixed, inc, 50.0);
+      link();
+    }
+    if (cancel != nullptr) {
+      if (absl::Status s = cancel->check(); !s.ok()) return s;
+    }
+    int moved = 0;
+    for (int i = 0; i < n; ++i) {
+      if (fixed[i] || neighbours[i].empty()) continue;
+      if (cancel != nullptr && (i & 4095) == 0) {
+        if (absl::Status s = cancel->check(); !s.ok()) return s;
+      }
+      const Vec2 p = m.points[i];
+      Vec2 sum(0.0, 0.0);
+      double wsum = 0.0;
+      for (int j : neighbours[i]) {
+        const double w = (m.points[j] - p).norm();
+        sum += w * m.points[j];
+        wsum += w;
+      }
+      if (!(wsum > 0.0)) continue;
+      const Vec2 target = sum / wsum;
+      const double before = worst_sj(m, incident[i]);
+      double after = before;
+      double step = 1.0;
+      for (int tries = 0; tries < 3; ++tries, step *= 0.5) {
+        m.points[i] = p + step * (target - p);
+        after = worst_sj(m, incident[i]);
+        if (after > before) break;
+        m.points[i] = p;
+        after = before;
+      }
+      if (after < kGoodEnough) optimize_node(m, i, incident[i], wsum / static_cast<double>(neighbours[i].size()));
+      if (m.points[i] != p) ++moved;
+    }
+    if (moved == 0 && pass >= swap_pass) break;
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace bicameral
