@@ -25,4 +25,16 @@ class UniformSizeField2 final : public SizeField2 {
   double h_;
 };
 
+// Another field times a constant (the all-quad route triangulates at twice
+// the quad size). Holds a reference: `base` must outlive it.
+class ScaledSizeField2 final : public SizeField2 {
+ public:
+  ScaledSizeField2(const SizeField2& base, double factor) : base_(base), factor_(factor) {}
+  double size_at(const Vec2& p) const override { return factor_ * base_.size_at(p); }
+
+ private:
+  const SizeField2& base_;
+  double factor_;
+};
+
 }  // namespace bicameral

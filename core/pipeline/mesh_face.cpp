@@ -20,6 +20,7 @@
 #include "core/geom/predicates.h"
 #include "core/mesh/status_macros.h"
 #include "core/quality/measure_quality.h"
+#include "core/residual/split_into_quads.h"
 
 namespace bicameral {
 namespace {
@@ -31,14 +32,15 @@ struct FaceLoops {
   std::vector<Vec3> points3;           // exact 3D position of each loop node
   std::size_t boundary_nodes = 0;      // loop nodes; embedded nodes follow them in domain.points
   std::vector<Vec3> embedded;          // exact 3D position of each embedded (source) node
+  std::vector<int> embedded_source;    // its index in VirtualGeometry::sources
 };
 
 
 // The face's loops in its chart, outer loop first and counter-clockwise,
 // plus each face-interior source as an embedded node (no loop uses it).
-absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_index, const FaceChart& chart) {
+absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_index, const FaceChart& chart,
+                                     const std::vector<std::vector<LoopNode>>& loops) {
   const TopoFace& face = prepared.topology.faces[face_index];
-  BICAMERAL_ASSIGN_OR_RETURN(const auto loops, face_loop_nodes(face, prepared.boundary));
   FaceLoops out;
   std::vector<double> areas;
   for (const auto& loop : loops) {
@@ -66,10 +68,12 @@ absl::StatusOr<FaceLoops> face_loops(const PreparedSurface& prepared, int face_i
           "face %d: loop %d is oriented against the face (%s loop with signed area %g)", face.id, i,
           i == 0 ? "outer" : "inner", areas[i]));
   out.boundary_nodes = out.node_ids.size();
-  for (const SourcePoint& src : prepared.virtual_geometry.sources)
-    if (src.kind == SourceKind::kFacePoint && src.face == face_index) {
-      out.embedded.push_back(src.position);
-      out.domain.points.push_back(chart.to_2d(src.position));
+  const auto& sources = prepared.virtual_geometry.sources;
+  for (std::size_t k = 0; k < sources.size(); ++k)
+    if (sources[k].kind == SourceKind::kFacePoint && sources[k].face == face_index) {
+      out.embedded.push_back(sources[k].position);
+      out.embedded_source.push_back(static_cast<int>(k));
+      out.domain.points.push_back(chart.to_2d(sources[k].position));
     }
   return out;
 }
@@ -85,32 +89,6 @@ class ChartSizeField2 final : public SizeField2 {
   const SourceSizeField& field_;
   const FaceChart& chart_;
 };
-
-FaceMesh to_face_mesh(const TopoFace& face, int face_index, const FaceLoops& loops, const TriMesh2& mesh2,
-                      const FaceChart& chart) {
-  FaceMesh out;
-  out.face_id = face.id;
-  out.element_type = ElementType::kTriangle;
-  const std::size_t nb = loops.boundary_nodes;
-  out.node_ids.reserve(mesh2.points.size());
-  out.nodes.reserve(mesh2.points.size());
-  const std::int64_t base = static_cast<std::int64_t>(face_index + 1) << kFaceIdShift;
-  for (std::size_t i = 0; i < mesh2.points.size(); ++i) {
-    if (i < nb) {
-      out.node_ids.push_back(loops.node_ids[i]);
-      out.nodes.push_back(loops.points3[i]);  // exact, shared with the neighbour face
-    } else {
-      out.node_ids.push_back(base + static_cast<std::int64_t>(i - nb));
-      const std::size_t k = i - nb;  // embedded sources keep their exact position
-      out.nodes.push_back(k < loops.embedded.size() ? loops.embedded[k] : chart.to_3d(mesh2.points[i]));
-    }
-  }
-  out.elements.reserve(3 * mesh2.triangles.size());
-  for (const auto& t : mesh2.triangles) out.elements.insert(out.elements.end(), t.begin(), t.end());
-  out.zones.assign(mesh2.triangles.size(), Zone::kResidual);
-  return out;
-}
-
 
 // ---- Local chambers (core/chamber) ---------------------------------------
 // A face with chambers is meshed in two chambers: the layered local chambers
@@ -131,11 +109,10 @@ class ChamberChartSize final : public SizeField2 {
 };
 
 // The face's chambers, from its loop segments.
-absl::StatusOr<std::vector<LocalChamber>> chambers_of_face(const PreparedSurface& prepared, int face_index,
-                                                          const FaceChart& chart, const FaceLoops& face_loops) {
-  if (prepared.sizing.local_controls.empty()) return std::vector<LocalChamber>{};
-  const TopoFace& face = prepared.topology.faces[face_index];
-  BICAMERAL_ASSIGN_OR_RETURN(const auto loops, face_loop_nodes(face, prepared.boundary));
+std::vector<LocalChamber> chambers_of_face(const PreparedSurface& prepared, int face_index, const FaceChart& chart,
+                                           const std::vector<std::vector<LoopNode>>& loops,
+                                           const FaceLoops& face_loops) {
+  if (prepared.sizing.local_controls.empty()) return {};
   std::vector<int> first_point;
   int next = 0;
   for (const auto& loop : loops) first_point.push_back(next), next += static_cast<int>(loop.size());
@@ -266,6 +243,98 @@ FaceMesh to_face_mesh_zoned(const TopoFace& face, int face_index, const FaceLoop
   return out;
 }
 
+
+// ---- All-quad faces (core/residual/split_into_quads.h) -------------------
+// A quad face is meshed as a triangle face at twice the size on the loops of
+// every other boundary node, then each triangle is split into 3 quads. The
+// shared discretization gives every sub-edge an even segment count, so a
+// loop's even nodes include its vertices and virtual vertices, and each odd
+// node is the midpoint the split needs on a coarse boundary segment: the quad
+// face uses every shared boundary node and conforms with its neighbours.
+constexpr double kQuadInteriorFactor = 2.5;
+
+struct CoarseLoops {
+  std::vector<std::vector<LoopNode>> loops;  // the even nodes of each loop
+  std::vector<LoopNode> midpoints;           // odd node after coarse node k, loops flattened in order
+};
+
+absl::StatusOr<CoarseLoops> coarsen_loops(const std::vector<std::vector<LoopNode>>& loops, int face_id) {
+  CoarseLoops out;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const auto& loop = loops[l];
+    // Edges with even counts keep a node's parity whichever way they are
+    // used, so parity of its index on its edge must match its loop position.
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      if (loop.size() % 2 != 0 || loop[i].index % 2 != i % 2)
+        return absl::InternalError(absl::StrFormat(
+            "face %d: loop %d is not evenly discretized (%d nodes), which the all-quad split needs", face_id, l,
+            loop.size()));
+    out.loops.emplace_back();
+    for (std::size_t i = 0; i < loop.size(); i += 2) {
+      out.loops.back().push_back(loop[i]);
+      out.midpoints.push_back(loop[i + 1]);
+    }
+  }
+  return out;
+}
+
+// The triangle mesh of the coarse loops → the quad face.
+absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_index, const FaceLoops& loops,
+                                               const CoarseLoops& coarse, const ZonedMesh2& tri,
+                                               const VirtualGeometry& vg, const FaceChart& chart, bool smoothing,
+                                               const CancelToken* cancel) {
+  const int nb = static_cast<int>(loops.boundary_nodes);
+  std::vector<SegmentMidpoint> given;
+  given.reserve(coarse.midpoints.size());
+  int first = 0;
+  for (const auto& loop : coarse.loops) {
+    const int n = static_cast<int>(loop.size());
+    for (int k = 0; k < n; ++k)
+      given.push_back({first + k, first + (k + 1) % n, chart.to_2d(coarse.midpoints[first + k].point)});
+    first += n;
+  }
+  BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, given, cancel));
+  const int nt = static_cast<int>(tri.mesh.points.size());
+  const int ng = static_cast<int>(given.size());
+  // Fixed: the boundary, the sources and every node of a chamber quad (the
+  // smoother protects the chambers).
+  std::vector<bool> fixed(q.points.size(), false);
+  for (int i = 0; i < nt + ng; ++i)
+    fixed[i] = i < nb || i >= nt || (i < static_cast<int>(tri.source_of_point.size()) && tri.source_of_point[i] >= 0);
+  for (std::size_t k = 0; k < q.quads.size(); ++k)
+    if (tri.zones[q.parent[k]] == Zone::kChamber)
+      for (int v : q.quads[k]) fixed[v] = true;
+  if (smoothing) BICAMERAL_RETURN_IF_ERROR(smooth_quads(q, fixed, 8, cancel));
+  for (std::size_t k = 0; k < q.quads.size(); ++k) {
+    const auto& Q = q.quads[k];
+    if (!(quad_scaled_jacobian2({q.points[Q[0]], q.points[Q[1]], q.points[Q[2]], q.points[Q[3]]}) > 0.0))
+      return absl::InternalError(absl::StrFormat("face %d: all-quad split left quad %d inverted", face.id, k));
+  }
+  FaceMesh out;
+  out.face_id = face.id;
+  out.element_type = ElementType::kQuad;
+  const std::int64_t base = static_cast<std::int64_t>(face_index + 1) << kFaceIdShift;
+  std::int64_t next_id = base;
+  for (int i = 0; i < static_cast<int>(q.points.size()); ++i) {
+    if (i < nb) {
+      out.node_ids.push_back(loops.node_ids[i]);
+      out.nodes.push_back(loops.points3[i]);
+    } else if (i >= nt && i < nt + ng) {
+      out.node_ids.push_back(coarse.midpoints[i - nt].id);  // a shared boundary node
+      out.nodes.push_back(coarse.midpoints[i - nt].point);
+    } else {
+      out.node_ids.push_back(next_id++);
+      const int src = i < nt ? tri.source_of_point[i] : -1;
+      out.nodes.push_back(src >= 0 ? vg.sources[src].position : chart.to_3d(q.points[i]));
+    }
+  }
+  out.elements.reserve(4 * q.quads.size());
+  for (const auto& Q : q.quads) out.elements.insert(out.elements.end(), Q.begin(), Q.end());
+  out.zones.reserve(q.quads.size());
+  for (int p : q.parent) out.zones.push_back(tri.zones[p]);
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
@@ -273,30 +342,60 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   const TopoFace& face = prepared.topology.faces.at(face_index);
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
-  BICAMERAL_ASSIGN_OR_RETURN(FaceLoops loops, face_loops(prepared, face_index, *chart));
+  BICAMERAL_ASSIGN_OR_RETURN(const auto node_loops, face_loop_nodes(face, prepared.boundary));
+  // Quads: triangles at twice the size on every other boundary node, split below.
+  const bool quads = prepared.sizing.element_type == ElementType::kQuad;
+  const double factor = quads ? 2.0 : 1.0;
+  CoarseLoops coarse;
+  if (quads) {
+    BICAMERAL_ASSIGN_OR_RETURN(coarse, coarsen_loops(node_loops, face.id));
+  }
+  const auto& mesh_loops = quads ? coarse.loops : node_loops;
+  BICAMERAL_ASSIGN_OR_RETURN(FaceLoops loops, face_loops(prepared, face_index, *chart, mesh_loops));
 
-  const ChartSizeField2 size(*prepared.size_field, *chart);
+  const ChartSizeField2 size_exact(*prepared.size_field, *chart);
+  // A split triangle of side a gives kites with sides a/2 and a/(2√3); at
+  // 2.5 h their mean is h and both lie within the conformity band
+  // [h/√2, √2 h]. The coarse boundary itself stays at 2 h (every other node).
+  const ScaledSizeField2 size(size_exact, quads ? kQuadInteriorFactor : 1.0);
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? 3 : 0;
-  BICAMERAL_ASSIGN_OR_RETURN(const std::vector<LocalChamber> chambers, chambers_of_face(prepared, face_index, *chart, loops));
+  std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
+  for (LocalChamber& c : chambers) c.size *= factor, c.end_size *= factor;
   // Layered chambers bring their own spacing (nullptr when there are none).
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<ChamberSizeField> layered,
                              ChamberSizeField::create(prepared.sizing, prepared.virtual_geometry));
-  std::unique_ptr<ChamberChartSize> layered_size;
-  if (layered) layered_size = std::make_unique<ChamberChartSize>(*layered, *chart);
+  std::unique_ptr<ChamberChartSize> layered_exact;
+  std::unique_ptr<ScaledSizeField2> layered_size;
+  if (layered) {
+    layered_exact = std::make_unique<ChamberChartSize>(*layered, *chart);
+    layered_size = std::make_unique<ScaledSizeField2>(*layered_exact, factor);
+  }
 
-  FaceResult result;
+  ZonedMesh2 zoned;
   if (chambers.empty()) {
     auto mesh2 = mesh_planar_domain(loops.domain, size, front, cancel);
     if (!mesh2.ok())
       return absl::Status(mesh2.status().code(), absl::StrFormat("face %d: %s", face.id, mesh2.status().message()));
-    result.mesh = to_face_mesh(face, face_index, loops, *mesh2, *chart);
+    zoned.mesh = *std::move(mesh2);
+    zoned.zones.assign(zoned.mesh.triangles.size(), Zone::kResidual);
+    zoned.source_of_point.assign(zoned.mesh.points.size(), -1);
+    for (std::size_t k = 0; k < loops.embedded_source.size(); ++k)
+      zoned.source_of_point[loops.boundary_nodes + k] = loops.embedded_source[k];
   } else {
-    auto zoned = mesh_with_chambers(loops, chambers, layered_size ? static_cast<const SizeField2&>(*layered_size) : size,
-                                    front, cancel);
-    if (!zoned.ok())
-      return absl::Status(zoned.status().code(), absl::StrFormat("face %d: %s", face.id, zoned.status().message()));
-    result.mesh = to_face_mesh_zoned(face, face_index, loops, *zoned, prepared.virtual_geometry, *chart);
+    auto m = mesh_with_chambers(loops, chambers, layered_size ? static_cast<const SizeField2&>(*layered_size) : size,
+                                front, cancel);
+    if (!m.ok())
+      return absl::Status(m.status().code(), absl::StrFormat("face %d: %s", face.id, m.status().message()));
+    zoned = *std::move(m);
+  }
+  FaceResult result;
+  if (quads) {
+    BICAMERAL_ASSIGN_OR_RETURN(result.mesh,
+                               split_face_into_quads(face, face_index, loops, coarse, zoned, prepared.virtual_geometry,
+                                                     *chart, prepared.options.smoothing, cancel));
+  } else {
+    result.mesh = to_face_mesh_zoned(face, face_index, loops, zoned, prepared.virtual_geometry, *chart);
   }
   result.quality = measure_quality(
       result.mesh, [&](const Vec3& p) { return layered ? layered->size_at(p) : prepared.size_field->size_at(p); },

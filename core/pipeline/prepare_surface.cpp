@@ -16,22 +16,22 @@ namespace bicameral {
 namespace {
 
 // Options this version accepts but does not build are refused, never ignored.
-// Triangle chambers (core/chamber) build every layer function, both triangle
-// shapes, circle and square zones and the lattice direction. Still refused:
-// quads (the all-quad residual mesher is not built), quad transition layers,
-// and layer functions of edge-based chambers: their layers start from the
-// boundary nodes, which the edge size law spaces at s_l (or g) and which the
-// neighbour face shares, so layers at other radii would need the boundary
-// discretization itself to place nodes at those radii.
+// Chambers (core/chamber) build every layer function, both triangle shapes,
+// circle and square zones and the lattice direction; quad faces are the
+// triangle mesh at twice the size split into quads (core/residual), chambers
+// included. Still refused: quad transition layers (rows of quads beyond R
+// need a paving front, not a split), and layer functions of edge-based
+// chambers: their layers start from the boundary nodes, which the edge size
+// law spaces at s_l (or g) and which the neighbour face shares, so layers at
+// other radii would need the boundary discretization itself to place nodes
+// at those radii.
 absl::Status check_implemented(const SizingRequest& sizing) {
-  if (sizing.element_type == ElementType::kQuad)
-    return absl::UnimplementedError("sizing.element_type = ELEMENT_TYPE_QUAD is not implemented yet");
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const LocalControl& c = sizing.local_controls[i];
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
     if (c.transition_layers != 1)
       return absl::UnimplementedError(
-          absl::StrFormat("%s.transition_layers is not implemented yet (quad chambers only)", path));
+          absl::StrFormat("%s.transition_layers is not implemented yet (quad transition rows beyond R)", path));
     const bool layered = c.layer_function != LayerFunction::kConstant || c.layer_count != 0;
     if (layered && c.kind != SourceKind::kFacePoint)
       return absl::UnimplementedError(absl::StrFormat(

@@ -3,26 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 
 namespace bicameral {
-namespace {
-
-class ScaledSizeField final : public SizeField2 {
- public:
-  ScaledSizeField(const SizeField2& base, double factor) : base_(base), factor_(factor) {}
-  double size_at(const Vec2& p) const override { return factor_ * base_.size_at(p); }
-
- private:
-  const SizeField2& base_;
-  double factor_;
-};
-
-}  // namespace
 
 absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, const SizeField2& size,
                                                    const QuadOptions& options, const CancelToken* cancel) {
@@ -34,7 +19,7 @@ absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, c
     return absl::InvalidArgumentError(
         absl::StrCat("QuadOptions.smoothing_passes must be in [0, 100], got ", options.smoothing_passes));
   }
-  const ScaledSizeField tri_size(size, options.triangle_size_factor);
+  const ScaledSizeField2 tri_size(size, options.triangle_size_factor);
   absl::StatusOr<TriMesh2> tri = mesh_planar_domain(domain, tri_size, options.front, cancel);
   if (!tri.ok()) return tri.status();
 

@@ -195,10 +195,37 @@ TEST_F(ServerTest, UnspecifiedElementTypeIsInvalidArgument) {
   expect_rejected(r, grpc::StatusCode::INVALID_ARGUMENT, "sizing.element_type");
 }
 
-TEST_F(ServerTest, QuadsAreUnimplementedNamingTheField) {
+TEST_F(ServerTest, QuadRequestStreamsQuadsOnly) {
+  v1::MeshRequest request = request_for("box.msh", 4.0);
+  request.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_QUAD);
+  CallResult r = call(server_->address(), request);
+  ASSERT_TRUE(r.status.ok()) << r.status.error_message();
+  std::uint64_t elements = 0;
+  for (const auto& e : r.events)
+    if (e.has_face()) {
+      EXPECT_EQ(e.face().element_type(), v1::ELEMENT_TYPE_QUAD);
+      ASSERT_EQ(e.face().elements_size() % 4, 0);
+      elements += e.face().elements_size() / 4;
+      EXPECT_EQ(e.face().quality().triangles(), 0u);
+      EXPECT_EQ(e.face().quality().inverted(), 0u);
+      EXPECT_GE(e.face().quality().min_scaled_jacobian(), 0.75);
+    }
+  ASSERT_TRUE(r.events.back().has_summary());
+  EXPECT_EQ(r.events.back().summary().elements(), elements);
+  EXPECT_GT(elements, 500u);
+}
+
+TEST_F(ServerTest, QuadTransitionLayersAreUnimplementedNamingTheField) {
   v1::MeshRequest r = unit_square();
   r.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_QUAD);
-  expect_rejected(r, grpc::StatusCode::UNIMPLEMENTED, "sizing.element_type");
+  v1::LocalControl* c = r.mutable_sizing()->add_local_controls();
+  c->set_kind(v1::SOURCE_KIND_FACE_POINT);
+  c->mutable_location()->set_x(0.5);
+  c->mutable_location()->set_y(0.5);
+  c->set_local_size(0.05);
+  c->set_radius(0.2);
+  c->set_transition_layers(3);
+  expect_rejected(r, grpc::StatusCode::UNIMPLEMENTED, "sizing.local_controls[0].transition_layers");
 }
 
 TEST_F(ServerTest, MessageOverTheLimitIsResourceExhausted) {

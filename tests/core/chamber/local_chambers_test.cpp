@@ -282,9 +282,6 @@ TEST(LocalChambers, SquareZone) {
 TEST(LocalChambers, OptionsNotBuiltAreRefused) {
   SizingRequest sizing;
   sizing.global_size = 8;
-  sizing.element_type = ElementType::kQuad;
-  EXPECT_EQ(prepare_surface(plate(), sizing, {}, PipelineLimits{}).status().code(), absl::StatusCode::kUnimplemented);
-  sizing.element_type = ElementType::kTriangle;
   LocalControl c = control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5);
   c.layer_function = LayerFunction::kFibonacci;
   sizing.local_controls = {c};

@@ -18,11 +18,14 @@ struct Meshed {
   std::vector<FaceResult> faces;
 };
 
-Meshed mesh_sample(const std::string& name, double size, const MeshOptions& options = {}) {
+Meshed mesh_sample(const std::string& name, double size, const MeshOptions& options = {},
+                   ElementType element = ElementType::kTriangle, const std::vector<LocalControl>& controls = {}) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/" + name);
   EXPECT_TRUE(surface.ok()) << surface.status();
   SizingRequest sizing;
   sizing.global_size = size;
+  sizing.element_type = element;
+  sizing.local_controls = controls;
   auto prepared = prepare_surface(*surface, sizing, options, PipelineLimits{});
   EXPECT_TRUE(prepared.ok()) << prepared.status();
   Meshed out{*prepared, {}};
@@ -82,9 +85,10 @@ void expect_valid(const Meshed& m) {
 // Edges used by one element of a face, by global node ids.
 std::map<std::pair<std::int64_t, std::int64_t>, int> open_edges(const FaceMesh& mesh) {
   std::map<std::pair<std::int64_t, std::int64_t>, int> count;
+  const int n = mesh.nodes_per_element();
   for (std::size_t e = 0; e < mesh.element_count(); ++e)
-    for (int k = 0; k < 3; ++k) {
-      std::int64_t a = mesh.node_ids[mesh.elements[3 * e + k]], b = mesh.node_ids[mesh.elements[3 * e + (k + 1) % 3]];
+    for (int k = 0; k < n; ++k) {
+      std::int64_t a = mesh.node_ids[mesh.elements[n * e + k]], b = mesh.node_ids[mesh.elements[n * e + (k + 1) % n]];
       if (a > b) std::swap(a, b);
       ++count[{a, b}];
     }
@@ -138,15 +142,87 @@ TEST(MeshSurface, BoundarySpacingFollowsGlobalSize) {
   }
 }
 
-TEST(MeshSurface, QuadRequestIsUnimplemented) {
-  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
-  ASSERT_TRUE(surface.ok());
-  SizingRequest sizing;
-  sizing.global_size = 4;
-  sizing.element_type = ElementType::kQuad;
-  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
-  EXPECT_EQ(prepared.status().code(), absl::StatusCode::kUnimplemented);
-  EXPECT_NE(prepared.status().message().find("sizing.element_type"), std::string::npos);
+// Issue 5's all-quad targets on every face: quads only, none inverted,
+// scaled Jacobian >= 0.75, angles in [50°, 130°], the boundary polygon tiled.
+void expect_valid_quads(const Meshed& m, bool planar = true) {
+  ASSERT_EQ(m.faces.size(), m.prepared->topology.faces.size());
+  for (const auto& f : m.faces) {
+    SCOPED_TRACE("face " + std::to_string(f.mesh.face_id));
+    ASSERT_EQ(f.mesh.element_type, ElementType::kQuad);
+    EXPECT_GT(f.mesh.element_count(), 0u);
+    EXPECT_EQ(f.quality.triangles, 0u);
+    EXPECT_EQ(f.quality.inverted, 0u);
+    EXPECT_EQ(f.quality.degenerate, 0u);
+    EXPECT_GE(f.quality.quad.scaled_jacobian.min, 0.75);
+    EXPECT_GE(f.quality.quad.min_angle_deg.min, 50.0);
+    EXPECT_LE(f.quality.quad.max_angle_deg.max, 130.0);
+    if (!planar) continue;
+    double area = 0;
+    for (std::size_t e = 0; e < f.mesh.element_count(); ++e) {
+      const Vec3& a = f.mesh.nodes[f.mesh.elements[4 * e]];
+      const Vec3& b = f.mesh.nodes[f.mesh.elements[4 * e + 1]];
+      const Vec3& c = f.mesh.nodes[f.mesh.elements[4 * e + 2]];
+      const Vec3& d = f.mesh.nodes[f.mesh.elements[4 * e + 3]];
+      area += 0.5 * ((b - a).cross(c - a).norm() + (c - a).cross(d - a).norm());
+    }
+    const double expected = boundary_polygon_area(*m.prepared, f.mesh.face_id);
+    EXPECT_NEAR(area, expected, 1e-9 * expected);
+  }
+}
+
+TEST(MeshSurface, QuadPlateMeetsTheQuadTargets) {
+  expect_valid_quads(mesh_sample("plate.msh", 4.0, {}, ElementType::kQuad));
+}
+TEST(MeshSurface, QuadPlateHoleMeetsTheQuadTargets) {
+  expect_valid_quads(mesh_sample("plate_hole.msh", 3.0, {}, ElementType::kQuad));
+}
+TEST(MeshSurface, QuadLBracketMeetsTheQuadTargets) {
+  expect_valid_quads(mesh_sample("l_bracket.msh", 2.5, {}, ElementType::kQuad));
+}
+
+TEST(MeshSurface, QuadBoxConformsAcrossEverySharedEdge) {
+  Meshed m = mesh_sample("box.msh", 3.0, {}, ElementType::kQuad);
+  expect_valid_quads(m);
+  std::map<std::pair<std::int64_t, std::int64_t>, int> faces_per_edge;
+  for (const auto& f : m.faces)
+    for (const auto& [edge, unused] : open_edges(f.mesh)) ++faces_per_edge[edge];
+  ASSERT_FALSE(faces_per_edge.empty());
+  for (const auto& [edge, n] : faces_per_edge) EXPECT_EQ(n, 2) << edge.first << "-" << edge.second;
+  // Every boundary node of the discretization is used: the quads split the
+  // coarse segments at the shared odd nodes, not at invented midpoints.
+  std::set<std::int64_t> used;
+  for (const auto& f : m.faces) used.insert(f.mesh.node_ids.begin(), f.mesh.node_ids.end());
+  for (std::int64_t id = 0; id < m.prepared->boundary.node_count; ++id) EXPECT_EQ(used.count(id), 1u) << id;
+}
+
+TEST(MeshSurface, QuadCurvedPlateStaysOnTheCylinder) {
+  Meshed m = mesh_sample("curved_plate.msh", 4.0, {}, ElementType::kQuad);
+  expect_valid_quads(m, /*planar=*/false);
+  for (const auto& f : m.faces)
+    for (const Vec3& p : f.mesh.nodes) EXPECT_NEAR(std::hypot(p.x(), p.y()), 50.0, 0.03);
+}
+
+TEST(MeshSurface, QuadFaceWithAChamberKeepsTheChamberAndTheTargets) {
+  LocalControl c;
+  c.kind = SourceKind::kFacePoint;
+  c.location = Vec3(50, 50, 0);
+  c.local_size = 0.5;
+  c.radius = 5;
+  Meshed m = mesh_sample("plate.msh", 4.0, {}, ElementType::kQuad, {c});
+  expect_valid_quads(m);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& f = m.faces[0].mesh;
+  std::size_t chamber = 0;
+  double shortest = 1e9;
+  for (std::size_t e = 0; e < f.element_count(); ++e) {
+    if (f.zones[e] != Zone::kChamber) continue;
+    ++chamber;
+    for (int k = 0; k < 4; ++k)
+      shortest = std::min(shortest, (f.nodes[f.elements[4 * e + k]] - f.nodes[f.elements[4 * e + (k + 1) % 4]]).norm());
+  }
+  EXPECT_GT(chamber, 100u);
+  // Kites of a split 2 s_l triangle: sides s_l and s_l / √3.
+  EXPECT_GT(shortest, 0.5 / std::sqrt(3.0) * 0.8);
 }
 
 TEST(MeshSurface, CurvedPlateNodesLieOnTheCylinder) {
