@@ -20,6 +20,7 @@
 #include "core/geom/predicates.h"
 #include "core/mesh/status_macros.h"
 #include "core/quality/measure_quality.h"
+#include "core/residual/residual_size_field.h"
 #include "core/residual/split_into_quads.h"
 
 namespace bicameral {
@@ -88,6 +89,36 @@ class ChartSizeField2 final : public SizeField2 {
  private:
   const SourceSizeField& field_;
   const FaceChart& chart_;
+};
+
+// ---- Residual size field (core/residual/residual_size_field.h) -----------
+// What each residual domain is meshed with: the spacing realized on its loops
+// (boundary segments, chamber fronts) grown by the H-shock bound along
+// geodesic paths inside the domain, never coarser than the analytic field.
+class ResidualFieldMaker {
+ public:
+  ResidualFieldMaker(const SizeField2& analytic, double cap, double beta, const CancelToken* cancel)
+      : analytic_(analytic), cap_(cap), beta_(beta), cancel_(cancel) {}
+
+  absl::StatusOr<ResidualSizeField> make(const PlanarDomain& d) const {
+    std::vector<double> sum(d.points.size(), 0.0);
+    std::vector<int> count(d.points.size(), 0);
+    for (const auto& loop : d.loops)
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const int a = loop[i], b = loop[(i + 1) % loop.size()];
+        const double len = (d.points[a] - d.points[b]).norm();
+        sum[a] += len, sum[b] += len, ++count[a], ++count[b];
+      }
+    std::vector<double> node_sizes(d.points.size());
+    for (std::size_t i = 0; i < d.points.size(); ++i)
+      node_sizes[i] = count[i] > 0 ? sum[i] / count[i] : analytic_.size_at(d.points[i]);  // embedded source
+    return build_residual_size_field(d, node_sizes, &analytic_, cap_, beta_, cancel_);
+  }
+
+ private:
+  const SizeField2& analytic_;
+  double cap_, beta_;
+  const CancelToken* cancel_;
 };
 
 // ---- Local chambers (core/chamber) ---------------------------------------
@@ -185,7 +216,7 @@ void embed_lost_sources(const std::vector<LocalChamber>& chambers, const Chamber
 }
 
 absl::StatusOr<ZonedMesh2> mesh_with_chambers(const FaceLoops& loops, const std::vector<LocalChamber>& chambers,
-                                              const SizeField2& size, const FrontOptions& front,
+                                              const ResidualFieldMaker& residual_field, const FrontOptions& front,
                                               const CancelToken* cancel) {
   PlanarDomain face;
   face.points.assign(loops.domain.points.begin(), loops.domain.points.begin() + loops.boundary_nodes);
@@ -215,6 +246,7 @@ absl::StatusOr<ZonedMesh2> mesh_with_chambers(const FaceLoops& loops, const std:
   out.zones.assign(cm.triangles.size(), Zone::kChamber);
   embed_lost_sources(chambers, cm, domains, out);
   for (const ResidualDomain& rd : domains) {
+    BICAMERAL_ASSIGN_OR_RETURN(const ResidualSizeField size, residual_field.make(rd.domain));
     BICAMERAL_ASSIGN_OR_RETURN(const TriMesh2 m2, mesh_planar_domain(rd.domain, size, front, cancel));
     append_residual(m2, rd.point_index, out);
   }
@@ -245,13 +277,18 @@ FaceMesh to_face_mesh_zoned(const TopoFace& face, int face_index, const FaceLoop
 
 
 // ---- All-quad faces (core/residual/split_into_quads.h) -------------------
-// A quad face is meshed as a triangle face at twice the size on the loops of
-// every other boundary node, then each triangle is split into 3 quads. The
+// A quad face is meshed as a triangle face on the loops of every other
+// boundary node, then split into quads (pairs into 4, leftovers into 3). The
 // shared discretization gives every sub-edge an even segment count, so a
 // loop's even nodes include its vertices and virtual vertices, and each odd
 // node is the midpoint the split needs on a coarse boundary segment: the quad
 // face uses every shared boundary node and conforms with its neighbours.
-constexpr double kQuadInteriorFactor = 2.5;
+// Interior triangle size / quad size: a pair's 4 quads have sides a/2, a
+// leftover's 3 kites a/2 and a/(2√3); 2.3 gave the best size conformity on
+// the samples (of 2.0-2.5). The coarse boundary itself stays at 2 h.
+constexpr double kQuadInteriorFactor = 2.3;
+// Least scaled Jacobian of a triangle pair worth merging (0.4-0.7 differ little).
+constexpr double kQuadPairMinSj = 0.5;
 
 struct CoarseLoops {
   std::vector<std::vector<LoopNode>> loops;  // the even nodes of each loop
@@ -293,7 +330,11 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
       given.push_back({first + k, first + (k + 1) % n, chart.to_2d(coarse.midpoints[first + k].point)});
     first += n;
   }
-  BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, given, cancel));
+  // Residual triangles pair into quads; chamber triangles keep their layers.
+  std::vector<bool> pairable(tri.mesh.triangles.size());
+  for (std::size_t t = 0; t < pairable.size(); ++t) pairable[t] = tri.zones[t] == Zone::kResidual;
+  const std::vector<int> partner = pair_triangles(tri.mesh, pairable, kQuadPairMinSj);
+  BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, partner, given, cancel));
   const int nt = static_cast<int>(tri.mesh.points.size());
   const int ng = static_cast<int>(given.size());
   // Fixed: the boundary, the sources and every node of a chamber quad (the
@@ -354,12 +395,9 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   BICAMERAL_ASSIGN_OR_RETURN(FaceLoops loops, face_loops(prepared, face_index, *chart, mesh_loops));
 
   const ChartSizeField2 size_exact(*prepared.size_field, *chart);
-  // A split triangle of side a gives kites with sides a/2 and a/(2√3); at
-  // 2.5 h their mean is h and both lie within the conformity band
-  // [h/√2, √2 h]. The coarse boundary itself stays at 2 h (every other node).
   const ScaledSizeField2 size(size_exact, quads ? kQuadInteriorFactor : 1.0);
   FrontOptions front;
-  front.smoothing_passes = prepared.options.smoothing ? 3 : 0;
+  front.smoothing_passes = prepared.options.smoothing ? 6 : 0;
   std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
   for (LocalChamber& c : chambers) c.size *= factor, c.end_size *= factor;
   // Layered chambers bring their own spacing (nullptr when there are none).
@@ -372,9 +410,22 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     layered_size = std::make_unique<ScaledSizeField2>(*layered_exact, factor);
   }
 
+  // The cap of the residual field in chart units: s_g at the most stretched
+  // loop node (the analytic field caps it exactly everywhere else).
+  double min_stretch = 1.0;
+  for (std::size_t i = 0; i < loops.boundary_nodes; ++i)
+    min_stretch = std::min(min_stretch, chart->stretch_at(loops.domain.points[i]));
+  const double beta = prepared.sizing.beta > 1.0 ? prepared.sizing.beta : kDefaultBeta;
+  const ResidualFieldMaker residual_field(layered_size ? static_cast<const SizeField2&>(*layered_size) : size,
+                                          (quads ? kQuadInteriorFactor : 1.0) * prepared.sizing.global_size /
+                                              std::max(min_stretch, 1e-12),
+                                          beta, cancel);
   ZonedMesh2 zoned;
   if (chambers.empty()) {
-    auto mesh2 = mesh_planar_domain(loops.domain, size, front, cancel);
+    auto field = residual_field.make(loops.domain);
+    if (!field.ok())
+      return absl::Status(field.status().code(), absl::StrFormat("face %d: %s", face.id, field.status().message()));
+    auto mesh2 = mesh_planar_domain(loops.domain, *field, front, cancel);
     if (!mesh2.ok())
       return absl::Status(mesh2.status().code(), absl::StrFormat("face %d: %s", face.id, mesh2.status().message()));
     zoned.mesh = *std::move(mesh2);
@@ -383,8 +434,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     for (std::size_t k = 0; k < loops.embedded_source.size(); ++k)
       zoned.source_of_point[loops.boundary_nodes + k] = loops.embedded_source[k];
   } else {
-    auto m = mesh_with_chambers(loops, chambers, layered_size ? static_cast<const SizeField2&>(*layered_size) : size,
-                                front, cancel);
+    auto m = mesh_with_chambers(loops, chambers, residual_field, front, cancel);
     if (!m.ok())
       return absl::Status(m.status().code(), absl::StrFormat("face %d: %s", face.id, m.status().message()));
     zoned = *std::move(m);

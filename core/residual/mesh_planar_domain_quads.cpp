@@ -27,7 +27,9 @@ absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, c
     return absl::ResourceExhaustedError(absl::StrCat("all-quad split needs more than max_points = ",
                                                      options.front.max_points, " nodes"));
   }
-  absl::StatusOr<QuadMesh2> split = split_into_quads(*tri, {}, cancel);
+  const std::vector<int> partner =
+      pair_triangles(*tri, std::vector<bool>(tri->triangles.size(), true), options.pair_min_sj);
+  absl::StatusOr<QuadMesh2> split = split_into_quads(*tri, partner, {}, cancel);
   if (!split.ok()) return split.status();
   QuadMesh2& out = *split;
   // Fixed: the domain's nodes (boundary and embedded) and the midpoints of

@@ -1,22 +1,16 @@
 // File: mesh_planar_domain_quads.h
-// The residual chamber's all-quad mesher (issue 5, item 3). Route, chosen for
-// robustness (every input gives quads only, whatever the parity):
+// The residual chamber's all-quad mesher for one planar domain (issue 5,
+// item 3). Route, chosen for robustness (quads only, whatever the parity):
 //   1. triangulate the domain with the frontal-Delaunay mesher
 //      (core/front/mesh_planar_domain.h) at options.triangle_size_factor x
-//      the target quad size (default 2: a quad edge is about half a
-//      triangle edge);
-//   2. split EVERY triangle into 3 quads through its edge midpoints and its
-//      centroid (a triangle with angles >= a gives quads with angles >= a;
-//      an equilateral triangle gives 60/90/120/90 kites, scaled Jacobian
-//      sin 60 = 0.866);
-//   3. length-weighted quad smoothing (boundary and domain nodes fixed; a
-//      move is kept only if the worst incident quad's scaled Jacobian
-//      improves; bounded passes).
-// Consequence for the caller: step 2 halves every boundary segment. The
-// domain's loops must therefore be discretized at 2h (discretize_boundary
-// with the size law doubled); the midpoint put on a shared segment is its
-// exact midpoint, so two neighbouring faces that split the same 2h segment
-// agree node for node. No parity condition on the loops is needed.
+//      the target quad size;
+//   2. pair, split and smooth (split_into_quads.h): good triangle pairs
+//      become quads split into 4, the rest split into 3; domain nodes and
+//      boundary midpoints fixed.
+// Step 2 halves every boundary segment, so the domain's loops must be
+// discretized at 2h. This standalone route puts each boundary midpoint at
+// the segment's exact midpoint; the face pipeline instead gives the shared
+// discretization's own odd nodes (core/pipeline/mesh_face.cpp).
 #pragma once
 
 #include <array>
@@ -36,6 +30,8 @@ struct QuadOptions {
   double triangle_size_factor = 2.0;  // triangle size = factor * size(p); must equal the
                                       // boundary spacing / quad size ratio
   int smoothing_passes = 8;           // quad smoothing sweeps, 0 .. 100
+  double pair_min_sj = 0.6;           // pair triangles into quads of at least this scaled
+                                      // Jacobian before the split; > 1 = never pair
 };
 
 // @param[in] domain  loops discretized at triangle_size_factor * size

@@ -74,13 +74,97 @@ struct Incidence {
   }
 };
 
+// Swaps the diagonal of the hexagon of quads q1 = (i, a, b, x) and
+// q2 = (i, x, c, d), which share the edge i-x: the better of
+// (a b x c | c d i a) and (b x c d | d i a b) after the hexagon's free nodes
+// are re-optimized, kept only if the quads around the hexagon rank better
+// than before. Returns whether it swapped.
+bool try_swap(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc, int q1, int q2, int i) {
+  const auto A = m.quads[q1], B = m.quads[q2];
+  const int ka = corner_of(A, i), kb = corner_of(B, i);
+  const int a = A[(ka + 1) % 4], b = A[(ka + 2) % 4], x = A[(ka + 3) % 4];
+  const int c = B[(kb + 2) % 4], d = B[(kb + 3) % 4];
+  const std::array<int, 6> hex = {i, a, b, x, c, d};
+  for (int p = 0; p < 6; ++p)
+    for (int r = p + 1; r < 6; ++r)
+      if (hex[p] == hex[r]) return false;  // the two quads share more than an edge
+  std::vector<int> around;  // quads touching the hexagon's nodes
+  for (int v : hex) around.insert(around.end(), inc.quads[v].begin(), inc.quads[v].end());
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  // Compared worst first, then the next worst, and so on: a swap that
+  // opens one crowded corner while a bad quad elsewhere in the hexagon's
+  // ring stays as it is still counts as better.
+  auto ranked = [&] {
+    std::vector<double> v;
+    for (int q : around) v.push_back(std::round(quad_sj(m, q) * 1e3) / 1e3);
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  const std::vector<double> before = ranked();
+  std::array<Vec2, 6> saved;
+  for (int k = 0; k < 6; ++k) saved[k] = m.points[hex[k]];
+  auto relink = [&](const std::array<int, 4>& n1, const std::array<int, 4>& n2) {
+    for (int v : hex) inc.remove(v, q1), inc.remove(v, q2);
+    m.quads[q1] = n1, m.quads[q2] = n2;
+    for (int v : n1) inc.quads[v].push_back(q1);
+    for (int v : n2) inc.quads[v].push_back(q2);
+  };
+  std::vector<double> best = before;
+  int best_option = -1;
+  std::array<Vec2, 6> best_points = saved;
+  const std::array<std::array<std::array<int, 4>, 2>, 2> options = {{{{{a, b, x, c}, {c, d, i, a}}},
+                                                                      {{{b, x, c, d}, {d, i, a, b}}}}};
+  for (int o = 0; o < 2; ++o) {
+    relink(options[o][0], options[o][1]);
+    // The new quads usually start folded: untangle the free nodes by
+    // plain averaging over their quad edges first.
+    for (int round = 0; round < 6; ++round)
+      for (int v : hex) {
+        if (fixed[v]) continue;
+        Vec2 sum = Vec2::Zero();
+        int count = 0;
+        for (int q : inc.quads[v]) {
+          const auto& Q = m.quads[q];
+          const int kk = corner_of(Q, v);
+          sum += m.points[Q[(kk + 1) % 4]] + m.points[Q[(kk + 3) % 4]];
+          count += 2;
+        }
+        m.points[v] = sum / count;
+      }
+    for (int round = 0; round < 3; ++round)
+      for (int k = 0; k < 6; ++k)
+        if (!fixed[hex[k]]) {
+          double scale = 0;
+          for (int q : inc.quads[hex[k]]) {
+            const auto& Q = m.quads[q];
+            const int kk = corner_of(Q, hex[k]);
+            scale += (m.points[Q[(kk + 1) % 4]] - m.points[hex[k]]).norm();
+          }
+          scale /= static_cast<double>(inc.quads[hex[k]].size());
+          // Max-min from wherever the averaging left it, folded or not:
+          // the swap is judged (and refused if still folded) below.
+          optimize_node(m, hex[k], inc.quads[hex[k]], scale);
+        }
+    std::vector<double> after = ranked();
+    if (after.front() > 0.0 && after > best) {
+      best = std::move(after), best_option = o;
+      for (int k = 0; k < 6; ++k) best_points[k] = m.points[hex[k]];
+    }
+    relink(A, B);
+    for (int k = 0; k < 6; ++k) m.points[hex[k]] = saved[k];
+  }
+  if (best_option < 0) return false;
+  relink(options[best_option][0], options[best_option][1]);
+  for (int k = 0; k < 6; ++k) m.points[hex[k]] = best_points[k];
+  return true;
+}
+
 // A fixed node shared by too many quads has too small corners there, and no
 // smoothing can open them: on a straight boundary k quads share 180°, at a
-// 90° corner two quads get 45° each. Swapping the diagonal of the hexagon
-// formed by two of its quads (i a b x | i x c d → a b x c | c d i a, or
-// b x c d | d i a b) takes one quad away from it. A swap is kept only if,
-// after the hexagon's free nodes are re-optimized, the worst quad around
-// them is better than before. Bounded: each fixed node is visited once.
+// 90° corner two quads get 45° each. A diagonal swap (try_swap) of two of
+// its quads takes one quad away from it. Bounded: each node is visited once,
+// with at most 6 swaps.
 void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc, double min_angle) {
   const int n = static_cast<int>(m.points.size());
   for (int i = 0; i < n; ++i) {
@@ -107,80 +191,35 @@ void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, Incidenc
         }
       }
       if (q1 < 0) break;
-      const auto A = m.quads[q1], B = m.quads[q2];
-      const int ka = corner_of(A, i), kb = corner_of(B, i);
-      const int a = A[(ka + 1) % 4], b = A[(ka + 2) % 4], x = A[(ka + 3) % 4];
-      const int c = B[(kb + 2) % 4], d = B[(kb + 3) % 4];
-      const std::array<int, 6> hex = {i, a, b, x, c, d};
-      std::vector<int> around;  // quads touching the hexagon's nodes
-      for (int v : hex) around.insert(around.end(), inc.quads[v].begin(), inc.quads[v].end());
-      std::sort(around.begin(), around.end());
-      around.erase(std::unique(around.begin(), around.end()), around.end());
-      // Compared worst first, then the next worst, and so on: a swap that
-      // opens one crowded corner while a bad quad elsewhere in the hexagon's
-      // ring stays as it is still counts as better.
-      auto ranked = [&] {
-        std::vector<double> v;
-        for (int q : around) v.push_back(std::round(quad_sj(m, q) * 1e3) / 1e3);
-        std::sort(v.begin(), v.end());
-        return v;
-      };
-      const std::vector<double> before = ranked();
-      std::array<Vec2, 6> saved;
-      for (int k = 0; k < 6; ++k) saved[k] = m.points[hex[k]];
-      auto relink = [&](const std::array<int, 4>& n1, const std::array<int, 4>& n2) {
-        for (int v : hex) inc.remove(v, q1), inc.remove(v, q2);
-        m.quads[q1] = n1, m.quads[q2] = n2;
-        for (int v : n1) inc.quads[v].push_back(q1);
-        for (int v : n2) inc.quads[v].push_back(q2);
-      };
-      std::vector<double> best = before;
-      int best_option = -1;
-      std::array<Vec2, 6> best_points = saved;
-      const std::array<std::array<std::array<int, 4>, 2>, 2> options = {{{{{a, b, x, c}, {c, d, i, a}}},
-                                                                          {{{b, x, c, d}, {d, i, a, b}}}}};
-      for (int o = 0; o < 2; ++o) {
-        relink(options[o][0], options[o][1]);
-        // The new quads usually start folded: untangle the free nodes by
-        // plain averaging over their quad edges first.
-        for (int round = 0; round < 6; ++round)
-          for (int v : hex) {
-            if (fixed[v]) continue;
-            Vec2 sum = Vec2::Zero();
-            int count = 0;
-            for (int q : inc.quads[v]) {
-              const auto& Q = m.quads[q];
-              const int kk = corner_of(Q, v);
-              sum += m.points[Q[(kk + 1) % 4]] + m.points[Q[(kk + 3) % 4]];
-              count += 2;
-            }
-            m.points[v] = sum / count;
-          }
-        for (int round = 0; round < 3; ++round)
-          for (int k = 0; k < 6; ++k)
-            if (!fixed[hex[k]]) {
-              double scale = 0;
-              for (int q : inc.quads[hex[k]]) {
-                const auto& Q = m.quads[q];
-                const int kk = corner_of(Q, hex[k]);
-                scale += (m.points[Q[(kk + 1) % 4]] - m.points[hex[k]]).norm();
-              }
-              scale /= static_cast<double>(inc.quads[hex[k]].size());
-              // Max-min from wherever the averaging left it, folded or not:
-              // the swap is judged (and refused if still folded) below.
-              optimize_node(m, hex[k], inc.quads[hex[k]], scale);
-            }
-        std::vector<double> after = ranked();
-        if (after.front() > 0.0 && after > best) {
-          best = std::move(after), best_option = o;
-          for (int k = 0; k < 6; ++k) best_points[k] = m.points[hex[k]];
-        }
-        relink(A, B);
-        for (int k = 0; k < 6; ++k) m.points[hex[k]] = saved[k];
+      if (!try_swap(m, fixed, inc, q1, q2, i)) break;
+    }
+  }
+}
+
+// Any quad still below `threshold` in scaled Jacobian: a diagonal swap
+// across each of its edges shared with another quad is tried (topology the
+// smoother cannot reach). Chamber quads (all nodes fixed) keep theirs; a free
+// node keeps at least 3 quads. Bounded: one sweep over the quads.
+void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc, double threshold) {
+  auto all_fixed = [&](int q) {
+    for (int v : m.quads[q])
+      if (!fixed[v]) return false;
+    return true;
+  };
+  for (int q = 0; q < static_cast<int>(m.quads.size()); ++q) {
+    if (quad_sj(m, q) >= threshold || all_fixed(q)) continue;
+    for (int k = 0; k < 4; ++k) {
+      const auto& A = m.quads[q];
+      const int u = A[k], x = A[(k + 3) % 4];  // A = (u, a, b, x)
+      int other = -1;
+      for (int qb : inc.quads[u]) {
+        const auto& B = m.quads[qb];
+        if (qb != q && B[(corner_of(B, u) + 1) % 4] == x) other = qb;  // B = (u, x, c, d)
       }
-      if (best_option < 0) break;
-      relink(options[best_option][0], options[best_option][1]);
-      for (int k = 0; k < 6; ++k) m.points[hex[k]] = best_points[k];
+      if (other < 0 || all_fixed(other)) continue;
+      const auto keeps = [&](int v) { return inc.quads[v].size() >= (fixed[v] ? 2u : 4u); };
+      if (!keeps(u) || !keeps(x)) continue;
+      if (try_swap(m, fixed, inc, q, other, u)) break;
     }
   }
 }
@@ -198,10 +237,51 @@ double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
   return w;
 }
 
-absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<SegmentMidpoint>& given,
-                                           const CancelToken* cancel) {
+std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<bool>& pairable, double min_sj) {
+  const int nt = static_cast<int>(tri.triangles.size());
+  std::vector<int> partner(nt, -1);
+  // Each interior edge once: the two triangles and the quad they would make.
+  struct Candidate {
+    double sj;
+    int t1, t2;
+  };
+  std::vector<Candidate> candidates;
+  std::unordered_map<std::uint64_t, std::pair<int, int>> first_use;  // edge -> (triangle, apex corner)
+  first_use.reserve(2 * nt);
+  for (int t = 0; t < nt; ++t) {
+    if (!pairable[t]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const auto& T = tri.triangles[t];
+      const int u = T[(k + 1) % 3], v = T[(k + 2) % 3];
+      auto [it, inserted] = first_use.try_emplace(edge_key(u, v), t, k);
+      if (inserted) continue;
+      const int t1 = it->second.first;
+      const auto& T1 = tri.triangles[t1];
+      const int a = T1[it->second.second], b = T[k];
+      // t1 = (a, u', v') and t = (b, v', u'): the quad a u' b v'.
+      const int u1 = T1[(it->second.second + 1) % 3], v1 = T1[(it->second.second + 2) % 3];
+      const double sj =
+          quad_scaled_jacobian2({tri.points[a], tri.points[u1], tri.points[b], tri.points[v1]});
+      if (sj >= min_sj) candidates.push_back({sj, t1, t});
+    }
+  }
+  // Greedy, best quads first (deterministic: ties by triangle index). Any
+  // triangle left over is split into 3 quads, so no perfect matching is needed.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return x.sj != y.sj ? x.sj > y.sj : (x.t1 != y.t1 ? x.t1 < y.t1 : x.t2 < y.t2);
+  });
+  for (const Candidate& c : candidates)
+    if (partner[c.t1] < 0 && partner[c.t2] < 0) partner[c.t1] = c.t2, partner[c.t2] = c.t1;
+  return partner;
+}
+
+absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<int>& partner,
+                                           const std::vector<SegmentMidpoint>& given, const CancelToken* cancel) {
   QuadMesh2 out;
   const std::size_t nt = tri.triangles.size();
+  if (!partner.empty() && partner.size() != nt)
+    return absl::InvalidArgumentError(
+        absl::StrCat("split_into_quads: ", partner.size(), " partners for ", nt, " triangles"));
   out.points = tri.points;
   out.points.reserve(tri.points.size() + given.size() + 2 * nt);
   out.quads.reserve(3 * nt);
@@ -226,14 +306,39 @@ absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vecto
     if (cancel != nullptr && (t & 4095) == 0) {
       if (absl::Status s = cancel->check(); !s.ok()) return s;
     }
-    const auto [a, b, c] = tri.triangles[t];
-    const int mab = mid(a, b), mbc = mid(b, c), mca = mid(c, a);
+    const int other = partner.empty() ? -1 : partner[t];
+    if (other >= 0 && other < static_cast<int>(t)) continue;  // split with its partner
+    const auto& T = tri.triangles[t];
+    if (other < 0) {
+      const auto [a, b, c] = T;
+      const int mab = mid(a, b), mbc = mid(b, c), mca = mid(c, a);
+      const int g = static_cast<int>(out.points.size());
+      out.points.push_back((tri.points[a] + tri.points[b] + tri.points[c]) / 3.0);
+      out.quads.push_back({a, mab, g, mca});
+      out.quads.push_back({b, mbc, g, mab});
+      out.quads.push_back({c, mca, g, mbc});
+      for (int k = 0; k < 3; ++k) out.parent.push_back(static_cast<int>(t));
+      continue;
+    }
+    // The quad (a, u, b, v) of t = (a, u, v) and its partner (b, v, u),
+    // split into 4 through its side midpoints and its centre.
+    const auto& O = tri.triangles[other];
+    int k = 0;
+    while (k < 3 && (O[0] == T[k] || O[1] == T[k] || O[2] == T[k])) ++k;
+    if (k == 3) return absl::InvalidArgumentError(absl::StrCat("split_into_quads: triangles ", t, " and ", other,
+                                                                " are partners but share every node"));
+    const int a = T[k], u = T[(k + 1) % 3], v = T[(k + 2) % 3];
+    int b = -1;
+    for (int j = 0; j < 3; ++j)
+      if (O[j] != u && O[j] != v) b = O[j];
+    const std::array<int, 4> q = {a, u, b, v};
+    const std::array<int, 4> m = {mid(a, u), mid(u, b), mid(b, v), mid(v, a)};
     const int g = static_cast<int>(out.points.size());
-    out.points.push_back((tri.points[a] + tri.points[b] + tri.points[c]) / 3.0);
-    out.quads.push_back({a, mab, g, mca});
-    out.quads.push_back({b, mbc, g, mab});
-    out.quads.push_back({c, mca, g, mbc});
-    for (int k = 0; k < 3; ++k) out.parent.push_back(static_cast<int>(t));
+    out.points.push_back(0.25 * (tri.points[a] + tri.points[u] + tri.points[b] + tri.points[v]));
+    for (int j = 0; j < 4; ++j) {
+      out.quads.push_back({q[j], m[j], g, m[(j + 3) % 4]});
+      out.parent.push_back(static_cast<int>(t));
+    }
   }
   // A boundary segment belongs to exactly one triangle, so each given
   // midpoint is looked up exactly once.
@@ -269,10 +374,11 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
   link();
   const auto& incident = inc.quads;
   constexpr double kGoodEnough = 0.8;
-  const int swap_pass = passes / 2;
+  const int swap_pass = passes / 3;
   for (int pass = 0; pass < passes; ++pass) {
-    if (pass == swap_pass && pass > 0) {
+    if (pass > 0 && (pass == swap_pass || pass == 2 * swap_pass)) {
       swap_crowded_corners(m, fixed, inc, 50.0);
+      swap_bad_edges(m, fixed, inc, kGoodEnough);
       link();
     }
     if (cancel != nullptr) {
@@ -307,7 +413,7 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
       if (after < kGoodEnough) optimize_node(m, i, incident[i], wsum / static_cast<double>(neighbours[i].size()));
       if (m.points[i] != p) ++moved;
     }
-    if (moved == 0 && pass >= swap_pass) break;
+    if (moved == 0 && pass >= 2 * swap_pass) break;
   }
   return absl::OkStatus();
 }

@@ -1,10 +1,11 @@
 // File: split_into_quads.h
-// The all-quad step shared by every quad face (issue 5 item 3): each
-// triangle of a mesh made at twice the quad size is split into 3 quads
-// through its edge midpoints and its centroid, then the quads are smoothed.
-// Every input gives quads only, whatever its parity; a triangle with angles
-// >= a gives quads with angles >= a, an equilateral one gives 60/90/120/90
-// kites (scaled Jacobian sin 60° = 0.866).
+// The all-quad step shared by every quad face (issue 5 item 3), on a
+// triangle mesh made at twice the quad size: adjacent triangles are paired
+// into quads where the pair makes a good one (greedy matching), each such
+// quad is split into 4 and each triangle left over into 3 (through edge
+// midpoints and centres), then the quads are smoothed. Every input gives
+// quads only, whatever its parity (no perfect matching is needed); a
+// triangle with angles >= a gives quads with angles >= a.
 //
 // Conformity across faces: a boundary segment's midpoint is not invented
 // here but given by the caller (the shared discretization's node between
@@ -34,14 +35,25 @@ struct SegmentMidpoint {
   Vec2 point = Vec2::Zero();
 };
 
-// @param[in] tri    counter-clockwise triangles
-// @param[in] given  midpoints to use instead of the exact ones; the i-th
-//                   becomes point tri.points.size() + i of the result
+// Pairs of adjacent triangles to merge into one quad before the split: a
+// greedy matching over interior edges, best quad (scaled Jacobian) first,
+// only pairs whose quad reaches min_sj and whose triangles are both pairable.
+// @return #triangles: the partner of each triangle, or -1.
+std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<bool>& pairable, double min_sj);
+
+// @param[in] tri      counter-clockwise triangles
+// @param[in] partner  empty, or pair_triangles(): a paired triangle and its
+//                     partner become one quad, split into 4 through its side
+//                     midpoints and centre (an unpaired one into 3)
+// @param[in] given    midpoints to use instead of the exact ones; the i-th
+//                     becomes point tri.points.size() + i of the result
 // @return points: tri.points (unchanged, in order), the given midpoints, the
-//   other edge midpoints (exact, the same from either side), one centroid per
-//   triangle; quads k*3 .. k*3+2 come from triangle k. InvalidArgument for a
-//   given midpoint on no triangle edge; the cancel token's status.
-absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<SegmentMidpoint>& given,
+//   other edge midpoints (exact, the same from either side), one centre per
+//   quad or unpaired triangle; parent = the (first) triangle of each quad.
+//   InvalidArgument for a given midpoint on no triangle edge or bad
+//   partners; the cancel token's status.
+absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<int>& partner,
+                                           const std::vector<SegmentMidpoint>& given,
                                            const CancelToken* cancel = nullptr);
 
 // Length-weighted smoothing of the free nodes (short edges pull less), then,
