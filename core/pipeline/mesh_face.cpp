@@ -97,8 +97,11 @@ class ChartSizeField2 final : public SizeField2 {
 // geodesic paths inside the domain, never coarser than the analytic field.
 class ResidualFieldMaker {
  public:
-  ResidualFieldMaker(const SizeField2& analytic, double cap, double beta, const CancelToken* cancel)
-      : analytic_(analytic), cap_(cap), beta_(beta), cancel_(cancel) {}
+  // spacing_factor: what a loop spacing is in the mesher's units (quad
+  // faces mesh coarse loops of 2 h with triangles of kQuadInteriorFactor h).
+  ResidualFieldMaker(const SizeField2& analytic, double cap, double beta, double spacing_factor,
+                     const CancelToken* cancel)
+      : analytic_(analytic), cap_(cap), beta_(beta), spacing_factor_(spacing_factor), cancel_(cancel) {}
 
   absl::StatusOr<ResidualSizeField> make(const PlanarDomain& d) const {
     std::vector<double> sum(d.points.size(), 0.0);
@@ -111,13 +114,13 @@ class ResidualFieldMaker {
       }
     std::vector<double> node_sizes(d.points.size());
     for (std::size_t i = 0; i < d.points.size(); ++i)
-      node_sizes[i] = count[i] > 0 ? sum[i] / count[i] : analytic_.size_at(d.points[i]);  // embedded source
+      node_sizes[i] = count[i] > 0 ? spacing_factor_ * sum[i] / count[i] : analytic_.size_at(d.points[i]);
     return build_residual_size_field(d, node_sizes, &analytic_, cap_, beta_, cancel_);
   }
 
  private:
   const SizeField2& analytic_;
-  double cap_, beta_;
+  double cap_, beta_, spacing_factor_;
   const CancelToken* cancel_;
 };
 
@@ -161,6 +164,9 @@ struct ZonedMesh2 {
   TriMesh2 mesh;
   std::vector<Zone> zones;
   std::vector<int> source_of_point;
+  // #triangles: which triangles may pair into one quad (same value), -1 for
+  // none; a chamber's layer is a group of its own, so its quads stay layered.
+  std::vector<int> pair_group;
 };
 
 // Appends one residual domain's mesh; its loop (and embedded) points are
@@ -179,6 +185,7 @@ void append_residual(const TriMesh2& m2, const std::vector<int>& global, ZonedMe
   for (const auto& t : m2.triangles) {
     out.mesh.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
     out.zones.push_back(Zone::kResidual);
+    out.pair_group.push_back(0);
   }
 }
 
@@ -244,6 +251,8 @@ absl::StatusOr<ZonedMesh2> mesh_with_chambers(const FaceLoops& loops, const std:
   out.source_of_point.insert(out.source_of_point.end(), cm.source_of_node.begin(), cm.source_of_node.end());
   for (const auto& t : cm.triangles) out.mesh.triangles.push_back(t);
   out.zones.assign(cm.triangles.size(), Zone::kChamber);
+  for (std::size_t t = 0; t < cm.triangles.size(); ++t)
+    out.pair_group.push_back(1 + cm.chamber_of[t] * 4096 + cm.layer_of[t]);
   embed_lost_sources(chambers, cm, domains, out);
   for (const ResidualDomain& rd : domains) {
     BICAMERAL_ASSIGN_OR_RETURN(const ResidualSizeField size, residual_field.make(rd.domain));
@@ -330,10 +339,9 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
       given.push_back({first + k, first + (k + 1) % n, chart.to_2d(coarse.midpoints[first + k].point)});
     first += n;
   }
-  // Residual triangles pair into quads; chamber triangles keep their layers.
-  std::vector<bool> pairable(tri.mesh.triangles.size());
-  for (std::size_t t = 0; t < pairable.size(); ++t) pairable[t] = tri.zones[t] == Zone::kResidual;
-  const std::vector<int> partner = pair_triangles(tri.mesh, pairable, kQuadPairMinSj);
+  // Triangles pair into quads within their group: the residual, or one layer
+  // of one chamber (a ring of triangles becomes a ring of quads).
+  const std::vector<int> partner = pair_triangles(tri.mesh, tri.pair_group, kQuadPairMinSj);
   BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, partner, given, cancel));
   const int nt = static_cast<int>(tri.mesh.points.size());
   const int ng = static_cast<int>(given.size());
@@ -415,11 +423,15 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   double min_stretch = 1.0;
   for (std::size_t i = 0; i < loops.boundary_nodes; ++i)
     min_stretch = std::min(min_stretch, chart->stretch_at(loops.domain.points[i]));
-  const double beta = prepared.sizing.beta > 1.0 ? prepared.sizing.beta : kDefaultBeta;
+  // In a quad face the bound holds for the quads: sizes and distances in
+  // triangle units are kQuadInteriorFactor times larger, so the gradient is
+  // too (beta^factor).
+  const double beta = std::pow(prepared.sizing.beta > 1.0 ? prepared.sizing.beta : kDefaultBeta,
+                               quads ? kQuadInteriorFactor : 1.0);
   const ResidualFieldMaker residual_field(layered_size ? static_cast<const SizeField2&>(*layered_size) : size,
                                           (quads ? kQuadInteriorFactor : 1.0) * prepared.sizing.global_size /
                                               std::max(min_stretch, 1e-12),
-                                          beta, cancel);
+                                          beta, quads ? kQuadInteriorFactor / 2 : 1.0, cancel);
   ZonedMesh2 zoned;
   if (chambers.empty()) {
     auto field = residual_field.make(loops.domain);
@@ -430,6 +442,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
       return absl::Status(mesh2.status().code(), absl::StrFormat("face %d: %s", face.id, mesh2.status().message()));
     zoned.mesh = *std::move(mesh2);
     zoned.zones.assign(zoned.mesh.triangles.size(), Zone::kResidual);
+    zoned.pair_group.assign(zoned.mesh.triangles.size(), 0);
     zoned.source_of_point.assign(zoned.mesh.points.size(), -1);
     for (std::size_t k = 0; k < loops.embedded_source.size(); ++k)
       zoned.source_of_point[loops.boundary_nodes + k] = loops.embedded_source[k];

@@ -28,7 +28,7 @@ absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, c
                                                      options.front.max_points, " nodes"));
   }
   const std::vector<int> partner =
-      pair_triangles(*tri, std::vector<bool>(tri->triangles.size(), true), options.pair_min_sj);
+      pair_triangles(*tri, std::vector<int>(tri->triangles.size(), 0), options.pair_min_sj);
   absl::StatusOr<QuadMesh2> split = split_into_quads(*tri, partner, {}, cancel);
   if (!split.ok()) return split.status();
   QuadMesh2& out = *split;

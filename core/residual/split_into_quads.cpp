@@ -237,7 +237,7 @@ double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
   return w;
 }
 
-std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<bool>& pairable, double min_sj) {
+std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& group, double min_sj) {
   const int nt = static_cast<int>(tri.triangles.size());
   std::vector<int> partner(nt, -1);
   // Each interior edge once: the two triangles and the quad they would make.
@@ -249,13 +249,14 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<bool>& pa
   std::unordered_map<std::uint64_t, std::pair<int, int>> first_use;  // edge -> (triangle, apex corner)
   first_use.reserve(2 * nt);
   for (int t = 0; t < nt; ++t) {
-    if (!pairable[t]) continue;
+    if (group[t] < 0) continue;
     for (int k = 0; k < 3; ++k) {
       const auto& T = tri.triangles[t];
       const int u = T[(k + 1) % 3], v = T[(k + 2) % 3];
       auto [it, inserted] = first_use.try_emplace(edge_key(u, v), t, k);
       if (inserted) continue;
       const int t1 = it->second.first;
+      if (group[t1] != group[t]) continue;
       const auto& T1 = tri.triangles[t1];
       const int a = T1[it->second.second], b = T[k];
       // t1 = (a, u', v') and t = (b, v', u'): the quad a u' b v'.

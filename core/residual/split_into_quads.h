@@ -37,9 +37,10 @@ struct SegmentMidpoint {
 
 // Pairs of adjacent triangles to merge into one quad before the split: a
 // greedy matching over interior edges, best quad (scaled Jacobian) first,
-// only pairs whose quad reaches min_sj and whose triangles are both pairable.
+// only pairs whose quad reaches min_sj and whose triangles are in the same
+// group (#triangles; -1 = never paired).
 // @return #triangles: the partner of each triangle, or -1.
-std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<bool>& pairable, double min_sj);
+std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& group, double min_sj);
 
 // @param[in] tri      counter-clockwise triangles
 // @param[in] partner  empty, or pair_triangles(): a paired triangle and its
