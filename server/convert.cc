@@ -1,6 +1,7 @@
 // File: convert.cc
 #include "server/convert.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_format.h"
@@ -181,6 +182,8 @@ void quality_to_proto(const QualityStats& q, v1::Quality* out) {
   out->set_quads(q.quads);
   out->set_inverted(q.inverted);
   out->set_degenerate(q.degenerate);
+  out->set_chamber_elements(q.chamber_elements);
+  out->set_residual_elements(q.elements - std::min(q.elements, q.chamber_elements));
   const bool quads = q.quads > 0 && q.triangles == 0;
   const MetricSummary& min_angle = quads ? q.quad.min_angle_deg : q.triangle.min_angle_deg;
   const MetricSummary& max_angle = quads ? q.quad.max_angle_deg : q.triangle.max_angle_deg;
@@ -209,10 +212,6 @@ void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out
   out->set_element_type(m.element_type == ElementType::kQuad ? v1::ELEMENT_TYPE_QUAD : v1::ELEMENT_TYPE_TRIANGLE);
   out->set_mesh_seconds(in.seconds);
   quality_to_proto(in.quality, out->mutable_quality());
-  std::uint64_t chamber = 0;
-  for (Zone z : m.zones) chamber += z == Zone::kChamber;
-  out->mutable_quality()->set_chamber_elements(chamber);
-  out->mutable_quality()->set_residual_elements(m.zones.size() - chamber);
   if (statistics_only) return;
   out->mutable_node_ids()->Reserve(static_cast<int>(m.node_ids.size()));
   for (auto id : m.node_ids) out->add_node_ids(static_cast<std::uint64_t>(id));

@@ -84,6 +84,8 @@ ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(cons
     for (auto* v : {&s.tri_min_angle, &s.tri_max_angle, &s.tri_gamma, &s.tri_aspect}) v->reserve(ne);
   }
   stats.elements = ne;
+  stats.chamber_elements = 0;
+  for (Zone z : mesh.zones) stats.chamber_elements += z == Zone::kChamber;
   (quad ? stats.quads : stats.triangles) = ne;
   for (std::size_t e = 0; e < ne; ++e) {
     const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];

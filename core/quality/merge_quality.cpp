@@ -79,6 +79,7 @@ void merge_into(QualityStats& total, const QualityStats& face) {
   }
   if (!has_elements(face)) return;
   total.elements += face.elements;
+  total.chamber_elements += face.chamber_elements;
   total.triangles += face.triangles;
   total.quads += face.quads;
   total.inverted += face.inverted;

@@ -99,6 +99,9 @@ struct QualityStats {
   TriangleQuality triangle;
   QuadQuality quad;
 
+  // Elements in a local chamber (zone 1); the rest are residual.
+  std::uint64_t chamber_elements = 0;
+
   // Size conformity. `chamber`: edges touching at least one element of a
   // local chamber; `far_field`: edges whose elements are all residual.
   ZoneConformity chamber;

@@ -215,6 +215,26 @@ TEST_F(ServerTest, QuadRequestStreamsQuadsOnly) {
   EXPECT_GT(elements, 500u);
 }
 
+TEST_F(ServerTest, SummaryCountsChamberAndResidualElements) {
+  v1::MeshRequest request = request_for("l_bracket.msh", 5.0);
+  v1::LocalControl* c = request.mutable_sizing()->add_local_controls();
+  c->set_kind(v1::SOURCE_KIND_EDGE_POINT);
+  c->mutable_location()->set_x(40);
+  c->set_local_size(0.5);
+  c->set_radius(4);
+  CallResult r = call(server_->address(), request);
+  ASSERT_TRUE(r.status.ok()) << r.status.error_message();
+  std::uint64_t chamber = 0, residual = 0;
+  for (const auto& e : r.events)
+    if (e.has_face()) chamber += e.face().quality().chamber_elements(), residual += e.face().quality().residual_elements();
+  ASSERT_TRUE(r.events.back().has_summary());
+  const v1::Quality& total = r.events.back().summary().quality();
+  EXPECT_GT(chamber, 0u);
+  EXPECT_EQ(total.chamber_elements(), chamber);
+  EXPECT_EQ(total.residual_elements(), residual);
+  EXPECT_EQ(total.chamber_elements() + total.residual_elements(), total.elements());
+}
+
 TEST_F(ServerTest, QuadTransitionLayersAreUnimplementedNamingTheField) {
   v1::MeshRequest r = unit_square();
   r.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_QUAD);

@@ -221,6 +221,7 @@ TEST(MeshSurface, QuadFaceWithAChamberKeepsTheChamberAndTheTargets) {
       shortest = std::min(shortest, (f.nodes[f.elements[4 * e + k]] - f.nodes[f.elements[4 * e + (k + 1) % 4]]).norm());
   }
   EXPECT_GT(chamber, 100u);
+  EXPECT_EQ(m.faces[0].quality.chamber_elements, chamber);
   // Kites of a split 2 s_l triangle: sides s_l and s_l / √3.
   EXPECT_GT(shortest, 0.5 / std::sqrt(3.0) * 0.8);
 }
