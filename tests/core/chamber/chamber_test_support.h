@@ -69,9 +69,11 @@ struct Meshed {
   std::vector<FaceResult> faces;
 };
 
-inline Meshed run(const Surface& surface, double global_size, std::vector<LocalControl> controls) {
+inline Meshed run(const Surface& surface, double global_size, std::vector<LocalControl> controls,
+                  ElementType element = ElementType::kTriangle) {
   SizingRequest sizing;
   sizing.global_size = global_size;
+  sizing.element_type = element;
   sizing.local_controls = std::move(controls);
   Meshed out;
   auto prepared = prepare_surface(surface, sizing, {}, PipelineLimits{});

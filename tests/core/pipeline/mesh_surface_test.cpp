@@ -222,8 +222,60 @@ TEST(MeshSurface, QuadFaceWithAChamberKeepsTheChamberAndTheTargets) {
   }
   EXPECT_GT(chamber, 100u);
   EXPECT_EQ(m.faces[0].quality.chamber_elements, chamber);
-  // Kites of a split 2 s_l triangle: sides s_l and s_l / √3.
-  EXPECT_GT(shortest, 0.5 / std::sqrt(3.0) * 0.8);
+  // Squares of side s_l: a right-triangle lattice at 2 s_l, each cell split in 4.
+  EXPECT_GT(shortest, 0.5 * 0.8);
+}
+
+// Issue 4's quad chamber targets: scaled Jacobian >= 0.9 for at least 95%
+// of the chamber's quads, none below 0.5 (the plate lies in z = 0).
+void expect_square_chambers(const Meshed& m) {
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& f = m.faces[0].mesh;
+  ASSERT_EQ(f.element_type, ElementType::kQuad);
+  std::size_t chamber = 0, good = 0;
+  double worst = 1;
+  for (std::size_t e = 0; e < f.element_count(); ++e) {
+    if (f.zones[e] != Zone::kChamber) continue;
+    double sj = 1;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = f.nodes[f.elements[4 * e + k]];
+      const Vec3 a = f.nodes[f.elements[4 * e + (k + 1) % 4]] - p, b = f.nodes[f.elements[4 * e + (k + 3) % 4]] - p;
+      sj = std::min(sj, a.cross(b).z() / (a.norm() * b.norm()));
+    }
+    ++chamber;
+    good += sj >= 0.9;
+    worst = std::min(worst, sj);
+  }
+  ASSERT_GT(chamber, 50u);
+  EXPECT_GE(static_cast<double>(good) / chamber, 0.95) << good << " of " << chamber;
+  EXPECT_GE(worst, 0.5);
+}
+
+LocalControl plate_control(SourceKind kind, Vec3 at, double radius = 5) {
+  LocalControl c;
+  c.kind = kind;
+  c.location = at;
+  c.local_size = 0.5;
+  c.radius = radius;
+  return c;
+}
+
+TEST(MeshSurface, QuadChambersAreSquares) {
+  LocalControl fibonacci = plate_control(SourceKind::kFacePoint, {50, 50, 0}, 10);
+  fibonacci.layer_function = LayerFunction::kFibonacci;
+  fibonacci.layer_count = 6;
+  const std::vector<std::pair<std::string, std::vector<LocalControl>>> cases = {
+      {"interior point", {plate_control(SourceKind::kFacePoint, {50, 50, 0})}},
+      {"90-degree corner", {plate_control(SourceKind::kFaceVertex, {100, 0, 0})}},
+      {"edge point", {plate_control(SourceKind::kEdgePoint, {50, 0, 0})}},
+      {"colliding", {plate_control(SourceKind::kFacePoint, {40, 50, 0}), plate_control(SourceKind::kFacePoint, {52, 50, 0})}},
+      {"fibonacci", {fibonacci}}};
+  for (const auto& [name, controls] : cases) {
+    SCOPED_TRACE(name);
+    Meshed m = mesh_sample("plate.msh", 8.0, {}, ElementType::kQuad, controls);
+    expect_valid_quads(m);
+    expect_square_chambers(m);
+  }
 }
 
 // The residual chamber's field is H-shock limited (beta 1.4 by default). The
