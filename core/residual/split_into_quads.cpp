@@ -226,13 +226,19 @@ void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc
 }  // namespace
 
 double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
+  // Each side once (the smoother's inner loop): corner k sees side k leaving
+  // and side k - 1 arriving.
+  std::array<Vec2, 4> e;
+  std::array<double, 4> l;
+  for (int k = 0; k < 4; ++k) {
+    e[k] = q[(k + 1) % 4] - q[k];
+    l[k] = e[k].norm();
+    if (!(l[k] > 0.0)) return -1.0;
+  }
   double w = 1.0;
   for (int k = 0; k < 4; ++k) {
-    const Vec2 e1 = q[(k + 1) % 4] - q[k];
-    const Vec2 e2 = q[(k + 3) % 4] - q[k];
-    const double l = e1.norm() * e2.norm();
-    if (!(l > 0.0)) return -1.0;
-    w = std::min(w, cross2(e1, e2) / l);
+    const Vec2& prev = e[(k + 3) % 4];
+    w = std::min(w, (prev.x() * e[k].y() - prev.y() * e[k].x()) / (l[k] * l[(k + 3) % 4]));
   }
   return w;
 }
@@ -376,18 +382,23 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
   const auto& incident = inc.quads;
   constexpr double kGoodEnough = 0.8;
   const int swap_pass = passes / 3;
+  // Active set: a node is revisited only if it or a neighbour moved in the
+  // previous pass (or the topology changed).
+  std::vector<char> active(n, 1);
   for (int pass = 0; pass < passes; ++pass) {
     if (pass > 0 && (pass == swap_pass || pass == 2 * swap_pass)) {
       swap_crowded_corners(m, fixed, inc, 50.0);
       swap_bad_edges(m, fixed, inc, kGoodEnough);
       link();
+      std::fill(active.begin(), active.end(), 1);
     }
     if (cancel != nullptr) {
       if (absl::Status s = cancel->check(); !s.ok()) return s;
     }
     int moved = 0;
+    std::vector<char> next(n, 0);
     for (int i = 0; i < n; ++i) {
-      if (fixed[i] || neighbours[i].empty()) continue;
+      if (fixed[i] || neighbours[i].empty() || !active[i]) continue;
       if (cancel != nullptr && (i & 4095) == 0) {
         if (absl::Status s = cancel->check(); !s.ok()) return s;
       }
@@ -412,8 +423,13 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
         after = before;
       }
       if (after < kGoodEnough) optimize_node(m, i, incident[i], wsum / static_cast<double>(neighbours[i].size()));
-      if (m.points[i] != p) ++moved;
+      if (m.points[i] != p) {
+        ++moved;
+        next[i] = 1;
+        for (int j : neighbours[i]) next[j] = 1;
+      }
     }
+    active.swap(next);
     if (moved == 0 && pass >= 2 * swap_pass) break;
   }
   return absl::OkStatus();
