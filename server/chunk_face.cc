@@ -46,6 +46,7 @@ std::vector<v1::FaceMesh> chunk_face(v1::FaceMesh face, std::size_t chunk_bytes)
     if (face.zones_size() > 0) copy_range(face.zones(), e0, e1, c.mutable_zones());
     if (k + 1 == chunks) {
       *c.mutable_quality() = face.quality();
+      if (face.has_fidelity()) *c.mutable_fidelity() = face.fidelity();
       c.set_mesh_seconds(face.mesh_seconds());
     }
     out.push_back(std::move(c));
@@ -64,6 +65,7 @@ void append_chunk(const v1::FaceMesh& chunk, v1::FaceMesh* face) {
   face->mutable_elements()->MergeFrom(chunk.elements());
   face->mutable_zones()->MergeFrom(chunk.zones());
   if (chunk.has_quality()) *face->mutable_quality() = chunk.quality();
+  if (chunk.has_fidelity()) *face->mutable_fidelity() = chunk.fidelity();
   if (chunk.mesh_seconds() > 0) face->set_mesh_seconds(chunk.mesh_seconds());
   face->set_chunk(chunk.chunk());
   face->set_chunks(chunk.chunks());

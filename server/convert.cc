@@ -206,12 +206,27 @@ void quality_to_proto(const QualityStats& q, v1::Quality* out) {
   histogram_to_proto(q.quad.scaled_jacobian_histogram, out->mutable_scaled_jacobian_histogram());
 }
 
+void fidelity_to_proto(const ChartFidelity& f, v1::Fidelity* out) {
+  out->set_bounding_box_diagonal(f.bounding_box_diagonal);
+  out->set_max_node_distance(f.max_node_distance);
+  out->set_max_node_distance_relative(f.max_node_distance_relative);
+  out->set_max_vertex_distance(f.max_vertex_distance);
+  out->set_max_vertex_distance_relative(f.max_vertex_distance_relative);
+  out->set_chart_triangles(f.triangles);
+  out->set_flipped_chart_triangles(f.flipped_triangles);
+  out->set_max_angle_distortion(f.max_angle_distortion);
+  out->set_mean_angle_distortion(f.mean_angle_distortion);
+  out->set_max_area_distortion(f.max_area_distortion);
+  out->set_mean_area_distortion(f.mean_area_distortion);
+}
+
 void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out) {
   const FaceMesh& m = in.mesh;
   out->set_face_id(m.face_id);
   out->set_element_type(m.element_type == ElementType::kQuad ? v1::ELEMENT_TYPE_QUAD : v1::ELEMENT_TYPE_TRIANGLE);
   out->set_mesh_seconds(in.seconds);
   quality_to_proto(in.quality, out->mutable_quality());
+  if (in.curved) fidelity_to_proto(in.fidelity, out->mutable_fidelity());
   if (statistics_only) return;
   out->mutable_node_ids()->Reserve(static_cast<int>(m.node_ids.size()));
   for (auto id : m.node_ids) out->add_node_ids(static_cast<std::uint64_t>(id));
@@ -251,6 +266,8 @@ void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::S
   out->set_elements(in.elements);
   out->set_wall_seconds(in.wall_seconds);
   quality_to_proto(in.quality, out->mutable_quality());
+  out->set_curved_faces(static_cast<std::uint32_t>(in.curved_faces));
+  if (in.curved_faces > 0) fidelity_to_proto(in.fidelity, out->mutable_fidelity());
 }
 
 absl::StatusOr<FaceMesh> face_from_proto(const v1::FaceMesh& in) {

@@ -20,6 +20,7 @@ class PlanarChart final : public FaceChart {
   Vec3 to_3d(const Vec2& q) const override { return frame_.to_3d(q); }
   Vec3 normal_at(const Vec3&) const override { return frame_.normal; }
   double stretch_at(const Vec2&) const override { return 1.0; }
+  bool planar() const override { return true; }
 
  private:
   PlanarFrame frame_;

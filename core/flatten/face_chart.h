@@ -27,6 +27,9 @@ class FaceChart {
   // Length on the surface of a unit step in the chart at q (1 for planar
   // faces): a size h in 3D is h / stretch_at(q) in the chart.
   virtual double stretch_at(const Vec2& q) const = 0;
+  // True for a face's own plane: the chart is exact (no distortion, nodes on
+  // the face by construction), so there is no fidelity to measure.
+  virtual bool planar() const { return false; }
 };
 
 // The chart of one face: its plane when the face is planar (no solve), else

@@ -469,6 +469,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   result.quality = measure_quality(
       result.mesh, [&](const Vec3& p) { return layered ? layered->size_at(p) : prepared.size_field->size_at(p); },
       [&](const Vec3& p) { return chart->normal_at(p); });
+  if (!chart->planar()) {
+    result.curved = true;
+    result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, *chart);
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

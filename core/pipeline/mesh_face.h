@@ -5,6 +5,7 @@
 #pragma once
 
 #include "absl/status/statusor.h"
+#include "core/flatten/measure_fidelity.h"
 #include "core/mesh/face_mesh.h"
 #include "core/pipeline/prepared_surface.h"
 #include "core/quality/quality_stats.h"
@@ -14,6 +15,10 @@ namespace bicameral {
 struct FaceResult {
   FaceMesh mesh;
   QualityStats quality;
+  // Geometric fidelity and chart distortion (curved faces only: a planar
+  // face's chart is its own plane, exact by construction).
+  bool curved = false;
+  ChartFidelity fidelity;
   double seconds = 0;  // wall time of this face's job
 };
 

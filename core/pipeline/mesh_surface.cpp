@@ -1,6 +1,8 @@
 // File: mesh_surface.cpp
 #include "core/pipeline/mesh_surface.h"
 
+#include <algorithm>
+
 #include <atomic>
 #include <mutex>
 
@@ -19,6 +21,25 @@ void SummaryBuilder::add(const FaceResult& face) {
   for (std::int64_t id : face.mesh.node_ids)
     if (id >= boundary_nodes_) ++interior_nodes_;
   merge_into(summary_.quality, face.quality);
+  if (face.curved) {
+    ChartFidelity& w = summary_.fidelity;
+    const ChartFidelity& f = face.fidelity;
+    if (summary_.curved_faces++ == 0) {
+      w = f;
+    } else {
+      w.bounding_box_diagonal = std::max(w.bounding_box_diagonal, f.bounding_box_diagonal);
+      w.max_node_distance = std::max(w.max_node_distance, f.max_node_distance);
+      w.max_node_distance_relative = std::max(w.max_node_distance_relative, f.max_node_distance_relative);
+      w.max_vertex_distance = std::max(w.max_vertex_distance, f.max_vertex_distance);
+      w.max_vertex_distance_relative = std::max(w.max_vertex_distance_relative, f.max_vertex_distance_relative);
+      w.triangles += f.triangles;
+      w.flipped_triangles += f.flipped_triangles;
+      w.max_angle_distortion = std::max(w.max_angle_distortion, f.max_angle_distortion);
+      w.mean_angle_distortion = std::max(w.mean_angle_distortion, f.mean_angle_distortion);
+      w.max_area_distortion = std::max(w.max_area_distortion, f.max_area_distortion);
+      w.mean_area_distortion = std::max(w.mean_area_distortion, f.mean_area_distortion);
+    }
+  }
 }
 
 SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {

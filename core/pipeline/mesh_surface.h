@@ -17,6 +17,10 @@ struct SurfaceSummary {
   std::uint64_t nodes = 0;     // unique nodes over all faces
   std::uint64_t elements = 0;
   QualityStats quality;        // merged over all faces
+  // Worst over the curved faces (each field its own largest value: the
+  // *_distortion means are the largest face mean); curved_faces = 0: none.
+  int curved_faces = 0;
+  ChartFidelity fidelity;
   double wall_seconds = 0;
 };
 

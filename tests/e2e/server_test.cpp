@@ -235,6 +235,36 @@ TEST_F(ServerTest, SummaryCountsChamberAndResidualElements) {
   EXPECT_EQ(total.chamber_elements() + total.residual_elements(), total.elements());
 }
 
+TEST_F(ServerTest, CurvedFacesCarryFidelityAndPlanarFacesDoNot) {
+  CallResult r = call(server_->address(), request_for("curved_plate.msh", 4.0));
+  ASSERT_TRUE(r.status.ok()) << r.status.error_message();
+  int faces = 0;
+  for (const auto& e : r.events)
+    if (e.has_face()) {
+      ++faces;
+      ASSERT_TRUE(e.face().has_fidelity());
+      const v1::Fidelity& f = e.face().fidelity();
+      EXPECT_LT(f.max_node_distance_relative(), 1e-6);  // nodes on the input surface
+      EXPECT_GT(f.max_vertex_distance(), 0.0);           // flat elements over a curved input
+      EXPECT_LT(f.max_vertex_distance(), 0.5 * 4.0);
+      EXPECT_GT(f.chart_triangles(), 0u);
+      EXPECT_EQ(f.flipped_chart_triangles(), 0u);
+      EXPECT_GE(f.max_angle_distortion(), 1.0);
+      EXPECT_GE(f.max_area_distortion(), 1.0);
+    }
+  EXPECT_EQ(faces, 1);
+  ASSERT_TRUE(r.events.back().has_summary());
+  EXPECT_EQ(r.events.back().summary().curved_faces(), 1u);
+  EXPECT_TRUE(r.events.back().summary().has_fidelity());
+
+  CallResult planar = call(server_->address(), request_for("box.msh", 4.0));
+  ASSERT_TRUE(planar.status.ok()) << planar.status.error_message();
+  for (const auto& e : planar.events)
+    if (e.has_face()) EXPECT_FALSE(e.face().has_fidelity());
+  EXPECT_EQ(planar.events.back().summary().curved_faces(), 0u);
+  EXPECT_FALSE(planar.events.back().summary().has_fidelity());
+}
+
 TEST_F(ServerTest, QuadTransitionLayersAreUnimplementedNamingTheField) {
   v1::MeshRequest r = unit_square();
   r.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_QUAD);
