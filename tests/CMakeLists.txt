@@ -1,11 +1,16 @@
 # bicameral_test(NAME name SOURCES ... LIBS ...): one GoogleTest binary, each
 # TEST its own ctest entry. Tests find sample parts under tests/data.
+# LABELS: ctest labels of every test of the binary (the tsan preset runs "server").
 function(bicameral_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE BICAMERAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60)
+  if(T_LABELS)
+    gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 foreach(stage geom io validate topology sizing boundary front quality chamber residual smooth flatten pipeline)
