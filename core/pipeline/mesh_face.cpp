@@ -424,8 +424,12 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     layered_size = std::make_unique<ScaledSizeField2>(*layered_exact, factor);
   }
 
-  // The cap of the residual field in chart units: s_g at the most stretched
-  // loop node (the analytic field caps it exactly everywhere else).
+  // The cap of the residual field in chart units: the largest size asked
+  // for (s_g, or a reverse control's coarser local size) at the most
+  // stretched loop node; the analytic field caps it exactly everywhere.
+  double largest = prepared.sizing.global_size;
+  for (const LocalControl& c : prepared.sizing.local_controls)
+    largest = std::max({largest, c.local_size, c.chamber_end_size});
   double min_stretch = 1.0;
   for (std::size_t i = 0; i < loops.boundary_nodes; ++i)
     min_stretch = std::min(min_stretch, chart->stretch_at(loops.domain.points[i]));
@@ -435,7 +439,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const double beta = std::pow(prepared.sizing.beta > 1.0 ? prepared.sizing.beta : kDefaultBeta,
                                quads ? kQuadInteriorFactor : 1.0);
   const ResidualFieldMaker residual_field(layered_size ? static_cast<const SizeField2&>(*layered_size) : size,
-                                          (quads ? kQuadInteriorFactor : 1.0) * prepared.sizing.global_size /
+                                          (quads ? kQuadInteriorFactor : 1.0) * largest /
                                               std::max(min_stretch, 1e-12),
                                           beta, quads ? kQuadInteriorFactor / 2 : 1.0, cancel);
   ZonedMesh2 zoned;

@@ -278,6 +278,24 @@ TEST(MeshSurface, QuadChambersAreSquares) {
   }
 }
 
+// A reverse control (local size 8 over a global 2) coarsens its zone: the
+// residual field's cap is the largest size asked for, not s_g, else the
+// whole transition collapses to s_g (that bug made 5126 elements and 17°).
+TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
+  LocalControl c;
+  c.kind = SourceKind::kFacePoint;
+  c.location = Vec3(50, 50, 0);
+  c.local_size = 8;
+  c.radius = 20;
+  Meshed m = mesh_sample("plate.msh", 2.0, {}, ElementType::kTriangle, {c});
+  ASSERT_EQ(m.faces.size(), 1u);
+  const QualityStats& q = m.faces[0].quality;
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_GE(q.triangle.min_angle_deg.min, 35.0);
+  EXPECT_GE(q.far_field.share(), 0.95);
+  EXPECT_LT(m.faces[0].mesh.element_count(), 1500u);  // all at s_g would be ~2900
+}
+
 // The residual chamber's field is H-shock limited (beta 1.4 by default). The
 // issue's target is a neighbour ratio (sqrt of the area ratio) within
 // beta + 10% = 1.54; the colliding case reaches 1.59 where a near-right
