@@ -408,11 +408,12 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   front.smoothing_passes = prepared.options.smoothing ? 6 : 0;
   std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
   // In a quad face every chamber is a lattice of right triangles at twice
-  // the size: a square cell's two triangles share a layer, pair into one
-  // quad, and its split gives 4 squares of side s_l.
+  // the size: a cell's two triangles share a layer, pair into one quad, and
+  // its split gives 4 quads (squares of side s_l for even layers; graded
+  // layers give rectangles, core/chamber/chamber_template.cpp).
   for (LocalChamber& c : chambers) {
     c.size *= factor, c.end_size *= factor;
-    if (quads) c.triangle_shape = TriangleShape::kRight;
+    if (quads) c.triangle_shape = TriangleShape::kRight, c.layer_count /= 2;  // even: prepare_surface checked
   }
   // Layered chambers bring their own spacing (nullptr when there are none).
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<ChamberSizeField> layered,

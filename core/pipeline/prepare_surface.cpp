@@ -20,7 +20,8 @@ namespace {
 // circle and square zones and the lattice direction; quad faces are the
 // triangle mesh at twice the size split into quads (core/residual), chambers
 // included. Still refused: quad transition layers (rows of quads beyond R
-// need a paving front, not a split), and layer functions of edge-based
+// need a paving front, not a split), graded layers or size functions on
+// right-triangle lattices (quad chambers), and layer functions of edge-based
 // chambers: their layers start from the boundary nodes, which the edge size
 // law spaces at s_l (or g) and which the neighbour face shares, so layers at
 // other radii would need the boundary discretization itself to place nodes
@@ -32,6 +33,19 @@ absl::Status check_implemented(const SizingRequest& sizing) {
     if (c.transition_layers != 1)
       return absl::UnimplementedError(
           absl::StrFormat("%s.transition_layers is not implemented yet (quad transition rows beyond R)", path));
+    // Right-triangle lattices (every quad chamber, and triangle chambers on
+    // request) are evenly spaced: R / layer_count, or s_l.
+    const bool graded = c.layer_function != LayerFunction::kConstant || c.chamber_end_size > 0;
+    if (graded && (sizing.element_type == ElementType::kQuad || c.triangle_shape == TriangleShape::kRight))
+      return absl::UnimplementedError(absl::StrFormat(
+          "%s.layers / size_function: graded layers are built for equilateral triangle chambers only, not yet for "
+          "quad chambers or right-triangle chambers (their lattice is evenly spaced: use layers.count)",
+          path));
+    if (sizing.element_type == ElementType::kQuad && c.layer_count % 2 != 0)
+      return absl::UnimplementedError(absl::StrFormat(
+          "%s.layers.count = %d: quad chambers take an even layer count (each triangle layer of the lattice "
+          "splits into two rings of quads)",
+          path, c.layer_count));
     const bool layered = c.layer_function != LayerFunction::kConstant || c.layer_count != 0;
     if (layered && c.kind != SourceKind::kFacePoint)
       return absl::UnimplementedError(absl::StrFormat(

@@ -110,17 +110,36 @@ TEST(QuadChambers, Colliding) {
   check("colliding", testing::sample("plate.msh"),
         {control(SourceKind::kFacePoint, {40, 50, 0}, 0.5, 5), control(SourceKind::kFacePoint, {52, 50, 0}, 0.5, 5)});
 }
-TEST(QuadChambers, Fibonacci) {
+TEST(QuadChambers, EvenLayerCount) {
+  LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
+  c.layer_count = 10;  // 10 rings of quads, R / 10 = s_l thick
+  check("count 10", testing::sample("plate.msh"), {c});
+  c.layer_count = 7;
+  SizingRequest sizing;
+  sizing.global_size = 8;
+  sizing.element_type = ElementType::kQuad;
+  sizing.local_controls = {c};
+  const absl::Status st = prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status();
+  EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(st.message().find("sizing.local_controls[0].layers.count"), std::string::npos) << st;
+}
+
+TEST(QuadChambers, GradedLayersAreUnimplementedNamingTheField) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
   c.layer_function = LayerFunction::kFibonacci;
   c.layer_count = 6;
-  auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
-  ASSERT_EQ(m.faces.size(), 1u);
-  const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 0.5);
-  std::printf("[quad chamber] fibonacci  %zu quads, SJ min %.3f, >= 0.9: %.3f\n", s.quads, s.min_sj, s.share_09);
-  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
-  EXPECT_GE(s.share_09, 0.95);
-  EXPECT_GE(s.min_sj, 0.5);
+  SizingRequest sizing;
+  sizing.global_size = 8;
+  sizing.element_type = ElementType::kQuad;
+  sizing.local_controls = {c};
+  const absl::Status st = prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status();
+  EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(st.message().find("sizing.local_controls[0].layers"), std::string::npos) << st;
+  // The same in a triangle request with right triangles.
+  sizing.element_type = ElementType::kTriangle;
+  sizing.local_controls[0].triangle_shape = TriangleShape::kRight;
+  EXPECT_EQ(prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status().code(),
+            absl::StatusCode::kUnimplemented);
 }
 
 }  // namespace

@@ -261,15 +261,14 @@ LocalControl plate_control(SourceKind kind, Vec3 at, double radius = 5) {
 }
 
 TEST(MeshSurface, QuadChambersAreSquares) {
-  LocalControl fibonacci = plate_control(SourceKind::kFacePoint, {50, 50, 0}, 10);
-  fibonacci.layer_function = LayerFunction::kFibonacci;
-  fibonacci.layer_count = 6;
+  LocalControl counted = plate_control(SourceKind::kFacePoint, {50, 50, 0}, 5);
+  counted.layer_count = 10;
   const std::vector<std::pair<std::string, std::vector<LocalControl>>> cases = {
       {"interior point", {plate_control(SourceKind::kFacePoint, {50, 50, 0})}},
       {"90-degree corner", {plate_control(SourceKind::kFaceVertex, {100, 0, 0})}},
       {"edge point", {plate_control(SourceKind::kEdgePoint, {50, 0, 0})}},
       {"colliding", {plate_control(SourceKind::kFacePoint, {40, 50, 0}), plate_control(SourceKind::kFacePoint, {52, 50, 0})}},
-      {"fibonacci", {fibonacci}}};
+      {"10 even layers", {counted}}};
   for (const auto& [name, controls] : cases) {
     SCOPED_TRACE(name);
     Meshed m = mesh_sample("plate.msh", 8.0, {}, ElementType::kQuad, controls);
