@@ -49,7 +49,6 @@ void optimize_node(QuadMesh2& m, int i, const std::vector<int>& incident, double
   }
 }
 
-
 constexpr double kPi = 3.14159265358979323846;
 
 // Interior angle of quad q at its corner k, degrees.
