@@ -392,7 +392,8 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const TopoFace& face = prepared.topology.faces.at(face_index);
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
   BICAMERAL_ASSIGN_OR_RETURN(const auto node_loops, face_loop_nodes(face, prepared.boundary));
-  // Quads: triangles at twice the size on every other boundary node, split below.
+  // Quads: triangles on every other boundary node (2 h apart; the interior at
+  // kQuadInteriorFactor h), split into quads below.
   const bool quads = prepared.sizing.element_type == ElementType::kQuad;
   const double factor = quads ? 2.0 : 1.0;
   CoarseLoops coarse;
@@ -407,10 +408,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? 6 : 0;
   std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
-  // In a quad face every chamber is a lattice of right triangles at twice
-  // the size: a cell's two triangles share a layer, pair into one quad, and
-  // its split gives 4 quads (squares of side s_l for even layers; graded
-  // layers give rectangles, core/chamber/chamber_template.cpp).
+  // In a quad face every chamber is an evenly spaced lattice of right
+  // triangles at twice the size: a square cell's two triangles share a layer,
+  // pair into one quad, and its split gives 4 squares of side s_l (graded
+  // layers are refused there by prepare_surface).
   for (LocalChamber& c : chambers) {
     c.size *= factor, c.end_size *= factor;
     if (quads) c.triangle_shape = TriangleShape::kRight, c.layer_count /= 2;  // even: prepare_surface checked
