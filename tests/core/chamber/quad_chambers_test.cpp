@@ -110,16 +110,21 @@ TEST(QuadChambers, Colliding) {
   check("colliding", testing::sample("plate.msh"),
         {control(SourceKind::kFacePoint, {40, 50, 0}, 0.5, 5), control(SourceKind::kFacePoint, {52, 50, 0}, 0.5, 5)});
 }
+// What prepare_surface says of one control on the plate at s_g 8.
+absl::Status prepare_plate(const LocalControl& c, ElementType element) {
+  SizingRequest sizing;
+  sizing.global_size = 8;
+  sizing.element_type = element;
+  sizing.local_controls = {c};
+  return prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status();
+}
+
 TEST(QuadChambers, EvenLayerCount) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
   c.layer_count = 10;  // 10 rings of quads, R / 10 = s_l thick
   check("count 10", testing::sample("plate.msh"), {c});
   c.layer_count = 7;
-  SizingRequest sizing;
-  sizing.global_size = 8;
-  sizing.element_type = ElementType::kQuad;
-  sizing.local_controls = {c};
-  const absl::Status st = prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status();
+  const absl::Status st = prepare_plate(c, ElementType::kQuad);
   EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers.count"), std::string::npos) << st;
 }
@@ -128,18 +133,12 @@ TEST(QuadChambers, GradedLayersAreUnimplementedNamingTheField) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
   c.layer_function = LayerFunction::kFibonacci;
   c.layer_count = 6;
-  SizingRequest sizing;
-  sizing.global_size = 8;
-  sizing.element_type = ElementType::kQuad;
-  sizing.local_controls = {c};
-  const absl::Status st = prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status();
+  const absl::Status st = prepare_plate(c, ElementType::kQuad);
   EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers"), std::string::npos) << st;
   // The same in a triangle request with right triangles.
-  sizing.element_type = ElementType::kTriangle;
-  sizing.local_controls[0].triangle_shape = TriangleShape::kRight;
-  EXPECT_EQ(prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{}).status().code(),
-            absl::StatusCode::kUnimplemented);
+  c.triangle_shape = TriangleShape::kRight;
+  EXPECT_EQ(prepare_plate(c, ElementType::kTriangle).code(), absl::StatusCode::kUnimplemented);
 }
 
 }  // namespace

@@ -34,6 +34,16 @@ Meshed mesh_sample(const std::string& name, double size, const MeshOptions& opti
   return out;
 }
 
+// A control on the plate: s_l 0.5 and R 5 unless given.
+LocalControl plate_control(SourceKind kind, Vec3 at, double radius = 5, double local_size = 0.5) {
+  LocalControl c;
+  c.kind = kind;
+  c.location = at;
+  c.local_size = local_size;
+  c.radius = radius;
+  return c;
+}
+
 // Area enclosed by a face's discretized boundary loops (planar faces): the
 // mesh must tile exactly this polygon with holes.
 double boundary_polygon_area(const PreparedSurface& p, int face_id) {
@@ -203,12 +213,7 @@ TEST(MeshSurface, QuadCurvedPlateStaysOnTheCylinder) {
 }
 
 TEST(MeshSurface, QuadFaceWithAChamberKeepsTheChamberAndTheTargets) {
-  LocalControl c;
-  c.kind = SourceKind::kFacePoint;
-  c.location = Vec3(50, 50, 0);
-  c.local_size = 0.5;
-  c.radius = 5;
-  Meshed m = mesh_sample("plate.msh", 4.0, {}, ElementType::kQuad, {c});
+  Meshed m = mesh_sample("plate.msh", 4.0, {}, ElementType::kQuad, {plate_control(SourceKind::kFacePoint, {50, 50, 0})});
   expect_valid_quads(m);
   ASSERT_EQ(m.faces.size(), 1u);
   const FaceMesh& f = m.faces[0].mesh;
@@ -251,15 +256,6 @@ void expect_square_chambers(const Meshed& m) {
   EXPECT_GE(worst, 0.5);
 }
 
-LocalControl plate_control(SourceKind kind, Vec3 at, double radius = 5) {
-  LocalControl c;
-  c.kind = kind;
-  c.location = at;
-  c.local_size = 0.5;
-  c.radius = radius;
-  return c;
-}
-
 TEST(MeshSurface, QuadChambersAreSquares) {
   LocalControl counted = plate_control(SourceKind::kFacePoint, {50, 50, 0}, 5);
   counted.layer_count = 10;
@@ -281,12 +277,8 @@ TEST(MeshSurface, QuadChambersAreSquares) {
 // residual field's cap is the largest size asked for, not s_g, else the
 // whole transition collapses to s_g (that bug made 5126 elements and 17°).
 TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
-  LocalControl c;
-  c.kind = SourceKind::kFacePoint;
-  c.location = Vec3(50, 50, 0);
-  c.local_size = 8;
-  c.radius = 20;
-  Meshed m = mesh_sample("plate.msh", 2.0, {}, ElementType::kTriangle, {c});
+  Meshed m = mesh_sample("plate.msh", 2.0, {}, ElementType::kTriangle,
+                         {plate_control(SourceKind::kFacePoint, {50, 50, 0}, 20, 8)});
   ASSERT_EQ(m.faces.size(), 1u);
   const QualityStats& q = m.faces[0].quality;
   EXPECT_EQ(q.inverted, 0u);
@@ -301,18 +293,10 @@ TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
 // triangle of the front's merge meets an equilateral one, so this asserts
 // 1.6 and NOTES.md carries the gap.
 TEST(MeshSurface, NeighbourSizeRatioStaysWithinBetaPlusTenPercent) {
-  auto control = [](SourceKind kind, Vec3 at) {
-    LocalControl c;
-    c.kind = kind;
-    c.location = at;
-    c.local_size = 0.5;
-    c.radius = 5;
-    return c;
-  };
   const std::vector<std::vector<LocalControl>> cases = {
-      {control(SourceKind::kFaceVertex, {100, 0, 0})},
-      {control(SourceKind::kFacePoint, {40, 50, 0}), control(SourceKind::kFacePoint, {52, 50, 0})},
-      {control(SourceKind::kEdgePoint, {50, 0, 0})}};
+      {plate_control(SourceKind::kFaceVertex, {100, 0, 0})},
+      {plate_control(SourceKind::kFacePoint, {40, 50, 0}), plate_control(SourceKind::kFacePoint, {52, 50, 0})},
+      {plate_control(SourceKind::kEdgePoint, {50, 0, 0})}};
   for (std::size_t k = 0; k < cases.size(); ++k) {
     SCOPED_TRACE("case " + std::to_string(k));
     Meshed m = mesh_sample("plate.msh", 8.0, {}, ElementType::kTriangle, cases[k]);
