@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/io/read_surface.h"
+#include "tests/core/chamber/chamber_test_support.h"
 
 namespace bicameral {
 namespace {
@@ -32,16 +33,6 @@ Meshed mesh_sample(const std::string& name, double size, const MeshOptions& opti
   absl::Status st = mesh_all_faces(**prepared, 2, nullptr, [&](FaceResult&& f) { out.faces.push_back(std::move(f)); });
   EXPECT_TRUE(st.ok()) << st;
   return out;
-}
-
-// A control on the plate: s_l 0.5 and R 5 unless given.
-LocalControl plate_control(SourceKind kind, Vec3 at, double radius = 5, double local_size = 0.5) {
-  LocalControl c;
-  c.kind = kind;
-  c.location = at;
-  c.local_size = local_size;
-  c.radius = radius;
-  return c;
 }
 
 // Area enclosed by a face's discretized boundary loops (planar faces): the
@@ -213,7 +204,7 @@ TEST(MeshSurface, QuadCurvedPlateStaysOnTheCylinder) {
 }
 
 TEST(MeshSurface, QuadFaceWithAChamberKeepsTheChamberAndTheTargets) {
-  Meshed m = mesh_sample("plate.msh", 4.0, {}, ElementType::kQuad, {plate_control(SourceKind::kFacePoint, {50, 50, 0})});
+  Meshed m = mesh_sample("plate.msh", 4.0, {}, ElementType::kQuad, {testing::control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5)});
   expect_valid_quads(m);
   ASSERT_EQ(m.faces.size(), 1u);
   const FaceMesh& f = m.faces[0].mesh;
@@ -257,13 +248,13 @@ void expect_square_chambers(const Meshed& m) {
 }
 
 TEST(MeshSurface, QuadChambersAreSquares) {
-  LocalControl counted = plate_control(SourceKind::kFacePoint, {50, 50, 0}, 5);
+  LocalControl counted = testing::control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
   counted.layer_count = 10;
   const std::vector<std::pair<std::string, std::vector<LocalControl>>> cases = {
-      {"interior point", {plate_control(SourceKind::kFacePoint, {50, 50, 0})}},
-      {"90-degree corner", {plate_control(SourceKind::kFaceVertex, {100, 0, 0})}},
-      {"edge point", {plate_control(SourceKind::kEdgePoint, {50, 0, 0})}},
-      {"colliding", {plate_control(SourceKind::kFacePoint, {40, 50, 0}), plate_control(SourceKind::kFacePoint, {52, 50, 0})}},
+      {"interior point", {testing::control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5)}},
+      {"90-degree corner", {testing::control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)}},
+      {"edge point", {testing::control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5)}},
+      {"colliding", {testing::control(SourceKind::kFacePoint, {40, 50, 0}, 0.5, 5), testing::control(SourceKind::kFacePoint, {52, 50, 0}, 0.5, 5)}},
       {"10 even layers", {counted}}};
   for (const auto& [name, controls] : cases) {
     SCOPED_TRACE(name);
@@ -278,7 +269,7 @@ TEST(MeshSurface, QuadChambersAreSquares) {
 // whole transition collapses to s_g (that bug made 5126 elements and 17°).
 TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
   Meshed m = mesh_sample("plate.msh", 2.0, {}, ElementType::kTriangle,
-                         {plate_control(SourceKind::kFacePoint, {50, 50, 0}, 20, 8)});
+                         {testing::control(SourceKind::kFacePoint, {50, 50, 0}, 8, 20)});
   ASSERT_EQ(m.faces.size(), 1u);
   const QualityStats& q = m.faces[0].quality;
   EXPECT_EQ(q.inverted, 0u);
@@ -294,9 +285,9 @@ TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
 // 1.6 and NOTES.md carries the gap.
 TEST(MeshSurface, NeighbourSizeRatioStaysWithinBetaPlusTenPercent) {
   const std::vector<std::vector<LocalControl>> cases = {
-      {plate_control(SourceKind::kFaceVertex, {100, 0, 0})},
-      {plate_control(SourceKind::kFacePoint, {40, 50, 0}), plate_control(SourceKind::kFacePoint, {52, 50, 0})},
-      {plate_control(SourceKind::kEdgePoint, {50, 0, 0})}};
+      {testing::control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)},
+      {testing::control(SourceKind::kFacePoint, {40, 50, 0}, 0.5, 5), testing::control(SourceKind::kFacePoint, {52, 50, 0}, 0.5, 5)},
+      {testing::control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5)}};
   for (std::size_t k = 0; k < cases.size(); ++k) {
     SCOPED_TRACE("case " + std::to_string(k));
     Meshed m = mesh_sample("plate.msh", 8.0, {}, ElementType::kTriangle, cases[k]);
