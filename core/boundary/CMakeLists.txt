@@ -4,6 +4,7 @@ add_library(bicameral_boundary STATIC
   build_virtual_geometry.cpp
   discretize_boundary.cpp
   edge_polylines.cpp
+  given_boundary.cpp
   loop_segments.cpp
   resolve_sources.cpp)
 target_link_libraries(bicameral_boundary PUBLIC bicameral_mesh bicameral_topology bicameral_sizing absl::str_format)

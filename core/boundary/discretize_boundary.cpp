@@ -29,12 +29,7 @@ std::vector<int> min_segments_per_edge(const Topology& topology) {
 absl::StatusOr<std::vector<double>> place_edge_nodes(double length, const EdgeSizeProfile& profile,
                                                      int min_segments, bool even, int max_segments,
                                                      std::vector<std::size_t>& virtual_nodes) {
-  std::vector<double> cuts = {0.0};
-  for (double s : profile.virtual_vertices)
-    if (s > 0 && s < length) cuts.push_back(s);
-  cuts.push_back(length);
-  std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  const std::vector<double> cuts = sub_edge_cuts(length, profile);
   const int pieces = static_cast<int>(cuts.size()) - 1;
   std::vector<double> arc = {0.0};
   for (int p = 0; p < pieces; ++p) {
@@ -56,6 +51,16 @@ absl::StatusOr<std::vector<double>> place_edge_nodes(double length, const EdgeSi
 }
 
 }  // namespace
+
+std::vector<double> sub_edge_cuts(double length, const EdgeSizeProfile& profile) {
+  std::vector<double> cuts = {0.0};
+  for (double s : profile.virtual_vertices)
+    if (s > 0 && s < length) cuts.push_back(s);
+  cuts.push_back(length);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  return cuts;
+}
 
 absl::StatusOr<BoundaryDiscretization> discretize_boundary(const Surface& surface, const Topology& topology,
                                                            const std::vector<Polyline3>& lines,

@@ -17,6 +17,11 @@ struct DiscretizeOptions {
   std::int64_t max_nodes = 50'000'000;
 };
 
+// Arc lengths 0 < ... < length where an edge of this length is split into
+// sub-edges (its virtual vertices inside the edge, sorted, once each), with
+// 0 and length at the ends.
+std::vector<double> sub_edge_cuts(double length, const EdgeSizeProfile& profile);
+
 // @param[in] lines     the polyline of every topology edge (edge_polylines)
 // @param[in] profiles  one EdgeSizeProfile per topology edge
 // @return the discretization; InvalidArgument for a bad profile (size not

@@ -52,6 +52,7 @@ struct MeshOptions {
   bool statistics_only = false;
   std::uint64_t element_budget = 0;  // 0 = no budget beyond the caller's limit
   bool include_edge_discretization = false;
+  bool discretize_only = false;  // prepare the surface, mesh no face
   double feature_angle_deg = 30.0;
 };
 

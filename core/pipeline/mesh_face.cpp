@@ -384,7 +384,33 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
   return out;
 }
 
+// Quality against the size the face was meshed for (a layered chamber's
+// field where there is one), fidelity for a curved face.
+void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart,
+                  const ChamberSizeField* layered, FaceResult& result) {
+  result.quality = measure_quality(
+      result.mesh, [&](const Vec3& p) { return layered ? layered->size_at(p) : prepared.size_field->size_at(p); },
+      [&](const Vec3& p) { return chart.normal_at(p); });
+  if (!chart.planar()) {
+    result.curved = true;
+    result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, chart);
+  }
+}
+
 }  // namespace
+
+absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, int face_index, FaceMesh mesh) {
+  const auto start = std::chrono::steady_clock::now();
+  const TopoFace& face = prepared.topology.faces.at(face_index);
+  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
+  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<ChamberSizeField> layered,
+                             ChamberSizeField::create(prepared.sizing, prepared.virtual_geometry));
+  FaceResult result;
+  result.mesh = std::move(mesh);
+  measure_into(prepared, face, *chart, layered.get(), result);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
 
 absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
   const auto start = std::chrono::steady_clock::now();
@@ -472,13 +498,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   } else {
     result.mesh = to_face_mesh_zoned(face, face_index, loops, zoned, prepared.virtual_geometry, *chart);
   }
-  result.quality = measure_quality(
-      result.mesh, [&](const Vec3& p) { return layered ? layered->size_at(p) : prepared.size_field->size_at(p); },
-      [&](const Vec3& p) { return chart->normal_at(p); });
-  if (!chart->planar()) {
-    result.curved = true;
-    result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, *chart);
-  }
+  measure_into(prepared, face, *chart, layered.get(), result);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -35,4 +35,10 @@ inline constexpr int kFaceIdShift = 36;
 absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index,
                                      const CancelToken* cancel = nullptr);
 
+// The statistics mesh_face gives a face's mesh (quality against the size
+// field, fidelity when the face is curved), for a mesh made elsewhere: a
+// client assembling a fan-out over replicas measures every face exactly as
+// a single server would have. FaceResult::seconds is this measurement's.
+absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, int face_index, FaceMesh mesh);
+
 }  // namespace bicameral

@@ -51,7 +51,7 @@ SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {
 
 absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,
                             const std::function<void(FaceResult&&)>& on_face) {
-  const int faces = static_cast<int>(prepared.topology.faces.size());
+  const int faces = static_cast<int>(prepared.faces_to_mesh.size());
   std::mutex mutex;  // guards first_error and serializes on_face
   absl::Status first_error;
   std::atomic<bool> failed{false};
@@ -59,7 +59,7 @@ absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const 
   arena.execute([&] {
     // One face per task: faces differ in size by orders of magnitude.
     tbb::parallel_for(tbb::blocked_range<int>(0, faces, 1), [&](const tbb::blocked_range<int>& range) {
-      const int f = range.begin();
+      const int f = prepared.faces_to_mesh[range.begin()];
       if (failed.load()) return;
       absl::StatusOr<FaceResult> result = mesh_face(prepared, f, cancel);
       std::lock_guard<std::mutex> lock(mutex);

@@ -37,7 +37,7 @@ class SummaryBuilder {
   std::uint64_t interior_nodes_ = 0;
 };
 
-// Meshes all faces with up to `threads` workers (0 = all cores), calling
+// Meshes prepared.faces_to_mesh with up to `threads` workers (0 = all cores), calling
 // on_face (serialized: never concurrently) as each face finishes. After the
 // first failing face no new face starts; its status is returned.
 absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,

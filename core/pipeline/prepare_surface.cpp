@@ -1,12 +1,16 @@
 // File: prepare_surface.cpp
 // The whole-surface stages, in order: validate → topology → edge sizes →
 // edge discretization. Per-face work starts only after all of them passed.
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/strings/str_format.h"
 #include "core/boundary/build_virtual_geometry.h"
 #include "core/boundary/discretize_boundary.h"
 #include "core/boundary/edge_polylines.h"
+#include "core/boundary/given_boundary.h"
 #include "core/mesh/status_macros.h"
 #include "core/pipeline/prepared_surface.h"
 #include "core/validate/validate_sizing.h"
@@ -57,20 +61,24 @@ absl::Status check_implemented(const SizingRequest& sizing) {
   return absl::OkStatus();
 }
 
-double surface_area(const Surface& s) {
+double faces_area(const Surface& s, const Topology& topology, const std::vector<int>& faces) {
   double area = 0;
-  for (const auto& t : s.triangles)
-    area += 0.5 * (s.nodes[t[1]] - s.nodes[t[0]]).cross(s.nodes[t[2]] - s.nodes[t[0]]).norm();
+  for (int f : faces)
+    for (int i : topology.faces[f].triangles) {
+      const auto& t = s.triangles[i];
+      area += 0.5 * (s.nodes[t[1]] - s.nodes[t[0]]).cross(s.nodes[t[2]] - s.nodes[t[0]]).norm();
+    }
   return area;
 }
 
-// Elements of the ideal shape that tile the surface at the requested sizes:
+// Elements of the ideal shape that tile the faces at the requested sizes:
 // area / element area at s_g, plus, around each source, the extra elements
-// of its refined (or fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr.
-std::uint64_t estimate_elements(const Surface& s, const SizingRequest& sizing, const VirtualGeometry& vg) {
+// of its refined (or fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr
+// (every source's, even for a face job of a few faces: an upper bound).
+std::uint64_t estimate_elements(double area, const SizingRequest& sizing, const VirtualGeometry& vg) {
   const double shape = sizing.element_type == ElementType::kQuad ? 1.0 : std::sqrt(3.0) / 4.0;
   const double h = sizing.global_size;
-  double estimate = surface_area(s) / (shape * h * h);
+  double estimate = area / (shape * h * h);
   constexpr int kSamples = 256;
   for (const EdgeSizeLaw& law : vg.laws) {
     const double reach = law.reaches_global_at();
@@ -84,12 +92,34 @@ std::uint64_t estimate_elements(const Surface& s, const SizingRequest& sizing, c
   return estimate > 1e18 ? std::uint64_t{1000000000000000000} : static_cast<std::uint64_t>(std::ceil(estimate));
 }
 
+// The faces a face job names, as topology indices in increasing order.
+absl::StatusOr<std::vector<int>> faces_of_job(const Topology& topology, const FaceJob& job) {
+  if (job.face_ids.empty()) return absl::InvalidArgumentError("face_job.face_ids is empty: name the faces to mesh");
+  absl::flat_hash_map<int, int> index_of_id;
+  for (std::size_t f = 0; f < topology.faces.size(); ++f) index_of_id[topology.faces[f].id] = static_cast<int>(f);
+  std::vector<int> faces;
+  std::vector<bool> taken(topology.faces.size(), false);
+  for (std::size_t k = 0; k < job.face_ids.size(); ++k) {
+    const auto it = index_of_id.find(job.face_ids[k]);
+    if (it == index_of_id.end())
+      return absl::InvalidArgumentError(
+          absl::StrFormat("face_job.face_ids[%d] = %d: the surface has no such face", k, job.face_ids[k]));
+    if (taken[it->second])
+      return absl::InvalidArgumentError(
+          absl::StrFormat("face_job.face_ids[%d] = %d: the face is named twice", k, job.face_ids[k]));
+    taken[it->second] = true;
+    faces.push_back(it->second);
+  }
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
 }  // namespace
 
 absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface surface, SizingRequest sizing,
                                                                       MeshOptions options,
                                                                       const PipelineLimits& limits,
-                                                                      const CancelToken* cancel) {
+                                                                      const CancelToken* cancel, const FaceJob* job) {
   SurfaceLimits surface_limits;
   surface_limits.max_triangles = limits.max_input_triangles;
   BICAMERAL_RETURN_IF_ERROR(validate_surface(surface, surface_limits));
@@ -110,7 +140,17 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   for (const SourcePoint& src : vg.sources) source_positions.push_back(src.position);
   prepared->size_field = std::make_shared<SourceSizeField>(vg.laws, source_positions, sizing.global_size);
 
-  prepared->estimated_elements = estimate_elements(surface, sizing, vg);
+  std::vector<int> all_faces(prepared->topology.faces.size());
+  std::iota(all_faces.begin(), all_faces.end(), 0);
+  if (job) {
+    BICAMERAL_ASSIGN_OR_RETURN(prepared->faces_to_mesh, faces_of_job(prepared->topology, *job));
+  } else if (!options.discretize_only) {
+    prepared->faces_to_mesh = all_faces;
+  }
+  // discretize_only estimates what meshing every face would make.
+  prepared->estimated_elements = estimate_elements(
+      faces_area(surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh),
+      sizing, vg);
   const std::uint64_t budget = options.element_budget > 0
                                    ? std::min<std::uint64_t>(options.element_budget, limits.max_output_elements)
                                    : limits.max_output_elements;
@@ -122,8 +162,16 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
 
   DiscretizeOptions discretize;
   discretize.even_segments = sizing.element_type == ElementType::kQuad;
-  BICAMERAL_ASSIGN_OR_RETURN(prepared->boundary, discretize_boundary(surface, prepared->topology, lines,
-                                                                     vg.profiles, discretize, cancel));
+  if (job) {
+    std::vector<std::vector<double>> cuts;
+    for (std::size_t e = 0; e < lines.size(); ++e) cuts.push_back(sub_edge_cuts(lines[e].length(), vg.profiles[e]));
+    BICAMERAL_RETURN_IF_ERROR(check_given_boundary(job->boundary, surface, prepared->topology, lines, cuts,
+                                                   discretize.even_segments, "face_job"));
+    prepared->boundary = job->boundary;
+  } else {
+    BICAMERAL_ASSIGN_OR_RETURN(prepared->boundary, discretize_boundary(surface, prepared->topology, lines,
+                                                                       vg.profiles, discretize, cancel));
+  }
   prepared->surface = std::move(surface);
   prepared->sizing = std::move(sizing);
   prepared->options = options;

@@ -22,6 +22,13 @@ struct PipelineLimits {
   std::uint64_t max_output_elements = 50'000'000;
 };
 
+// Scale-out: one share of a surface spread over several replicas. Faces
+// meshed from the same given boundary conform wherever they were meshed.
+struct FaceJob {
+  std::vector<int> face_ids;        // CAD ids of the faces to mesh
+  BoundaryDiscretization boundary;  // of every edge of the whole surface
+};
+
 struct PreparedSurface {
   Surface surface;
   SizingRequest sizing;
@@ -29,6 +36,10 @@ struct PreparedSurface {
   Topology topology;
   VirtualGeometry virtual_geometry;
   BoundaryDiscretization boundary;
+  // Indices into topology.faces of the faces this request meshes, in
+  // increasing order: every face, those of a face job, or none
+  // (options.discretize_only).
+  std::vector<int> faces_to_mesh;
   // The size at any point of the surface, from the controls' laws.
   std::shared_ptr<const SourceSizeField> size_field;
   // Element count expected from the size field, before meshing.
@@ -37,13 +48,17 @@ struct PreparedSurface {
 
 // Validates the request and runs the whole-surface stages (topology,
 // virtual geometry: sources, soft points, edge size laws; edge
-// discretization).
-// @return InvalidArgument naming the field for bad input, Unimplemented for
-//         an option this version does not build, ResourceExhausted when the
-//         estimated element count exceeds the budget.
+// discretization, or with a face job the check of its given boundary).
+// @param[in] job  nullptr: mesh every face on a boundary discretized here
+// @return InvalidArgument naming the field for bad input (face_job.* for a
+//         face id the surface does not have or a boundary it could not
+//         have), Unimplemented for an option this version does not build,
+//         ResourceExhausted when the estimated element count of the faces
+//         to mesh exceeds the budget.
 absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface surface, SizingRequest sizing,
                                                                       MeshOptions options,
                                                                       const PipelineLimits& limits,
-                                                                      const CancelToken* cancel = nullptr);
+                                                                      const CancelToken* cancel = nullptr,
+                                                                      const FaceJob* job = nullptr);
 
 }  // namespace bicameral
