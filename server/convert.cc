@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "absl/strings/str_format.h"
 
@@ -173,6 +174,9 @@ absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in) {
   o.element_budget = in.options().element_budget();
   o.feature_angle_deg = in.surface().feature_angle_deg() == 0 ? 30.0 : in.surface().feature_angle_deg();
   o.include_edge_discretization = in.options().include_edge_discretization();
+  o.discretize_only = in.options().discretize_only();
+  if (o.discretize_only && in.has_face_job())
+    return absl::InvalidArgumentError("options.discretize_only with a face_job: a face job meshes its faces");
   return o;
 }
 
@@ -245,6 +249,8 @@ void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_i
   out->set_face_count(static_cast<std::uint32_t>(topo.faces.size()));
   out->set_edge_count(static_cast<std::uint32_t>(topo.edges.size()));
   out->set_vertex_count(static_cast<std::uint32_t>(topo.vertices.size()));
+  out->set_boundary_node_count(static_cast<std::uint64_t>(prepared.boundary.node_count));
+  out->set_faces_to_mesh(static_cast<std::uint32_t>(prepared.faces_to_mesh.size()));
   if (!prepared.options.include_edge_discretization) return;
   for (std::size_t e = 0; e < topo.edges.size(); ++e) {
     const EdgeDiscretization& d = prepared.boundary.edges[e];
@@ -256,7 +262,47 @@ void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_i
     for (auto n : d.virtual_vertex_nodes) edge->add_virtual_vertex_nodes(static_cast<std::uint32_t>(n));
     for (int c : prepared.virtual_geometry.edge_controls[e]) edge->add_controls(static_cast<std::uint32_t>(c));
     for (int f : topo.edges[e].faces) edge->add_face_ids(topo.faces[f].id);
+    for (const Vec3& p : d.points) edge->add_coordinates(p.x()), edge->add_coordinates(p.y()), edge->add_coordinates(p.z());
   }
+}
+
+absl::StatusOr<FaceJob> face_job_from_proto(const v1::FaceJob& in) {
+  FaceJob job;
+  job.face_ids.assign(in.face_ids().begin(), in.face_ids().end());
+  if (in.boundary_node_count() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+    return absl::InvalidArgumentError(
+        absl::StrFormat("face_job.boundary_node_count = %d is out of range", in.boundary_node_count()));
+  job.boundary.node_count = static_cast<std::int64_t>(in.boundary_node_count());
+  job.boundary.edges.resize(static_cast<std::size_t>(in.edges_size()));
+  for (int e = 0; e < in.edges_size(); ++e) {
+    const v1::EdgeDiscretization& edge = in.edges(e);
+    const std::string at = absl::StrFormat("face_job.edges[%d]", e);
+    if (edge.edge_id() != e)
+      return absl::InvalidArgumentError(absl::StrFormat("%s.edge_id = %d: edges must come in edge_id order", at,
+                                                        edge.edge_id()));
+    if (edge.coordinates_size() != 3 * edge.node_ids_size())
+      return absl::InvalidArgumentError(absl::StrFormat("%s.coordinates has %d values, 3 per node id (%d) expected",
+                                                        at, edge.coordinates_size(), 3 * edge.node_ids_size()));
+    EdgeDiscretization& d = job.boundary.edges[static_cast<std::size_t>(e)];
+    for (std::uint64_t id : edge.node_ids()) {
+      if (id > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        return absl::InvalidArgumentError(absl::StrFormat("%s.node_ids: %d is out of range", at, id));
+      d.node_ids.push_back(static_cast<std::int64_t>(id));
+    }
+    for (int i = 0; i < edge.node_ids_size(); ++i)
+      d.points.emplace_back(edge.coordinates(3 * i), edge.coordinates(3 * i + 1), edge.coordinates(3 * i + 2));
+    d.arc.assign(edge.arc_lengths().begin(), edge.arc_lengths().end());
+    d.target.assign(edge.target_sizes().begin(), edge.target_sizes().end());
+    d.virtual_vertex_nodes.assign(edge.virtual_vertex_nodes().begin(), edge.virtual_vertex_nodes().end());
+  }
+  return job;
+}
+
+void face_job_to_proto(const v1::Accepted& accepted, const std::vector<int>& face_ids, v1::FaceJob* out) {
+  out->Clear();
+  for (int id : face_ids) out->add_face_ids(id);
+  *out->mutable_edges() = accepted.edges();
+  out->set_boundary_node_count(accepted.boundary_node_count());
 }
 
 void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::Summary* out) {

@@ -30,6 +30,12 @@ void quality_to_proto(const QualityStats& in, v1::Quality* out);
 void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out);
 // Counts, and every edge's discretization when the request asked for it.
 void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_id, v1::Accepted* out);
+// A face job's shapes (3 coordinates per node, edges in edge_id order, ids
+// in range); prepare_surface checks the boundary against the surface.
+absl::StatusOr<FaceJob> face_job_from_proto(const v1::FaceJob& in);
+// The face job of `face_ids` on the boundary of an Accepted event that
+// carries its edges (include_edge_discretization).
+void face_job_to_proto(const v1::Accepted& accepted, const std::vector<int>& face_ids, v1::FaceJob* out);
 void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::Summary* out);
 
 // The client side: a streamed face back into a core mesh (for the writers).

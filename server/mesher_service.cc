@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -102,19 +103,28 @@ grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshReq
   auto options = options_from_proto(request);
   if (!options.ok()) return to_grpc_status(options.status());
 
+  std::optional<FaceJob> job;
+  if (request.has_face_job()) {
+    auto given = face_job_from_proto(request.face_job());
+    if (!given.ok()) return to_grpc_status(given.status());
+    job = std::move(*given);
+  }
+
   auto state = std::make_shared<CallState>(deadline_of(*context));
-  auto prepared = prepare_surface(std::move(*surface), std::move(*sizing), *options, limits_.pipeline, &state->cancel);
+  auto prepared = prepare_surface(std::move(*surface), std::move(*sizing), *options, limits_.pipeline, &state->cancel,
+                                  job ? &*job : nullptr);
   if (!prepared.ok()) return to_grpc_status(prepared.status());
   state->prepared = *prepared;
   const auto& topo = state->prepared->topology;
-  const int faces = static_cast<int>(topo.faces.size());
+  const std::vector<int>& to_mesh = state->prepared->faces_to_mesh;
+  const int faces = static_cast<int>(to_mesh.size());
   if (auto st = ticket->add_faces(faces); !st.ok()) {
     ++stats_.calls_rejected;
     return to_grpc_status(st);
   }
-  spdlog::info("[{}] accepted: {} triangles, {} faces, {} edges, about {} elements", job_id,
-               state->prepared->surface.triangles.size(), faces, topo.edges.size(),
-               state->prepared->estimated_elements);
+  spdlog::info("[{}] accepted: {} triangles, {} of {} faces{}, {} edges, about {} elements", job_id,
+               state->prepared->surface.triangles.size(), faces, topo.faces.size(),
+               job ? " (face job)" : "", topo.edges.size(), state->prepared->estimated_elements);
 
   v1::MeshEvent event;
   auto* accepted = event.mutable_accepted();
@@ -126,7 +136,7 @@ grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshReq
 
   state->pending = faces;
   stats_.queued_faces += faces;
-  for (int f = 0; f < faces; ++f) {
+  for (int f : to_mesh) {
     pool_.enqueue([state, f, stats = &stats_] {
       --stats->queued_faces;
       ++stats->running_faces;
