@@ -1,6 +1,6 @@
 // File: main.cc
 // The bicameral CLI (DESIGN.md §8):
-//   bicameral mesh INPUT -o OUT.msh [--server HOST:PORT | --embedded]
+//   bicameral mesh INPUT -o OUT.msh [--server HOST:PORT[,HOST:PORT...] [--fan-out N] | --embedded]
 //     --global-size S --element tri|quad [--beta B] [--local SPEC]...
 //     [--request FILE.json] [--vtk F] [--obj F] [--report F.json]
 //     [--png F] [--svg F] [--view DX,DY,DZ] [--image-size WxH]
@@ -42,7 +42,7 @@ struct MeshArgs {
   bool embedded = false, no_smoothing = false, statistics_only = false;
   double global_size = 0, beta = 0, feature_angle = 0, deadline = 0;
   std::vector<std::string> locals;
-  int threads = 0;
+  int threads = 0, fan_out = 0;
   std::string tls_ca, tls_cert, tls_key, token_file;
 };
 
@@ -142,15 +142,25 @@ int run_mesh(const MeshArgs& a, CLI::App& mesh) {
   if (a.embedded) {
     outcome = bicameral::mesh_embedded(*request, a.threads, progress);
   } else {
-    bicameral::ServerAddress server{a.server, a.tls_ca, a.tls_cert, a.tls_key, "", a.deadline};
+    std::string token;
     if (!a.token_file.empty()) {
       std::ifstream in(a.token_file);
-      if (!in || !std::getline(in, server.token)) {
+      if (!in || !std::getline(in, token)) {
         std::cerr << "bicameral: --token-file " << a.token_file << ": cannot read\n";
         return 2;
       }
     }
-    outcome = bicameral::mesh_remote(server, *request, progress);
+    std::vector<bicameral::ServerAddress> servers;
+    for (const std::string& target : bicameral::split_server_list(a.server))
+      servers.push_back({target, a.tls_ca, a.tls_cert, a.tls_key, token, a.deadline});
+    if (servers.empty()) {
+      std::cerr << "bicameral: --server " << a.server << ": no address\n";
+      return 2;
+    }
+    const int calls = a.fan_out > 0 ? a.fan_out : static_cast<int>(servers.size());
+    outcome = servers.size() == 1 && calls == 1
+                  ? bicameral::mesh_remote(servers.front(), *request, progress)
+                  : bicameral::mesh_fan_out(servers, calls, *request, a.threads, progress);
   }
   if (!outcome.ok()) {
     std::cerr << "bicameral: " << absl::StatusCodeToString(outcome.status().code()) << ": "
@@ -218,7 +228,13 @@ int main(int argc, char** argv) {
   CLI::App* mesh = app.add_subcommand("mesh", "mesh a tessellated surface");
   mesh->add_option("input", a.input, "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply")->required();
   mesh->add_option("-o,--output", a.output, "output mesh, Gmsh MSH 4.1 ASCII");
-  auto* server = mesh->add_option("--server", a.server, "server address HOST:PORT");
+  auto* server = mesh->add_option("--server", a.server,
+                                  "server address HOST:PORT; several, comma-separated (or a gRPC target such as "
+                                  "dns:NAME:PORT) spread the faces over them");
+  mesh->add_option("--fan-out", a.fan_out,
+                   "remote: face-job calls in flight (default: one per --server address; > 1 with one address "
+                   "spreads them round-robin over what it resolves to)")
+      ->check(CLI::Range(0, 1024));
   auto* embedded = mesh->add_flag("--embedded", a.embedded, "run the mesher in this process");
   server->excludes(embedded);
   mesh->add_option("--global-size", a.global_size, "global element size s_g");
@@ -231,7 +247,7 @@ int main(int argc, char** argv) {
   mesh->add_option("--report", a.report, "write the quality report (JSON)");
   mesh->add_option("--edge-plot", a.edge_plot, "draw size law vs node spacing of the controlled edges (SVG)");
   mesh->add_option("--feature-angle", a.feature_angle, "face split angle for untagged input, degrees");
-  mesh->add_option("--threads", a.threads, "embedded: worker threads (0 = one per core)");
+  mesh->add_option("--threads", a.threads, "embedded: worker threads; fan-out: measuring threads (0 = one per core)");
   mesh->add_option("--deadline", a.deadline, "remote: call deadline, seconds (0 = none)");
   mesh->add_option("--request-id", a.request_id, "id for the server's logs");
   mesh->add_option("--tls-ca", a.tls_ca, "remote: PEM CA of the server certificate (enables TLS)");

@@ -1,12 +1,21 @@
 // File: run_mesh.cc
 #include "client/run_mesh.h"
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <numeric>
+#include <thread>
 
 #include <grpcpp/grpcpp.h>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "absl/container/flat_hash_map.h"
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
 #include "bicameral/v1/mesher.grpc.pb.h"
 #include "core/pipeline/mesh_surface.h"
 #include "server/chunk_face.h"
@@ -52,28 +61,41 @@ absl::StatusOr<std::shared_ptr<grpc::ChannelCredentials>> channel_credentials(co
   return grpc::SslCredentials(options);
 }
 
-absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::MeshRequest& request,
-                                        const ProgressFn& progress) {
+namespace {
+
+std::shared_ptr<grpc::Channel> make_channel(const ServerAddress& server, bool round_robin,
+                                            const std::shared_ptr<grpc::ChannelCredentials>& credentials) {
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(kMaxReceiveBytes);
   args.SetMaxSendMessageSize(kMaxReceiveBytes);
-  auto credentials = channel_credentials(server);
-  if (!credentials.ok()) return credentials.status();
-  auto channel = grpc::CreateCustomChannel(server.target, *credentials, args);
-  auto stub = v1::Mesher::NewStub(channel);
-  grpc::ClientContext context;
-  if (!server.token.empty()) context.AddMetadata("authorization", "Bearer " + server.token);
+  // Spreads the calls over every address the target resolves to (a list, or
+  // the DNS name of a headless Service); pick_first would use one of them.
+  if (round_robin) args.SetLoadBalancingPolicyName("round_robin");
+  return grpc::CreateCustomChannel(server.target, credentials, args);
+}
+
+void prepare_context(const ServerAddress& server, grpc::ClientContext* context) {
+  if (!server.token.empty()) context->AddMetadata("authorization", "Bearer " + server.token);
   if (server.deadline_seconds > 0)
-    context.set_deadline(std::chrono::system_clock::now() +
-                         std::chrono::microseconds(static_cast<std::int64_t>(server.deadline_seconds * 1e6)));
-  auto reader = stub->MeshSurface(&context, request);
-  MeshOutcome out;
+    context->set_deadline(std::chrono::system_clock::now() +
+                          std::chrono::microseconds(static_cast<std::int64_t>(server.deadline_seconds * 1e6)));
+}
+
+// Reads one MeshSurface stream to its end: faces (reassembled from their
+// chunks) go to on_face, with their statistics-only copy.
+using FaceFn = std::function<absl::Status(FaceMesh&&, v1::FaceMesh&&)>;
+absl::Status read_stream(const ServerAddress& server, v1::Mesher::Stub& stub, grpc::ClientContext& context,
+                         const v1::MeshRequest& request, const FaceFn& on_face, const ProgressFn& progress,
+                         v1::Accepted* accepted, v1::Summary* summary) {
+  auto reader = stub.MeshSurface(&context, request);
   v1::MeshEvent event;
   v1::FaceMesh partial;  // the face being assembled from its chunks
   bool has_summary = false;
   while (reader->Read(&event)) {
     switch (event.event_case()) {
-      case v1::MeshEvent::kAccepted: out.accepted = event.accepted(); break;
+      case v1::MeshEvent::kAccepted:
+        if (accepted) *accepted = event.accepted();
+        break;
       case v1::MeshEvent::kFace: {
         // Chunks of one face arrive in order; assemble before converting.
         if (event.face().chunks() > 1) {
@@ -83,19 +105,19 @@ absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::M
           partial = event.face();
         }
         auto face = face_from_proto(partial);
-        if (!face.ok()) {
+        absl::Status st = face.ok() ? on_face(std::move(*face), stats_only(partial)) : face.status();
+        if (!st.ok()) {
           context.TryCancel();
-          return face.status();
+          reader->Finish();
+          return st;
         }
-        out.faces.push_back(std::move(*face));
-        out.face_stats.push_back(stats_only(partial));
         break;
       }
       case v1::MeshEvent::kProgress:
         if (progress) progress(static_cast<int>(event.progress().faces_done()), static_cast<int>(event.progress().faces_total()));
         break;
       case v1::MeshEvent::kSummary:
-        out.summary = event.summary();
+        if (summary) *summary = event.summary();
         has_summary = true;
         break;
       case v1::MeshEvent::EVENT_NOT_SET: break;
@@ -103,12 +125,190 @@ absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::M
   }
   const grpc::Status status = reader->Finish();
   if (!status.ok()) {
-    absl::Status st = from_grpc_status(status);
     if (status.error_code() == grpc::StatusCode::UNAVAILABLE)
       return absl::UnavailableError(absl::StrFormat("server %s: %s", server.target, status.error_message()));
-    return st;
+    return from_grpc_status(status);
   }
-  if (!has_summary) return absl::DataLossError("the stream ended without a summary");
+  if (!has_summary) return absl::DataLossError(absl::StrFormat("server %s: the stream ended without a summary", server.target));
+  return absl::OkStatus();
+}
+
+// Faces in increasing face id, whatever order they finished in: the files
+// of one request are the same from run to run and between the modes.
+void sort_by_face(MeshOutcome& out) {
+  std::vector<std::size_t> order(out.face_stats.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return out.face_stats[a].face_id() < out.face_stats[b].face_id(); });
+  std::vector<v1::FaceMesh> stats;
+  for (std::size_t i : order) stats.push_back(std::move(out.face_stats[i]));
+  out.face_stats = std::move(stats);
+  std::sort(out.faces.begin(), out.faces.end(), [](const FaceMesh& a, const FaceMesh& b) { return a.face_id < b.face_id; });
+}
+
+}  // namespace
+
+absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::MeshRequest& request,
+                                        const ProgressFn& progress) {
+  auto credentials = channel_credentials(server);
+  if (!credentials.ok()) return credentials.status();
+  auto stub = v1::Mesher::NewStub(make_channel(server, /*round_robin=*/false, *credentials));
+  grpc::ClientContext context;
+  prepare_context(server, &context);
+  MeshOutcome out;
+  const bool keep_arrays = !request.options().statistics_only();
+  auto on_face = [&](FaceMesh&& face, v1::FaceMesh&& stats) {
+    if (keep_arrays) out.faces.push_back(std::move(face));
+    out.face_stats.push_back(std::move(stats));
+    return absl::OkStatus();
+  };
+  if (auto st = read_stream(server, *stub, context, request, on_face, progress, &out.accepted, &out.summary); !st.ok())
+    return st;
+  sort_by_face(out);
+  return out;
+}
+
+std::vector<std::string> split_server_list(const std::string& servers) {
+  // A gRPC target with a scheme (ipv4:a,b  dns:name  unix:path) is one
+  // channel, even with commas: its resolver gives the addresses.
+  if (servers.find("://") != std::string::npos || servers.rfind("ipv4:", 0) == 0 || servers.rfind("ipv6:", 0) == 0 ||
+      servers.rfind("dns:", 0) == 0 || servers.rfind("unix:", 0) == 0)
+    return {servers};
+  std::vector<std::string> out;
+  for (absl::string_view part : absl::StrSplit(servers, ',', absl::SkipWhitespace()))
+    out.emplace_back(absl::StripAsciiWhitespace(part));
+  return out;
+}
+
+absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& servers, int calls,
+                                         const v1::MeshRequest& request, int threads, const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (servers.empty()) return absl::InvalidArgumentError("--server: no address");
+  calls = std::max<int>(calls, 1);
+  // The whole-surface stages run here, with the same core the servers run:
+  // their boundary goes with every face job, and the faces that come back
+  // are measured against the same size field.
+  auto surface = surface_from_proto(request.surface());
+  if (!surface.ok()) return surface.status();
+  auto sizing = sizing_from_proto(request.sizing());
+  if (!sizing.ok()) return sizing.status();
+  auto options = options_from_proto(request);
+  if (!options.ok()) return options.status();
+  if (request.has_face_job()) return absl::InvalidArgumentError("face_job: a fan-out makes its own face jobs");
+  MeshOptions with_edges = *options;
+  with_edges.include_edge_discretization = true;
+  auto prepared = prepare_surface(std::move(*surface), std::move(*sizing), with_edges, PipelineLimits{});
+  if (!prepared.ok()) return prepared.status();
+  const PreparedSurface& p = **prepared;
+  const std::string job_id = request.request_id().empty() ? "fan-out" : request.request_id();
+  v1::Accepted accepted;
+  accepted_to_proto(p, job_id, &accepted);
+
+  // Shares of about equal area, largest first: the largest faces start
+  // first and the small ones fill in, over four shares per call in flight.
+  const std::vector<int>& faces = p.faces_to_mesh;
+  std::vector<double> area(p.topology.faces.size(), 0.0);
+  for (int f : faces)
+    for (int t : p.topology.faces[f].triangles) {
+      const auto& tri = p.surface.triangles[t];
+      const Vec3 &a = p.surface.nodes[tri[0]], &b = p.surface.nodes[tri[1]], &c = p.surface.nodes[tri[2]];
+      area[f] += 0.5 * (b - a).cross(c - a).norm();
+    }
+  std::vector<int> by_area = faces;
+  std::stable_sort(by_area.begin(), by_area.end(), [&](int a, int b) { return area[a] > area[b]; });
+  const std::size_t share_count = std::min<std::size_t>(faces.size(), 4 * static_cast<std::size_t>(calls));
+  std::vector<std::vector<int>> shares(share_count);
+  std::vector<double> share_area(share_count, 0.0);
+  for (int f : by_area) {
+    const std::size_t k = static_cast<std::size_t>(
+        std::min_element(share_area.begin(), share_area.end()) - share_area.begin());
+    shares[k].push_back(p.topology.faces[f].id);
+    share_area[k] += area[f];
+  }
+
+  std::vector<std::shared_ptr<grpc::Channel>> channels;
+  for (const ServerAddress& server : servers) {
+    auto credentials = channel_credentials(server);
+    if (!credentials.ok()) return credentials.status();
+    channels.push_back(make_channel(server, /*round_robin=*/true, *credentials));
+  }
+
+  std::mutex mutex;  // guards everything below it
+  std::size_t next_share = 0;
+  absl::Status first_error;
+  std::vector<grpc::ClientContext*> in_flight;
+  std::vector<FaceMesh> received;
+  absl::flat_hash_map<int, double> mesh_seconds;  // by face id, as the servers timed them
+  int done = 0;
+  auto worker = [&](int w) {
+    const ServerAddress& server = servers[static_cast<std::size_t>(w) % servers.size()];
+    auto stub = v1::Mesher::NewStub(channels[static_cast<std::size_t>(w) % channels.size()]);
+    v1::MeshRequest call_request = request;  // one copy of the surface per worker
+    call_request.mutable_options()->set_include_edge_discretization(false);
+    for (;;) {
+      grpc::ClientContext context;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!first_error.ok() || next_share == shares.size()) return;
+        face_job_to_proto(accepted, shares[next_share++], call_request.mutable_face_job());
+        in_flight.push_back(&context);
+      }
+      call_request.set_request_id(absl::StrFormat("%s/%d", job_id, w));
+      prepare_context(server, &context);
+      auto on_face = [&](FaceMesh&& face, v1::FaceMesh&& stats) {
+        std::lock_guard<std::mutex> lock(mutex);
+        mesh_seconds[stats.face_id()] = stats.mesh_seconds();
+        received.push_back(std::move(face));
+        if (progress) progress(++done, static_cast<int>(faces.size()));
+        return absl::OkStatus();
+      };
+      absl::Status st = read_stream(server, *stub, context, call_request, on_face, nullptr, nullptr, nullptr);
+      std::lock_guard<std::mutex> lock(mutex);
+      in_flight.erase(std::find(in_flight.begin(), in_flight.end(), &context));
+      if (!st.ok() && first_error.ok()) {
+        first_error = st;
+        for (grpc::ClientContext* other : in_flight) other->TryCancel();  // the call has failed: stop the rest
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int w = 0; w < calls; ++w) workers.emplace_back(worker, w);
+  for (std::thread& t : workers) t.join();
+  if (!first_error.ok()) return first_error;
+  if (received.size() != faces.size())
+    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces.size()));
+
+  // Measured here, exactly as one server measures its faces, so that the
+  // summary (merged percentiles, conformity across shared edges) is the
+  // single-server one.
+  std::sort(received.begin(), received.end(), [](const FaceMesh& a, const FaceMesh& b) { return a.face_id < b.face_id; });
+  absl::flat_hash_map<int, int> index_of_id;
+  for (int f : faces) index_of_id[p.topology.faces[f].id] = f;
+  std::vector<absl::StatusOr<FaceResult>> measured(received.size(), absl::UnknownError("not measured"));
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, received.size(), [&](std::size_t i) {
+      const auto it = index_of_id.find(received[i].face_id);
+      measured[i] = it == index_of_id.end()
+                        ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", received[i].face_id))
+                        : measure_face(p, it->second, std::move(received[i]));
+    });
+  });
+  MeshOutcome out;
+  out.accepted = accepted;
+  if (!options->include_edge_discretization) out.accepted.clear_edges();
+  SummaryBuilder summary(p.boundary.node_count);
+  for (auto& m : measured) {
+    if (!m.ok()) return m.status();
+    m->seconds = mesh_seconds[m->mesh.face_id];
+    summary.add(*m);
+    v1::FaceMesh stats;
+    face_to_proto(*m, /*statistics_only=*/true, &stats);
+    out.face_stats.push_back(std::move(stats));
+    if (!options->statistics_only) out.faces.push_back(std::move(m->mesh));
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary_to_proto(summary.finish(wall), job_id, &out.summary);
   return out;
 }
 
@@ -140,6 +340,7 @@ absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int th
   if (!st.ok()) return st;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary_to_proto(summary.finish(wall), job_id, &out.summary);
+  sort_by_face(out);
   return out;
 }
 

@@ -16,7 +16,7 @@ namespace bicameral {
 
 struct MeshOutcome {
   v1::Accepted accepted;
-  std::vector<FaceMesh> faces;          // in the order they finished
+  std::vector<FaceMesh> faces;          // in increasing face id
   std::vector<v1::FaceMesh> face_stats; // same order: quality and timing, no arrays
   v1::Summary summary;
 };
@@ -34,6 +34,20 @@ struct ServerAddress {
 
 absl::StatusOr<MeshOutcome> mesh_remote(const ServerAddress& server, const v1::MeshRequest& request,
                                         const ProgressFn& progress);
+
+// "--server a:1,b:2" as addresses; a target with a scheme (ipv4:a,b,
+// dns:name, unix:path) stays one, its resolver lists the addresses.
+std::vector<std::string> split_server_list(const std::string& servers);
+
+// Scale-out over replicas: the whole-surface stages run here, then the faces
+// go out as face jobs (the boundary travels with each, so they conform),
+// `calls` at a time over the servers in turn, each channel round_robin over
+// the addresses its target resolves to. The faces that come back are
+// measured here, so the outcome (mesh, statistics) is the one a single
+// server gives. The first failing call cancels the others and is returned.
+// @param[in] threads  measuring threads (0 = one per core)
+absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& servers, int calls,
+                                         const v1::MeshRequest& request, int threads, const ProgressFn& progress);
 
 // @param[in] threads  0 = one per core
 absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int threads, const ProgressFn& progress);

@@ -20,6 +20,11 @@ Needs build/release with bicameral, bicameral-server and bicameral_bench_measure
    the CLI's process wall time (reading the input, meshing, receiving, writing
    the MSH) both ways; the server is started on 127.0.0.1:0 here and stopped
    at the end.
+4. Fan-out over local replicas (issue 9): the 64-plate assembly at s_g 2
+   through one server (a plain call), through the same server as face jobs
+   (--fan-out 3: the cost of the face jobs alone) and spread over three
+   servers on loopback; every server --threads 2. Median CLI process wall
+   time; the fanned-out MSH must equal the single server's byte for byte.
 """
 import argparse
 import math
@@ -204,12 +209,45 @@ def grpc_vs_embedded(args, big):
         server.stop()
 
 
+def fan_out(args, assembly):
+    print("\n4. fan-out over local replicas: 64-plate assembly s_g 2, every server --threads 2, "
+          "median of %d CLI process wall times" % args.runs)
+    sizing = bc.sizing_args(2.0, [])
+    servers = [Server(2, os.path.join(args.out, "replica%d.log" % i)) for i in range(3)]
+    try:
+        addresses = ["127.0.0.1:%d" % s.port for s in servers]
+        modes = [("one server, one call", addresses[0], []),
+                 ("one server, 3 face-job calls", addresses[0], ["--fan-out", "3"]),
+                 ("three servers, fan-out", ",".join(addresses), [])]
+        walls, files = {}, {}
+        for name, target, extra in modes:
+            tag = "fanout_%d" % len(walls)
+            t = []
+            for _ in range(args.runs):
+                cmd, _ = mesh_cmd(assembly, sizing + extra, args.out, tag, 2, server=target)
+                wall, _ = timed_cli(cmd, 1800)
+                t.append(wall)
+            walls[name] = bc.median(t)
+            with open(os.path.join(args.out, tag + ".msh"), "rb") as f:
+                files[name] = f.read()
+        base = walls[modes[0][0]]
+        for name, _, _ in modes:
+            print("%-30s %8.3f s  speed-up %.2fx  mesh %s" % (
+                name, walls[name], base / walls[name],
+                "identical" if files[name] == files[modes[0][0]] else "DIFFERENT"))
+        print("(this machine has %d cores: three replicas share them, so expect little; load average %.2f)"
+              % (os.cpu_count(), bc.load_average()[0]))
+    finally:
+        for s in servers:
+            s.stop()
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--sizes", default="16,8,4,2")
     ap.add_argument("--out", default=os.path.join(bc.ROOT, "out", "bench"))
-    ap.add_argument("--skip", default="", help="comma list of parts to skip: sweep,speedup,grpc")
+    ap.add_argument("--skip", default="", help="comma list of parts to skip: sweep,speedup,grpc,fanout")
     args = ap.parse_args()
     bc.check_binaries(need_server=True)
     os.makedirs(args.out, exist_ok=True)
@@ -225,6 +263,8 @@ def main():
         speedup(args, assembly)
     if "grpc" not in skip:
         grpc_vs_embedded(args, big)
+    if "fanout" not in skip:
+        fan_out(args, assembly)
     print("load average at end %.2f" % bc.load_average()[0])
     return 0
 
