@@ -245,16 +245,16 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
     auto stub = v1::Mesher::NewStub(channels[static_cast<std::size_t>(w) % channels.size()]);
     v1::MeshRequest call_request = request;  // one copy of the surface per worker
     call_request.mutable_options()->set_include_edge_discretization(false);
+    call_request.set_request_id(absl::StrFormat("%s/%d", job_id, w));
     for (;;) {
       grpc::ClientContext context;
+      prepare_context(server, &context);
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (!first_error.ok() || next_share == shares.size()) return;
         face_job_to_proto(accepted, shares[next_share++], call_request.mutable_face_job());
-        in_flight.push_back(&context);
+        in_flight.push_back(&context);  // so that a failing call elsewhere can cancel it
       }
-      call_request.set_request_id(absl::StrFormat("%s/%d", job_id, w));
-      prepare_context(server, &context);
       auto on_face = [&](FaceMesh&& face, v1::FaceMesh&& stats) {
         std::lock_guard<std::mutex> lock(mutex);
         mesh_seconds[stats.face_id()] = stats.mesh_seconds();

@@ -20,7 +20,7 @@ void SummaryBuilder::add(const FaceResult& face) {
   summary_.elements += face.mesh.element_count();
   for (std::int64_t id : face.mesh.node_ids)
     if (id >= boundary_nodes_) ++interior_nodes_;
-  merge_into(summary_.quality, face.quality);
+  qualities_.emplace_back(face.mesh.face_id, face.quality);
   if (face.curved) {
     ChartFidelity& w = summary_.fidelity;
     const ChartFidelity& f = face.fidelity;
@@ -44,6 +44,10 @@ void SummaryBuilder::add(const FaceResult& face) {
 
 SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {
   SurfaceSummary out = summary_;
+  std::vector<const std::pair<int, QualityStats>*> order;
+  for (const auto& q : qualities_) order.push_back(&q);
+  std::sort(order.begin(), order.end(), [](const auto* a, const auto* b) { return a->first < b->first; });
+  for (const auto* q : order) merge_into(out.quality, q->second);
   out.nodes = static_cast<std::uint64_t>(boundary_nodes_) + interior_nodes_;
   out.wall_seconds = wall_seconds;
   return out;

@@ -24,7 +24,9 @@ struct SurfaceSummary {
   double wall_seconds = 0;
 };
 
-// Folds face results into a summary, in any order.
+// Folds face results into a summary, in any order: the qualities are merged
+// in face-id order at finish, so the summary's floating-point sums (means)
+// do not depend on which face finished first, or on which replica.
 class SummaryBuilder {
  public:
   explicit SummaryBuilder(std::int64_t boundary_nodes) : boundary_nodes_(boundary_nodes) {}
@@ -35,6 +37,7 @@ class SummaryBuilder {
   std::int64_t boundary_nodes_;
   SurfaceSummary summary_;
   std::uint64_t interior_nodes_ = 0;
+  std::vector<std::pair<int, QualityStats>> qualities_;  // by face id, merged at finish
 };
 
 // Meshes prepared.faces_to_mesh with up to `threads` workers (0 = all cores), calling

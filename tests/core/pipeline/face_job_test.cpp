@@ -172,9 +172,11 @@ TEST(FaceJob, ABoundaryTheSurfaceCannotHaveIsRefusedNamingTheField) {
   EXPECT_THAT(p.status().message(), HasSubstr("face_job.edges[" + std::to_string(q) + "]"));
 }
 
-TEST(FaceJob, MeasureFaceGivesTheStatisticsMeshFaceGave) {
+TEST(FaceJob, MeasureFaceGivesTheStatisticsMeshFaceGaveInAnyOrder) {
   const Case c = box_case();
-  SummaryBuilder direct(c.whole->boundary.node_count), remeasured(c.whole->boundary.node_count);
+  SummaryBuilder direct(c.whole->boundary.node_count), remeasured(c.whole->boundary.node_count),
+      reversed(c.whole->boundary.node_count);
+  std::vector<FaceResult> results;
   for (int f : c.whole->faces_to_mesh) {
     auto meshed = mesh_face(*c.whole, f);
     ASSERT_TRUE(meshed.ok()) << meshed.status();
@@ -188,8 +190,15 @@ TEST(FaceJob, MeasureFaceGivesTheStatisticsMeshFaceGave) {
     EXPECT_EQ(measured->quality.chamber.conforming, meshed->quality.chamber.conforming);
     direct.add(*meshed);
     remeasured.add(*measured);
+    results.push_back(*std::move(meshed));
   }
-  const SurfaceSummary a = direct.finish(0), b = remeasured.finish(0);
+  // Faces finish in any order (threads, replicas): the summary must not care,
+  // down to the last bit of its means.
+  for (auto it = results.rbegin(); it != results.rend(); ++it) reversed.add(*it);
+  const SurfaceSummary a = direct.finish(0), b = remeasured.finish(0), r = reversed.finish(0);
+  EXPECT_EQ(a.quality.triangle.min_angle_deg.mean, r.quality.triangle.min_angle_deg.mean);
+  EXPECT_EQ(a.quality.triangle.gamma.mean, r.quality.triangle.gamma.mean);
+  EXPECT_EQ(a.quality.far_field.mean_ratio, r.quality.far_field.mean_ratio);
   EXPECT_EQ(a.nodes, b.nodes);
   EXPECT_EQ(a.quality.max_neighbour_size_ratio, b.quality.max_neighbour_size_ratio);
   EXPECT_EQ(a.quality.far_field.edges, b.quality.far_field.edges);
