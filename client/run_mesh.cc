@@ -9,9 +9,6 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include "absl/container/flat_hash_map.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
@@ -285,14 +282,11 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   absl::flat_hash_map<int, int> index_of_id;
   for (int f : faces) index_of_id[p.topology.faces[f].id] = f;
   std::vector<absl::StatusOr<FaceResult>> measured(received.size(), absl::UnknownError("not measured"));
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, received.size(), [&](std::size_t i) {
-      const auto it = index_of_id.find(received[i].face_id);
-      measured[i] = it == index_of_id.end()
-                        ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", received[i].face_id))
-                        : measure_face(p, it->second, std::move(received[i]));
-    });
+  parallel_for_each(static_cast<int>(received.size()), threads, [&](int i) {
+    const auto it = index_of_id.find(received[i].face_id);
+    measured[i] = it == index_of_id.end()
+                      ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", received[i].face_id))
+                      : measure_face(p, it->second, std::move(received[i]));
   });
   MeshOutcome out;
   out.accepted = accepted;

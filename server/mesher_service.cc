@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "absl/strings/str_format.h"
+#include "core/mesh/tsan_handoff.h"
 #include "core/pipeline/mesh_face.h"
 #include "core/pipeline/mesh_surface.h"
 #include "server/chunk_face.h"
@@ -136,8 +137,10 @@ grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshReq
 
   state->pending = faces;
   stats_.queued_faces += faces;
+  tsan_release(state.get());  // the call's state, as the jobs will read it (tsan_handoff.h)
   for (int f : to_mesh) {
     pool_.enqueue([state, f, stats = &stats_] {
+      tsan_acquire(state.get());
       --stats->queued_faces;
       ++stats->running_faces;
       absl::StatusOr<FaceResult> result = run_face(*state, f);

@@ -11,6 +11,7 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include "core/mesh/tsan_handoff.h"
 #include "core/quality/merge_quality.h"
 
 namespace bicameral {
@@ -53,26 +54,35 @@ SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {
   return out;
 }
 
+void parallel_for_each(int count, int threads, const std::function<void(int)>& body) {
+  int handoff = 0;  // the key of the hand-off edges (tsan_handoff.h)
+  tsan_release(&handoff);
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    // One item per task: faces differ in size by orders of magnitude.
+    tbb::parallel_for(tbb::blocked_range<int>(0, count, 1), [&](const tbb::blocked_range<int>& range) {
+      tsan_acquire(&handoff);
+      body(range.begin());
+      tsan_release(&handoff);
+    }, tbb::simple_partitioner());
+  });
+  tsan_acquire(&handoff);
+}
+
 absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,
                             const std::function<void(FaceResult&&)>& on_face) {
-  const int faces = static_cast<int>(prepared.faces_to_mesh.size());
   std::mutex mutex;  // guards first_error and serializes on_face
   absl::Status first_error;
   std::atomic<bool> failed{false};
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    // One face per task: faces differ in size by orders of magnitude.
-    tbb::parallel_for(tbb::blocked_range<int>(0, faces, 1), [&](const tbb::blocked_range<int>& range) {
-      const int f = prepared.faces_to_mesh[range.begin()];
-      if (failed.load()) return;
-      absl::StatusOr<FaceResult> result = mesh_face(prepared, f, cancel);
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!result.ok()) {
-        if (!failed.exchange(true)) first_error = result.status();
-        return;
-      }
-      if (!failed.load()) on_face(std::move(*result));
-    }, tbb::simple_partitioner());
+  parallel_for_each(static_cast<int>(prepared.faces_to_mesh.size()), threads, [&](int k) {
+    if (failed.load()) return;
+    absl::StatusOr<FaceResult> result = mesh_face(prepared, prepared.faces_to_mesh[k], cancel);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!result.ok()) {
+      if (!failed.exchange(true)) first_error = result.status();
+      return;
+    }
+    if (!failed.load()) on_face(std::move(*result));
   });
   return first_error;
 }

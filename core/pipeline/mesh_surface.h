@@ -40,6 +40,11 @@ class SummaryBuilder {
   std::vector<std::pair<int, QualityStats>> qualities_;  // by face id, merged at finish
 };
 
+// Runs body(0) .. body(count - 1) on up to `threads` workers (0 = all
+// cores), one item per task, and returns when all are done. The bodies run
+// concurrently: they synchronize what they share themselves.
+void parallel_for_each(int count, int threads, const std::function<void(int)>& body);
+
 // Meshes prepared.faces_to_mesh with up to `threads` workers (0 = all cores), calling
 // on_face (serialized: never concurrently) as each face finishes. After the
 // first failing face no new face starts; its status is returned.

@@ -167,7 +167,9 @@ TEST_F(ThreeReplicas, FaceJobApiMeshesTheNamedFacesOnTheGivenBoundary) {
   for (const auto& e : whole)
     if (e.has_face()) whole_faces[e.face().face_id()] = e.face().coordinates().empty() ? "" : e.face().SerializeAsString();
   for (const auto& e : job) {
-    if (e.has_accepted()) EXPECT_EQ(e.accepted().faces_to_mesh(), 2u);
+    if (e.has_accepted()) {
+      EXPECT_EQ(e.accepted().faces_to_mesh(), 2u);
+    }
     if (!e.has_face()) continue;
     v1::FaceMesh f = e.face();
     f.clear_mesh_seconds();

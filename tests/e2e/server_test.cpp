@@ -260,7 +260,9 @@ TEST_F(ServerTest, CurvedFacesCarryFidelityAndPlanarFacesDoNot) {
   CallResult planar = call(server_->address(), request_for("box.msh", 4.0));
   ASSERT_TRUE(planar.status.ok()) << planar.status.error_message();
   for (const auto& e : planar.events)
-    if (e.has_face()) EXPECT_FALSE(e.face().has_fidelity());
+    if (e.has_face()) {
+      EXPECT_FALSE(e.face().has_fidelity());
+    }
   EXPECT_EQ(planar.events.back().summary().curved_faces(), 0u);
   EXPECT_FALSE(planar.events.back().summary().has_fidelity());
 }
