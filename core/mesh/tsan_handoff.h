@@ -1,14 +1,14 @@
 // File: tsan_handoff.h
-// Happens-before edges ThreadSanitizer cannot see by itself. Debian's oneTBB
-// runtime (libtbb) is not built with TSan, so when a task is handed to its
-// scheduler the synchronization between the thread that made the task and
-// the worker that runs it is invisible, and every read of the task's inputs
-// is reported as a race. TBB does order them (a task sees what was written
-// before it was spawned; the spawner sees the task's writes after the join),
-// so we state those two edges at the hand-off points: release before the
-// hand-off and acquire at the task's start; release at the task's end and
-// acquire after the join. Only those edges: a race between two tasks, or
-// inside one, is still reported. No-ops in every other build.
+// A happens-before edge ThreadSanitizer cannot see by itself. Debian's
+// oneTBB runtime (libtbb) is not built with TSan, so when a task is handed to
+// its scheduler the synchronization between the thread that made the task
+// and the worker that runs it is invisible, and every read of the task's
+// inputs is reported as a race. TBB does order them (a task sees what was
+// written before it was enqueued), so the enqueuing side releases on a key
+// before the hand-off and the task acquires it when it starts. Only that
+// edge: a race between two tasks, or inside one, is still reported. (What a
+// task hands back goes through a std::mutex, which TSan sees.) No-ops in
+// every other build.
 #pragma once
 
 #if defined(__SANITIZE_THREAD__)

@@ -5,13 +5,14 @@
 
 #include <atomic>
 #include <mutex>
+#include <thread>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
-#include "core/mesh/tsan_handoff.h"
 #include "core/quality/merge_quality.h"
 
 namespace bicameral {
@@ -55,18 +56,29 @@ SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {
 }
 
 void parallel_for_each(int count, int threads, const std::function<void(int)>& body) {
-  int handoff = 0;  // the key of the hand-off edges (tsan_handoff.h)
-  tsan_release(&handoff);
+#if defined(__SANITIZE_THREAD__)
+  // TSan builds: plain threads taking items from a shared counter. Debian's
+  // libtbb is uninstrumented and recycles task memory between its workers
+  // through its own pool, which TSan reports as races on TBB's objects (the
+  // split ranges, the task bodies' copies) that no suppression can tell from
+  // a race inside a body. This way every body is checked, under TSan's
+  // full view of the synchronization.
+  const int workers = std::min(count, threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (int i = next++; i < count; i = next++) body(i);
+    });
+  for (std::thread& t : pool) t.join();
+#else
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   arena.execute([&] {
     // One item per task: faces differ in size by orders of magnitude.
-    tbb::parallel_for(tbb::blocked_range<int>(0, count, 1), [&](const tbb::blocked_range<int>& range) {
-      tsan_acquire(&handoff);
-      body(range.begin());
-      tsan_release(&handoff);
-    }, tbb::simple_partitioner());
+    tbb::parallel_for(tbb::blocked_range<int>(0, count, 1),
+                      [&](const tbb::blocked_range<int>& range) { body(range.begin()); }, tbb::simple_partitioner());
   });
-  tsan_acquire(&handoff);
+#endif
 }
 
 absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,
