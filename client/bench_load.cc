@@ -13,6 +13,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "absl/status/status.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_format.h"
 #include "bicameral/v1/mesher.grpc.pb.h"
@@ -55,15 +56,21 @@ Outcome call_once(v1::Mesher::Stub& stub, const v1::MeshRequest& request, bool b
   return {status.error_code(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), bad};
 }
 
-void print_report(const std::vector<Outcome>& outcomes, double wall) {
+// @return the number of unexpected outcomes: a good call that failed other
+// than by admission control, or a bad one not refused as INVALID_ARGUMENT.
+int print_report(const std::vector<Outcome>& outcomes, double wall) {
   std::map<std::string, std::vector<double>> by_kind;
   int unexpected = 0;
   for (const Outcome& o : outcomes) {
     const bool ok = o.code == grpc::StatusCode::OK;
-    const bool as_expected = o.expected_failure ? o.code == grpc::StatusCode::INVALID_ARGUMENT : ok;
+    // Admission control refusing a call at once is the server doing its job
+    // under overload, not a failure; it comes before validation, so a bad
+    // request may be refused that way too.
+    const bool admission = o.code == grpc::StatusCode::RESOURCE_EXHAUSTED;
+    const bool as_expected = admission || (o.expected_failure ? o.code == grpc::StatusCode::INVALID_ARGUMENT : ok);
     if (!as_expected) ++unexpected;
-    std::string kind = o.expected_failure ? "rejected (expected)" : (ok ? "ok" : "FAILED");
-    if (!as_expected) kind = absl::StrFormat("UNEXPECTED code %d", static_cast<int>(o.code));
+    std::string kind = admission ? "refused: admission" : (o.expected_failure ? "invalid (expected)" : "ok");
+    if (!as_expected) kind = absl::StrFormat("UNEXPECTED %s", absl::StatusCodeToString(static_cast<absl::StatusCode>(o.code)));
     by_kind[kind].push_back(o.seconds);
   }
   std::printf("%zu calls in %.2f s: %.2f calls/s; %d unexpected outcomes\n", outcomes.size(), wall,
@@ -72,6 +79,7 @@ void print_report(const std::vector<Outcome>& outcomes, double wall) {
   for (const auto& [kind, seconds] : by_kind)
     std::printf("%-24s %8zu %10.1f %10.1f %10.1f %10.1f\n", kind.c_str(), seconds.size(), 1e3 * percentile(seconds, 0.5),
                 1e3 * percentile(seconds, 0.9), 1e3 * percentile(seconds, 0.99), 1e3 * percentile(seconds, 1.0));
+  return unexpected;
 }
 
 }  // namespace
@@ -116,10 +124,13 @@ absl::Status run_load(const LoadOptions& options) {
     });
   for (auto& t : workers) t.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  print_report(outcomes, wall);
+  const int unexpected = print_report(outcomes, wall);
   const bool any_answer = std::any_of(outcomes.begin(), outcomes.end(),
                                       [](const Outcome& o) { return o.code != grpc::StatusCode::UNAVAILABLE; });
   if (!any_answer) return absl::UnavailableError("bench-load: the server did not answer");
+  if (unexpected > 0)
+    return absl::InternalError(absl::StrFormat("bench-load: %d of %d calls had an unexpected outcome", unexpected,
+                                               outcomes.size()));
   return absl::OkStatus();
 }
 

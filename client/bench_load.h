@@ -23,8 +23,11 @@ struct LoadOptions {
   std::vector<double> sizes;         // global size of each part
 };
 
-// Runs the load and prints its figures; Unavailable if nothing answered,
-// InvalidArgument for a non-loopback target or bad options.
+// Runs the load and prints its figures. Any call may be refused by
+// admission control (RESOURCE_EXHAUSTED); otherwise a good call must end OK
+// and a bad one INVALID_ARGUMENT; anything else is unexpected.
+// @return Unavailable if nothing answered, Internal if any outcome was
+//         unexpected, InvalidArgument for a non-loopback target or bad options.
 absl::Status run_load(const LoadOptions& options);
 
 }  // namespace bicameral

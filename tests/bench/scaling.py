@@ -155,9 +155,9 @@ def speedup(args, assembly):
 class Server:
     """bicameral-server on 127.0.0.1:0; PORT n read from its stdout (bounded)."""
 
-    def __init__(self, threads, log_path):
+    def __init__(self, threads, log_path, extra_args=()):
         self.log = open(log_path, "w")
-        self.proc = subprocess.Popen([bc.SERVER, "--listen", "127.0.0.1:0", "--threads", str(threads)],
+        self.proc = subprocess.Popen([bc.SERVER, "--listen", "127.0.0.1:0", "--threads", str(threads)] + list(extra_args),
                                      stdout=subprocess.PIPE, stderr=self.log, text=True)
         self.port = None
         deadline = time.monotonic() + 30

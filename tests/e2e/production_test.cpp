@@ -194,6 +194,38 @@ TEST(Cancellation, StopsTheCallsFacesWithin100Milliseconds) {
   EXPECT_EQ(stats(server.address()).calls_cancelled(), 3u);
 }
 
+// The bounded load test: a mix of parts and bad requests, first within the
+// server's call limit, then at twice it so that admission control refuses
+// some. Refusals and the bad requests' INVALID_ARGUMENT are expected;
+// anything else makes the command fail.
+TEST(LoadTest, MixedLoadEndsWithOnlyExpectedOutcomes) {
+  testing::ServerProcess server({"--max_calls", "4"});
+  ASSERT_GT(server.port(), 0);
+  auto load = [&](int concurrency, const std::string& out) {
+    const std::string command = std::string(BICAMERAL_CLI_BINARY) + " bench-load --server " + server.address() +
+                                " --calls 40 --concurrency " + std::to_string(concurrency) +
+                                " --max-seconds 60 --bad-share 0.2 --input " + data("plate.msh") +
+                                " --global-size 8 --input " + data("box.msh") + " --global-size 6 > " + out + " 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, HasSubstr("40 calls in"));
+    EXPECT_THAT(text, HasSubstr("0 unexpected outcomes"));
+    EXPECT_THAT(text, HasSubstr("p99 ms"));
+    return text;
+  };
+  EXPECT_THAT(load(4, ::testing::TempDir() + "/bench_load_within.txt"), HasSubstr("invalid (expected)"));
+  EXPECT_THAT(load(8, ::testing::TempDir() + "/bench_load_over.txt"), HasSubstr("refused: admission"));
+  const v1::ServerStats s = stats(server.address());
+  EXPECT_EQ(s.calls_started(), 80u);
+  EXPECT_GT(s.calls_rejected(), 0u);
+  EXPECT_EQ(s.active_calls(), 0u);
+  // Loopback only: a load test aimed elsewhere is refused before any call.
+  const std::string refused = std::string(BICAMERAL_CLI_BINARY) + " bench-load --server 203.0.113.1:1 --calls 1 " +
+                              "--input " + data("plate.msh") + " --global-size 8 > /dev/null 2>&1";
+  EXPECT_NE(std::system(refused.c_str()), 0) << "a non-loopback target must be refused";
+}
+
 TEST(Chunking, AFaceLargerThanTheChunkArrivesInChunksAndTheCliReassemblesIt) {
   testing::ServerProcess server({"--chunk_kb", "16"});
   ASSERT_GT(server.port(), 0);
