@@ -5,6 +5,7 @@
 // the size where the surface is resolved, and conforming shared edges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -216,6 +217,85 @@ TEST(CurvedFaces, CylinderCappedByAPlanarDiscConformsAcrossTheRim) {
   };
   expect_targets(run, size, "capped_cylinder", targets);
   expect_conforming(run, 70);  // the rim: 2π·10 / 0.8 = 79 segments
+}
+
+// A chamber on a curved face is a disc of geodesic radius R on the surface
+// (issue 6): its rim nodes (chamber nodes that residual elements share) lie
+// at geodesic distance R from the source within one layer (s_l), all round,
+// and no chamber node lies beyond it; the chamber's edges keep s_l in 3D.
+struct ChamberRim {
+  std::size_t rim_nodes = 0;
+  double min_rim = 1e300, max_rim = 0, max_node = 0;  // geodesic distances from the source
+  std::size_t edges = 0, edges_on_size = 0;           // chamber edges, of which in [0.8, 1.25] s_l
+};
+
+ChamberRim chamber_rim(const FaceMesh& m, double local_size, const std::function<double(const Vec3&)>& geodesic) {
+  std::vector<int> zones_of_node(m.nodes.size(), 0);  // bit 1: chamber element, bit 2: residual element
+  ChamberRim rim;
+  for (std::size_t e = 0; e < m.element_count(); ++e) {
+    const bool chamber = m.zones[e] == Zone::kChamber;
+    for (int k = 0; k < 3; ++k) {
+      zones_of_node[m.elements[3 * e + k]] |= chamber ? 1 : 2;
+      if (!chamber) continue;
+      const double len = (m.nodes[m.elements[3 * e + k]] - m.nodes[m.elements[3 * e + (k + 1) % 3]]).norm();
+      ++rim.edges;
+      rim.edges_on_size += len >= 0.8 * local_size && len <= 1.25 * local_size;
+    }
+  }
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    if (!(zones_of_node[i] & 1)) continue;
+    const double d = geodesic(m.nodes[i]);
+    rim.max_node = std::max(rim.max_node, d);
+    if (zones_of_node[i] == 3) {
+      ++rim.rim_nodes;
+      rim.min_rim = std::min(rim.min_rim, d);
+      rim.max_rim = std::max(rim.max_rim, d);
+    }
+  }
+  return rim;
+}
+
+void expect_geodesic_chamber(const std::string& name, Surface surface, const Vec3& source, double size, double local,
+                             double radius, const std::function<double(const Vec3&)>& geodesic) {
+  SizingRequest sizing;
+  sizing.global_size = size;
+  LocalControl c;
+  c.kind = SourceKind::kFacePoint;
+  c.location = source;
+  c.local_size = local;
+  c.radius = radius;
+  sizing.local_controls = {c};
+  auto prepared = prepare_surface(std::move(surface), sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  auto face = mesh_face(**prepared, 0);
+  ASSERT_TRUE(face.ok()) << face.status();
+  const ChamberRim rim = chamber_rim(face->mesh, local, geodesic);
+  std::printf("[ %s ] R %.2f s_l %.2f: %zu rim nodes at geodesic %.3f .. %.3f, farthest chamber node %.3f; chamber "
+              "edges in [0.8, 1.25] s_l: %.1f%%; inverted %llu\n",
+              name.c_str(), radius, local, rim.rim_nodes, rim.min_rim, rim.max_rim, rim.max_node,
+              100.0 * rim.edges_on_size / std::max<std::size_t>(rim.edges, 1),
+              static_cast<unsigned long long>(face->quality.inverted));
+  EXPECT_EQ(face->quality.inverted, 0u);
+  EXPECT_GT(rim.rim_nodes, 20u);
+  EXPECT_GE(rim.min_rim, radius - local);
+  EXPECT_LE(rim.max_rim, radius + local);
+  EXPECT_LE(rim.max_node, radius + local);
+  EXPECT_GE(static_cast<double>(rim.edges_on_size), 0.95 * static_cast<double>(rim.edges));
+}
+
+// The chamber is laid in the chart at the chart's scale at the source (R and
+// s_l divided by the stretch there): a geodesic disc to first order, which
+// holds on the cap, whose chart scale changes by a few percent across it. It
+// does not hold where the scale changes fast (NOTES.md: the full cylinder).
+TEST(CurvedFaces, ChamberOnASphericalCapHasGeodesicRadiusR) {
+  // Off the pole, where the chart's scale varies across the chamber.
+  const double r = 30, polar = 0.3;
+  const Vec3 source(r * std::sin(polar), 0, r * std::cos(polar));
+  expect_geodesic_chamber("cap chamber", test::sphere_zone(r, M_PI / 4, 0.3), source, 2.0, 0.4, 5.0,
+                          [&](const Vec3& p) {
+                            const double cosine = std::clamp(p.normalized().dot(source.normalized()), -1.0, 1.0);
+                            return r * std::acos(cosine);
+                          });
 }
 
 // Two holes on the cap: inner loops of a curved face, meshed around.
