@@ -5,6 +5,7 @@
 #include <chrono>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <thread>
 
 #include <grpcpp/grpcpp.h>
@@ -130,6 +131,29 @@ absl::Status read_stream(const ServerAddress& server, v1::Mesher::Stub& stub, gr
   return absl::OkStatus();
 }
 
+// The whole-surface stages of a request in this process, through the same
+// conversions and checks as the server (a face job included); with_edges
+// keeps every edge's discretization for the Accepted event whatever the
+// request says.
+absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_in_process(const v1::MeshRequest& request,
+                                                                          bool with_edges) {
+  auto surface = surface_from_proto(request.surface());
+  if (!surface.ok()) return surface.status();
+  auto sizing = sizing_from_proto(request.sizing());
+  if (!sizing.ok()) return sizing.status();
+  auto options = options_from_proto(request);
+  if (!options.ok()) return options.status();
+  if (with_edges) options->include_edge_discretization = true;
+  std::optional<FaceJob> job;
+  if (request.has_face_job()) {
+    auto given = face_job_from_proto(request.face_job());
+    if (!given.ok()) return given.status();
+    job = std::move(*given);
+  }
+  return prepare_surface(std::move(*surface), std::move(*sizing), *options, PipelineLimits{}, nullptr,
+                         job ? &*job : nullptr);
+}
+
 // Faces in increasing face id, whatever order they finished in: the files
 // of one request are the same from run to run and between the modes.
 void sort_by_face(MeshOutcome& out) {
@@ -185,16 +209,9 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   // The whole-surface stages run here, with the same core the servers run:
   // their boundary goes with every face job, and the faces that come back
   // are measured against the same size field.
-  auto surface = surface_from_proto(request.surface());
-  if (!surface.ok()) return surface.status();
-  auto sizing = sizing_from_proto(request.sizing());
-  if (!sizing.ok()) return sizing.status();
-  auto options = options_from_proto(request);
-  if (!options.ok()) return options.status();
   if (request.has_face_job()) return absl::InvalidArgumentError("face_job: a fan-out makes its own face jobs");
-  MeshOptions with_edges = *options;
-  with_edges.include_edge_discretization = true;
-  auto prepared = prepare_surface(std::move(*surface), std::move(*sizing), with_edges, PipelineLimits{});
+  const bool user_wants_edges = request.options().include_edge_discretization();
+  auto prepared = prepare_in_process(request, /*with_edges=*/true);
   if (!prepared.ok()) return prepared.status();
   const PreparedSurface& p = **prepared;
   const std::string job_id = request.request_id().empty() ? "fan-out" : request.request_id();
@@ -290,7 +307,7 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   });
   MeshOutcome out;
   out.accepted = accepted;
-  if (!options->include_edge_discretization) out.accepted.clear_edges();
+  if (!user_wants_edges) out.accepted.clear_edges();
   SummaryBuilder summary(p.boundary.node_count);
   for (auto& m : measured) {
     if (!m.ok()) return m.status();
@@ -299,7 +316,7 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
     v1::FaceMesh stats;
     face_to_proto(*m, /*statistics_only=*/true, &stats);
     out.face_stats.push_back(std::move(stats));
-    if (!options->statistics_only) out.faces.push_back(std::move(m->mesh));
+    if (!p.options.statistics_only) out.faces.push_back(std::move(m->mesh));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary_to_proto(summary.finish(wall), job_id, &out.summary);
@@ -308,13 +325,7 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
 
 absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int threads, const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
-  auto surface = surface_from_proto(request.surface());
-  if (!surface.ok()) return surface.status();
-  auto sizing = sizing_from_proto(request.sizing());
-  if (!sizing.ok()) return sizing.status();
-  auto options = options_from_proto(request);
-  if (!options.ok()) return options.status();
-  auto prepared = prepare_surface(std::move(*surface), std::move(*sizing), *options, PipelineLimits{});
+  auto prepared = prepare_in_process(request, /*with_edges=*/false);
   if (!prepared.ok()) return prepared.status();
   const PreparedSurface& p = **prepared;
 
