@@ -259,6 +259,9 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
     auto stub = v1::Mesher::NewStub(channels[static_cast<std::size_t>(w) % channels.size()]);
     v1::MeshRequest call_request = request;  // one copy of the surface per worker
     call_request.mutable_options()->set_include_edge_discretization(false);
+    // The faces are measured here, so they must come with their arrays even
+    // when the caller asked for statistics only.
+    call_request.mutable_options()->set_statistics_only(false);
     call_request.set_request_id(absl::StrFormat("%s/%d", job_id, w));
     for (;;) {
       grpc::ClientContext context;

@@ -107,6 +107,19 @@ TEST_F(ThreeReplicas, CurvedFaceAndBracketAreIdentical) {
   expect_identical("bracket", data("l_bracket.msh") + " --global-size 4 --element tri", addresses());
 }
 
+TEST_F(ThreeReplicas, StatisticsOnlyFanOutHasTheSingleServersSummary) {
+  // --statistics-only writes no mesh (-o gets an empty one): only the
+  // summaries are compared, and the fan-out must still measure real faces.
+  const std::string dir = ::testing::TempDir() + "/scale_out_stats";
+  const std::string cli = std::string(BICAMERAL_CLI_BINARY) + " mesh " + data("box.msh") +
+                          " --global-size 3 --element tri --statistics-only";
+  ASSERT_EQ(std::system((cli + " --server " + servers_[0]->address() + " --report " + dir + "_one.json > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((cli + " --server " + addresses() + " --report " + dir + "_many.json > /dev/null").c_str()), 0);
+  const nlohmann::json one = summary_of(dir + "_one.json");
+  EXPECT_GT(std::stoull(one.at("elements").get<std::string>()), 1000u);  // uint64 is a string in proto JSON
+  EXPECT_EQ(one, summary_of(dir + "_many.json"));
+}
+
 TEST_F(ThreeReplicas, OneRoundRobinTargetOverTheThreeIsIdentical) {
   // One channel whose resolver lists three addresses, as the DNS name of a
   // headless Service does; round_robin spreads the face-job calls.
