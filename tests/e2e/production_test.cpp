@@ -171,8 +171,12 @@ TEST(Cancellation, StopsTheCallsFacesWithin100Milliseconds) {
     v1::MeshEvent event;
     ASSERT_TRUE(reader->Read(&event));
     ASSERT_TRUE(event.has_accepted());
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the face job is running
+    // Cancel once the face job runs (bounded wait: a worker may take a while
+    // to pick it up on a loaded machine or under a sanitizer).
+    for (int i = 0; i < 1000 && stats(server.address()).running_faces() == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     ASSERT_EQ(stats(server.address()).running_faces(), 1u);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // well into the mesher
     const auto cancelled_at = std::chrono::steady_clock::now();
     context.TryCancel();
     // Poll the server until the call is gone and its face job has stopped.
