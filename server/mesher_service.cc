@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <spdlog/spdlog.h>
+#include <tbb/info.h>
 
 #include "absl/strings/str_format.h"
 #include "core/mesh/tsan_handoff.h"
@@ -53,7 +54,9 @@ absl::StatusOr<FaceResult> run_face(const CallState& state, int face) {
 }  // namespace
 
 MesherService::MesherService(int threads, ServiceLimits limits, TokenAuth auth)
-    : pool_(threads > 0 ? threads : tbb::task_arena::automatic),
+    : workers_(threads > 0 ? threads : tbb::info::default_concurrency()),
+      parallelism_(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(workers_) + 1),
+      pool_(workers_, /*reserved_for_masters=*/0),
       limits_(limits),
       auth_(std::move(auth)),
       admission_(limits.admission) {}

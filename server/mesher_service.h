@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include "bicameral/v1/mesher.grpc.pb.h"
@@ -46,6 +47,12 @@ class MesherService final : public v1::Mesher::Service {
                     grpc::ServerWriter<v1::MeshEvent>* writer, const std::string& job_id,
                     std::chrono::steady_clock::time_point start);
 
+  // The face workers: `workers_` TBB worker threads, all of them free to join
+  // pool_ (no slot reserved for an application thread: only workers run the
+  // enqueued face jobs, the gRPC threads never join). The global limit is
+  // raised to match, or TBB's default (cores - 1 workers) caps it.
+  int workers_;
+  tbb::global_control parallelism_;
   tbb::task_arena pool_;
   ServiceLimits limits_;
   TokenAuth auth_;

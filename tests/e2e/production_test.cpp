@@ -159,6 +159,39 @@ TEST(Admission, CallsPastTheLimitAreRefusedAtOnceAndTheServerRecovers) {
   EXPECT_GE(s.calls_succeeded(), 1u);
 }
 
+// --threads N means N face jobs at once. (TBB keeps one arena slot for an
+// application thread and cores - 1 workers by default: the pool once ran one
+// face at a time whatever N was.)
+TEST(Concurrency, TheServerRunsAsManyFaceJobsAtOnceAsItHasThreads) {
+  for (int threads : {1, 3}) {
+    testing::ServerProcess server({"--threads", std::to_string(threads)});
+    ASSERT_GT(server.port(), 0);
+    v1::MeshRequest request;
+    auto surface = read_surface_file(data("box.msh"));  // 6 faces
+    ASSERT_TRUE(surface.ok());
+    surface_to_proto(*surface, request.mutable_surface());
+    request.mutable_sizing()->set_global_size(0.1);  // seconds per face
+    request.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_TRIANGLE);
+    auto stub = v1::Mesher::NewStub(grpc::CreateChannel(server.address(), grpc::InsecureChannelCredentials()));
+    grpc::ClientContext context;
+    auto reader = stub->MeshSurface(&context, request);
+    v1::MeshEvent event;
+    ASSERT_TRUE(reader->Read(&event));
+    ASSERT_TRUE(event.has_accepted());
+    std::uint32_t most = 0;
+    for (int i = 0; i < 2000 && most < static_cast<std::uint32_t>(threads); ++i) {
+      most = std::max(most, stats(server.address()).running_faces());
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (int i = 0; i < 20; ++i) most = std::max(most, stats(server.address()).running_faces());
+    EXPECT_EQ(most, static_cast<std::uint32_t>(threads)) << "--threads " << threads;
+    context.TryCancel();
+    while (reader->Read(&event)) {
+    }
+    reader->Finish();
+  }
+}
+
 TEST(Cancellation, StopsTheCallsFacesWithin100Milliseconds) {
   testing::ServerProcess server;
   ASSERT_GT(server.port(), 0);
