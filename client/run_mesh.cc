@@ -222,12 +222,7 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   // first and the small ones fill in, over four shares per call in flight.
   const std::vector<int>& faces = p.faces_to_mesh;
   std::vector<double> area(p.topology.faces.size(), 0.0);
-  for (int f : faces)
-    for (int t : p.topology.faces[f].triangles) {
-      const auto& tri = p.surface.triangles[t];
-      const Vec3 &a = p.surface.nodes[tri[0]], &b = p.surface.nodes[tri[1]], &c = p.surface.nodes[tri[2]];
-      area[f] += 0.5 * (b - a).cross(c - a).norm();
-    }
+  for (int f : faces) area[f] = face_area(p.surface, p.topology.faces[f]);
   std::vector<int> by_area = faces;
   std::stable_sort(by_area.begin(), by_area.end(), [&](int a, int b) { return area[a] > area[b]; });
   const std::size_t share_count = std::min<std::size_t>(faces.size(), 4 * static_cast<std::size_t>(calls));

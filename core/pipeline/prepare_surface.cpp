@@ -63,11 +63,7 @@ absl::Status check_implemented(const SizingRequest& sizing) {
 
 double faces_area(const Surface& s, const Topology& topology, const std::vector<int>& faces) {
   double area = 0;
-  for (int f : faces)
-    for (int i : topology.faces[f].triangles) {
-      const auto& t = s.triangles[i];
-      area += 0.5 * (s.nodes[t[1]] - s.nodes[t[0]]).cross(s.nodes[t[2]] - s.nodes[t[0]]).norm();
-    }
+  for (int f : faces) area += face_area(s, topology.faces[f]);
   return area;
 }
 
@@ -115,6 +111,15 @@ absl::StatusOr<std::vector<int>> faces_of_job(const Topology& topology, const Fa
 }
 
 }  // namespace
+
+double face_area(const Surface& surface, const TopoFace& face) {
+  double area = 0;
+  for (int i : face.triangles) {
+    const auto& t = surface.triangles[i];
+    area += 0.5 * (surface.nodes[t[1]] - surface.nodes[t[0]]).cross(surface.nodes[t[2]] - surface.nodes[t[0]]).norm();
+  }
+  return area;
+}
 
 absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface surface, SizingRequest sizing,
                                                                       MeshOptions options,

@@ -46,6 +46,9 @@ struct PreparedSurface {
   std::uint64_t estimated_elements = 0;
 };
 
+// Area of a face's input triangles.
+double face_area(const Surface& surface, const TopoFace& face);
+
 // Validates the request and runs the whole-surface stages (topology,
 // virtual geometry: sources, soft points, edge size laws; edge
 // discretization, or with a face job the check of its given boundary).

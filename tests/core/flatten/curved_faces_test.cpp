@@ -51,15 +51,6 @@ PipelineRun run_pipeline(Surface surface, double size) {
   return run;
 }
 
-double face_area(const PreparedSurface& p, int face_index) {
-  double area = 0;
-  for (int t : p.topology.faces[face_index].triangles) {
-    const auto& tri = p.surface.triangles[t];
-    area += 0.5 * (p.surface.nodes[tri[1]] - p.surface.nodes[tri[0]]).cross(p.surface.nodes[tri[2]] - p.surface.nodes[tri[0]]).norm();
-  }
-  return area;
-}
-
 // The same request on a planar face of the same area: the reference.
 QualityStats planar_quality(const Surface& planar, double size) {
   PipelineRun run = run_pipeline(planar, size);
@@ -85,7 +76,7 @@ void expect_targets(const PipelineRun& run, double size, const std::string& name
   for (std::size_t i = 0; i < run.faces.size(); ++i) {
     const QualityStats& q = run.faces[i].result.quality;
     const ChartFidelity& f = run.faces[i].fidelity;
-    const double area = face_area(*run.prepared, static_cast<int>(i));
+    const double area = face_area(run.prepared->surface, run.prepared->topology.faces[i]);
     const QualityStats planar = planar_quality(targets.reference(area), size);
     const QualityStats square = planar_quality(kSquare(area), size);
     std::printf("[ %s face %d ] elements %llu inverted %llu | min angle p1 %.2f mean %.2f (planar %.2f / %.2f, "
