@@ -1,6 +1,7 @@
 # Local chambers (chamber I): layered templates around each source, their
 # advance layer by layer with collision, and the hand-off to the residual.
 add_library(bicameral_chamber STATIC
+  chamber_chart.cpp
   chamber_clearance.cpp
   chamber_layers.cpp
   chamber_size_field.cpp

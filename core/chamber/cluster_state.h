@@ -50,7 +50,7 @@ struct ClusterState {
   IdTriangle triangle(int c, int t) const;
   double size_of(const IdTriangle& t) const;  // mean edge length
   bool uses_forbidden(int c, int t) const;
-  bool in_zone(int c, const IdTriangle& t) const;
+  bool in_zone(int c, int t, const IdTriangle& g) const;  // template triangle t of chamber c, at g
   // The segment a→b is part of chamber c's own loop segment.
   bool own_segment(int c, int a, int b) const;
   bool clear_of_boundary(int c, const IdTriangle& t) const;

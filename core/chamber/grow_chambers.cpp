@@ -93,13 +93,18 @@ bool ClusterState::uses_forbidden(int c, int t) const {
   return false;
 }
 
-bool ClusterState::in_zone(int c, const IdTriangle& t) const {
-  const LocalChamber& ch = chambers[c];
-  const Vec2 d = (t[0].p + t[1].p + t[2].p) / 3 - ch.source;
-  const double limit = ch.radius * (1 + 1e-9);
-  if (ch.shape != ChamberShape::kSquare) return d.norm() <= limit;
-  const Vec2 u = ch.direction, v(-u.y(), u.x());
+bool in_chamber_zone(const LocalChamber& chamber, const Vec2& centroid) {
+  const Vec2 d = centroid - chamber.source;
+  const double limit = chamber.radius * (1 + 1e-9);
+  if (chamber.shape != ChamberShape::kSquare) return d.norm() <= limit;
+  const Vec2 u = chamber.direction, v(-u.y(), u.x());
   return std::abs(d.dot(u)) <= limit && std::abs(d.dot(v)) <= limit;
+}
+
+bool ClusterState::in_zone(int c, int t, const IdTriangle& g) const {
+  const std::vector<char>& decided = templates[c].in_zone;
+  if (!decided.empty()) return decided[t] != 0;
+  return in_chamber_zone(chambers[c], (g[0].p + g[1].p + g[2].p) / 3);
 }
 
 bool ClusterState::own_segment(int c, int a, int b) const { return own_[c].count(pair_key(a, b)) > 0; }
@@ -172,7 +177,7 @@ std::vector<Proposal> proposals(const ClusterState& s, const std::vector<std::ve
       const IdTriangle g = s.triangle(ci, t);
       if (orient2d(g[0].p, g[1].p, g[2].p) != Orientation::kPositive) continue;
       if (min_angle_deg(g[0].p, g[1].p, g[2].p) < s.min_angle[c]) continue;  // never a sliver
-      if (!s.in_zone(ci, g) || !s.clear_of_boundary(ci, g) || !s.clear_of_kept(ci, g)) continue;
+      if (!s.in_zone(ci, t, g) || !s.clear_of_boundary(ci, g) || !s.clear_of_kept(ci, g)) continue;
       out.push_back({ci, t, g});
     }
   }

@@ -78,6 +78,9 @@ absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays
     previous = std::move(row);
   }
   out.layers = fronts;
+  // Exact only about an interior source: along a boundary the side nodes
+  // follow the edge's size law, and relaxation evens the rows out.
+  out.lattice = rays.closed();
   return out;
 }
 
@@ -105,6 +108,7 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
       }
   }
   out.layers = fronts;
+  out.lattice = true;
   return out;
 }
 

@@ -64,7 +64,19 @@ struct ChamberTemplate {
   std::vector<TemplateTriangle> triangles;
   int center = -1;  // template node at the source (every first-layer triangle uses it)
   int layers = 0;   // largest layer index
+  // An exact lattice (the triangle lattice about an interior source, any
+  // square grid): every triangle is the pattern's ideal already, so
+  // relax_chambers leaves it as laid.
+  bool lattice = false;
+  // #triangles when the template was laid in a chart of the chamber's own
+  // (chamber_chart.h): whether each triangle lies in the zone, decided
+  // there, where R is geodesic. Empty: the zone is tested in the face chart.
+  std::vector<char> in_zone;
 };
+
+// The zone test (grow_chambers.h): the centroid of a triangle lies within R
+// of the source (circle) or in the square of half-side R along `direction`.
+bool in_chamber_zone(const LocalChamber& chamber, const Vec2& centroid);
 
 // Every chamber of one face after the advance: triangles over face points
 // (indices < domain_points) and new chamber nodes (indices >= domain_points).

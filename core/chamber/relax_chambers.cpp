@@ -23,9 +23,12 @@ std::vector<std::vector<int>> stars_of(const ChamberMesh& m) {
 // not at all; nodes on free edges (the chambers' fronts) a small share of
 // their edge length, so the clearance gap left for the residual stays open;
 // interior nodes freely (their star keeps them inside the cluster).
-std::vector<double> move_limits(const ChamberMesh& m, double front_share) {
+std::vector<double> move_limits(const ChamberMesh& m, const std::vector<char>& frozen, double front_share) {
   std::vector<double> limit(m.points.size(), INFINITY);
   for (int v = 0; v < m.domain_points && v < static_cast<int>(limit.size()); ++v) limit[v] = 0;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    if (frozen[m.chamber_of[t]])
+      for (int v : m.triangles[t]) limit[v] = 0;
   std::map<std::pair<int, int>, int> uses;
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
@@ -133,7 +136,7 @@ std::vector<int> ideal_valence(const ChamberMesh& m, const std::vector<std::vect
 // the other diagonal is better: it brings the four nodes' edge counts closer
 // to their ideal (keeping every angle >= 30°), or, at equal counts, gives a
 // larger smallest angle. @return flips made.
-int flip_sweep(ChamberMesh& m, const std::vector<int>& ideal) {
+int flip_sweep(ChamberMesh& m, const std::vector<char>& frozen, const std::vector<int>& ideal) {
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> edge_tris;  // edge → (triangle, corner opposite)
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
@@ -148,7 +151,7 @@ int flip_sweep(ChamberMesh& m, const std::vector<int>& ideal) {
     if (tris.size() != 2) continue;
     const auto [t0, k0] = tris[0];
     const auto [t1, k1] = tris[1];
-    if (touched[t0] || touched[t1] || m.chamber_of[t0] != m.chamber_of[t1]) continue;
+    if (touched[t0] || touched[t1] || m.chamber_of[t0] != m.chamber_of[t1] || frozen[m.chamber_of[t0]]) continue;
     const auto T0 = m.triangles[t0], T1 = m.triangles[t1];
     const int c = T0[k0], a = T0[(k0 + 1) % 3], b = T0[(k0 + 2) % 3], d = T1[k1];
     const Vec2 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
@@ -173,10 +176,12 @@ int flip_sweep(ChamberMesh& m, const std::vector<int>& ideal) {
 
 }  // namespace
 
-void relax_chambers(ChamberMesh& m, const RelaxOptions& options) {
+void relax_chambers(ChamberMesh& m, const std::vector<ChamberTemplate>& templates, const RelaxOptions& options) {
   const int rounds = std::clamp(options.passes, 0, 1000);
   const std::vector<Vec2> origin = m.points;
-  const auto limit = move_limits(m, std::clamp(options.front_share, 0.0, 0.25));
+  std::vector<char> frozen(templates.size());
+  for (std::size_t c = 0; c < templates.size(); ++c) frozen[c] = templates[c].lattice;
+  const auto limit = move_limits(m, frozen, std::clamp(options.front_share, 0.0, 0.25));
   for (int round = 0; round < rounds; ++round) {
     const auto stars = stars_of(m);
     int moved = 0;
@@ -185,7 +190,7 @@ void relax_chambers(ChamberMesh& m, const RelaxOptions& options) {
       moved += n;
       if (n == 0) break;
     }
-    const int flips = flip_sweep(m, ideal_valence(m, stars, limit));
+    const int flips = flip_sweep(m, frozen, ideal_valence(m, stars, limit));
     if (flips == 0 && moved == 0) break;
   }
 }

@@ -12,13 +12,20 @@
 // the edge counts of the four nodes closer to ideal (6 inside; at a front
 // or boundary node, one more than its angle holds at 60°) or raises the
 // pair's smallest angle. Exact equilateral lattices are fixed points (every
-// ideal apex is the node itself, every valence ideal), so they never change.
-// Boundary nodes are fixed. Nodes on the chambers' fronts (free edges, which
-// the residual will be meshed against) move at most front_share × their
-// shortest free edge from where the advance put them, so the gap the
-// advance kept clear for the residual (grow_chambers.h) stays open; nothing
-// else is meshed yet, so the residual simply takes the relaxed fronts.
+// ideal apex is the node itself, every valence ideal), and exact lattices
+// (ChamberTemplate::lattice) are left as laid anyway: square grids (quad
+// faces, tri = right) are no fixed point of this equilateral measure, and a
+// lattice laid in its own chart on a curved face (chamber_chart.h) is ideal
+// on the surface, where chasing its chart's rounding-sized deviations only
+// costs time, or pulls squares apart. Boundary nodes are fixed. Nodes on the
+// chambers' fronts (free edges, which the residual will be meshed against)
+// move at most front_share × their shortest free edge from where the
+// advance put them, so the gap the advance kept clear for the residual
+// (grow_chambers.h) stays open; nothing else is meshed yet, so the residual
+// simply takes the relaxed fronts.
 #pragma once
+
+#include <vector>
 
 #include "core/chamber/local_chamber.h"
 
@@ -29,7 +36,9 @@ struct RelaxOptions {
   double front_share = 0.15;  // front nodes' move limit (0 .. 0.25 of their edge)
 };
 
-// @param[in,out] chambers  kept chamber triangles; new interior nodes move
-void relax_chambers(ChamberMesh& chambers, const RelaxOptions& options = {});
+// @param[in,out] mesh      kept chamber triangles; new interior nodes move
+// @param[in]     templates the face's chamber templates (mesh.chamber_of indexes them)
+void relax_chambers(ChamberMesh& mesh, const std::vector<ChamberTemplate>& templates,
+                    const RelaxOptions& options = {});
 
 }  // namespace bicameral

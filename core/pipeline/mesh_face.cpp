@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_format.h"
 #include "core/boundary/loop_segments.h"
+#include "core/chamber/chamber_chart.h"
 #include "core/chamber/chamber_size_field.h"
 #include "core/chamber/chamber_template.h"
 #include "core/chamber/face_chambers.h"
@@ -16,6 +17,7 @@
 #include "core/chamber/relax_chambers.h"
 #include "core/chamber/residual_domains.h"
 #include "core/flatten/face_chart.h"
+#include "core/flatten/local_chart.h"
 #include "core/front/mesh_planar_domain.h"
 #include "core/geom/predicates.h"
 #include "core/mesh/status_macros.h"
@@ -222,15 +224,46 @@ void embed_lost_sources(const std::vector<LocalChamber>& chambers, const Chamber
   }
 }
 
+// Patch radius of a chamber's own chart beyond R: its outer layer's nodes
+// reach R + s_l, and the pattern's next ring must map without clamping.
+constexpr double kOwnChartMarginSizes = 3.0;
+
+// The chart of each chamber's own (chamber_chart.h) on a curved face; null
+// on a planar face, whose chart is exact. A patch that cannot be flattened
+// (its boundary pinches, rare) is retried larger, then the chamber is laid
+// in the face chart at its source's scale, as a geodesic disc to first order.
+std::vector<std::unique_ptr<FaceChart>> own_charts(const PreparedSurface& prepared, const TopoFace& face,
+                                                   const FaceChart& chart, const std::vector<LocalChamber>& chambers) {
+  std::vector<std::unique_ptr<FaceChart>> out(chambers.size());
+  if (chart.planar()) return out;
+  for (std::size_t i = 0; i < chambers.size(); ++i) {
+    const LocalChamber& c = chambers[i];
+    const double stretch = chart.stretch_at(c.source);
+    const double radius = (c.radius + kOwnChartMarginSizes * c.size) * stretch;
+    for (double grow : {1.0, 1.2, 1.5}) {
+      auto own = chart_around(prepared.surface, face, chart.to_3d(c.source), grow * radius);
+      if (own.ok()) {
+        out[i] = *std::move(own);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 absl::StatusOr<ZonedMesh2> mesh_with_chambers(const FaceLoops& loops, const std::vector<LocalChamber>& chambers,
+                                              const FaceChart& chart,
+                                              const std::vector<std::unique_ptr<FaceChart>>& own_charts,
                                               const ResidualFieldMaker& residual_field, const FrontOptions& front,
                                               const CancelToken* cancel) {
   PlanarDomain face;
   face.points.assign(loops.domain.points.begin(), loops.domain.points.begin() + loops.boundary_nodes);
   face.loops = loops.domain.loops;
   std::vector<ChamberTemplate> templates;
-  for (const LocalChamber& c : chambers) {
-    auto t = build_chamber_template(c, face.points);
+  for (std::size_t i = 0; i < chambers.size(); ++i) {
+    const LocalChamber& c = chambers[i];
+    auto t = own_charts[i] ? build_chamber_template_in_own_chart(c, face.points, chart, *own_charts[i])
+                           : build_chamber_template(c, face.points);
     if (!t.ok())
       return absl::Status(t.status().code(),
                           absl::StrFormat("sizing.local_controls[%d]: %s", c.control, t.status().message()));
@@ -240,7 +273,7 @@ absl::StatusOr<ZonedMesh2> mesh_with_chambers(const FaceLoops& loops, const std:
   // Relaxed chambers, unless their fronts no longer bound simple loops (a
   // front node moved across a narrow notch): then the chambers as laid.
   ChamberMesh relaxed = cm;
-  relax_chambers(relaxed);
+  relax_chambers(relaxed, templates);
   auto relaxed_domains = residual_domains(face, relaxed);
   if (relaxed_domains.ok()) cm = std::move(relaxed);
   BICAMERAL_ASSIGN_OR_RETURN(std::vector<ResidualDomain> domains,
@@ -485,7 +518,8 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     for (std::size_t k = 0; k < loops.embedded_source.size(); ++k)
       zoned.source_of_point[loops.boundary_nodes + k] = loops.embedded_source[k];
   } else {
-    auto m = mesh_with_chambers(loops, chambers, residual_field, front, cancel);
+    auto m = mesh_with_chambers(loops, chambers, *chart, own_charts(prepared, face, *chart, chambers), residual_field,
+                                front, cancel);
     if (!m.ok())
       return absl::Status(m.status().code(), absl::StrFormat("face %d: %s", face.id, m.status().message()));
     zoned = *std::move(m);

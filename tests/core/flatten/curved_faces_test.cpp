@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -15,6 +16,7 @@
 #include "core/flatten/measure_fidelity.h"
 #include "core/io/read_surface.h"
 #include "core/pipeline/mesh_face.h"
+#include "core/quality/quad_metrics.h"
 #include "tests/core/flatten/test_surfaces.h"
 
 namespace bicameral {
@@ -212,25 +214,35 @@ TEST(CurvedFaces, CylinderCappedByAPlanarDiscConformsAcrossTheRim) {
 
 // A chamber on a curved face is a disc of geodesic radius R on the surface
 // (issue 6): its rim nodes (chamber nodes that residual elements share) lie
-// at geodesic distance R from the source within one layer (s_l), all round,
-// and no chamber node lies beyond it; the chamber's edges keep s_l in 3D.
+// at geodesic distance R from the source within one layer (s_l; quads
+// below), all round, and no chamber node lies beyond it; the chamber's edges
+// keep s_l in 3D. Quads are also square: scaled Jacobian >= 0.9.
 struct ChamberRim {
   std::size_t rim_nodes = 0;
   double min_rim = 1e300, max_rim = 0, max_node = 0;  // geodesic distances from the source
   std::size_t edges = 0, edges_on_size = 0;           // chamber edges, of which in [0.8, 1.25] s_l
+  std::size_t quads = 0, square_quads = 0;            // chamber quads, of which with scaled Jacobian >= 0.9
 };
 
-ChamberRim chamber_rim(const FaceMesh& m, double local_size, const std::function<double(const Vec3&)>& geodesic) {
+ChamberRim chamber_rim(const FaceMesh& m, double local_size, const std::function<double(const Vec3&)>& geodesic,
+                       const std::function<Vec3(const Vec3&)>& normal) {
   std::vector<int> zones_of_node(m.nodes.size(), 0);  // bit 1: chamber element, bit 2: residual element
   ChamberRim rim;
+  const int n = m.nodes_per_element();
   for (std::size_t e = 0; e < m.element_count(); ++e) {
     const bool chamber = m.zones[e] == Zone::kChamber;
-    for (int k = 0; k < 3; ++k) {
-      zones_of_node[m.elements[3 * e + k]] |= chamber ? 1 : 2;
+    for (int k = 0; k < n; ++k) {
+      zones_of_node[m.elements[n * e + k]] |= chamber ? 1 : 2;
       if (!chamber) continue;
-      const double len = (m.nodes[m.elements[3 * e + k]] - m.nodes[m.elements[3 * e + (k + 1) % 3]]).norm();
+      const double len = (m.nodes[m.elements[n * e + k]] - m.nodes[m.elements[n * e + (k + 1) % n]]).norm();
       ++rim.edges;
       rim.edges_on_size += len >= 0.8 * local_size && len <= 1.25 * local_size;
+    }
+    if (chamber && n == 4) {
+      std::array<Vec3, 4> p;
+      for (int k = 0; k < 4; ++k) p[k] = m.nodes[m.elements[4 * e + k]];
+      ++rim.quads;
+      rim.square_quads += quad_metrics(p, normal((p[0] + p[2]) / 2)).scaled_jacobian >= 0.9;
     }
   }
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
@@ -247,9 +259,11 @@ ChamberRim chamber_rim(const FaceMesh& m, double local_size, const std::function
 }
 
 void expect_geodesic_chamber(const std::string& name, Surface surface, const Vec3& source, double size, double local,
-                             double radius, const std::function<double(const Vec3&)>& geodesic) {
+                             double radius, const std::function<double(const Vec3&)>& geodesic,
+                             ElementType element = ElementType::kTriangle) {
   SizingRequest sizing;
   sizing.global_size = size;
+  sizing.element_type = element;
   LocalControl c;
   c.kind = SourceKind::kFacePoint;
   c.location = source;
@@ -260,24 +274,30 @@ void expect_geodesic_chamber(const std::string& name, Surface surface, const Vec
   ASSERT_TRUE(prepared.ok()) << prepared.status();
   auto face = mesh_face(**prepared, 0);
   ASSERT_TRUE(face.ok()) << face.status();
-  const ChamberRim rim = chamber_rim(face->mesh, local, geodesic);
+  auto chart = chart_face((*prepared)->surface, (*prepared)->topology.faces[0]);
+  ASSERT_TRUE(chart.ok()) << chart.status();
+  const ChamberRim rim =
+      chamber_rim(face->mesh, local, geodesic, [&](const Vec3& p) { return (*chart)->normal_at(p); });
   std::printf("[ %s ] R %.2f s_l %.2f: %zu rim nodes at geodesic %.3f .. %.3f, farthest chamber node %.3f; chamber "
-              "edges in [0.8, 1.25] s_l: %.1f%%; inverted %llu\n",
+              "edges in [0.8, 1.25] s_l: %.1f%%; quads with SJ >= 0.9: %zu of %zu; inverted %llu\n",
               name.c_str(), radius, local, rim.rim_nodes, rim.min_rim, rim.max_rim, rim.max_node,
-              100.0 * rim.edges_on_size / std::max<std::size_t>(rim.edges, 1),
+              100.0 * rim.edges_on_size / std::max<std::size_t>(rim.edges, 1), rim.square_quads, rim.quads,
               static_cast<unsigned long long>(face->quality.inverted));
   EXPECT_EQ(face->quality.inverted, 0u);
   EXPECT_GT(rim.rim_nodes, 20u);
-  EXPECT_GE(rim.min_rim, radius - local);
-  EXPECT_LE(rim.max_rim, radius + local);
-  EXPECT_LE(rim.max_node, radius + local);
+  // A quad chamber is a lattice of 2 s_l cells (each split into 4 quads)
+  // cut by the circle at cell centroids: its rim lies within half a cell
+  // diagonal, √2 s_l, of R.
+  const double layer = element == ElementType::kQuad ? std::sqrt(2.0) * local : local;
+  EXPECT_GE(rim.min_rim, radius - layer);
+  EXPECT_LE(rim.max_rim, radius + layer);
+  EXPECT_LE(rim.max_node, radius + layer);
   EXPECT_GE(static_cast<double>(rim.edges_on_size), 0.95 * static_cast<double>(rim.edges));
+  EXPECT_GE(static_cast<double>(rim.square_quads), 0.95 * static_cast<double>(rim.quads));
 }
 
-// The chamber is laid in the chart at the chart's scale at the source (R and
-// s_l divided by the stretch there): a geodesic disc to first order, which
-// holds on the cap, whose chart scale changes by a few percent across it. It
-// does not hold where the scale changes fast (NOTES.md: the full cylinder).
+// Each chamber is laid in a chart of its own (core/chamber/chamber_chart.h),
+// the surface around its source flattened on its own.
 TEST(CurvedFaces, ChamberOnASphericalCapHasGeodesicRadiusR) {
   // Off the pole, where the chart's scale varies across the chamber.
   const double r = 30, polar = 0.3;
@@ -287,6 +307,30 @@ TEST(CurvedFaces, ChamberOnASphericalCapHasGeodesicRadiusR) {
                             const double cosine = std::clamp(p.normalized().dot(source.normalized()), -1.0, 1.0);
                             return r * std::acos(cosine);
                           });
+}
+
+// The full cylinder's chart is an annulus whose scale grows by e^(z/r):
+// 2.2x across this chamber. Laid there at its source's scale, the chamber's
+// rim spread over geodesic 3.26-5.40 and 69% of its edges were on size; in
+// its own chart (the cylinder unrolled around the source) it is exact.
+double cylinder_geodesic(double r, const Vec3& source, const Vec3& p) {
+  const double around = r * std::abs(std::remainder(std::atan2(p.y(), p.x()) - std::atan2(source.y(), source.x()),
+                                                    2 * M_PI));
+  return std::hypot(around, p.z() - source.z());
+}
+
+TEST(CurvedFaces, ChamberOnAFullCylinderHasGeodesicRadiusR) {
+  const double r = 10, h = 12;
+  const Vec3 source(r, 0, h / 2);
+  expect_geodesic_chamber("cylinder chamber", test::cylinder(r, h, 0.3), source, 2.0, 0.4, 4.0,
+                          [&](const Vec3& p) { return cylinder_geodesic(r, source, p); });
+}
+
+TEST(CurvedFaces, QuadChamberOnAFullCylinderIsSquareWithGeodesicRadiusR) {
+  const double r = 10, h = 12;
+  const Vec3 source(r * std::cos(1.0), r * std::sin(1.0), h / 2);
+  expect_geodesic_chamber("cylinder quad chamber", test::cylinder(r, h, 0.3), source, 2.0, 0.4, 4.0,
+                          [&](const Vec3& p) { return cylinder_geodesic(r, source, p); }, ElementType::kQuad);
 }
 
 // Two holes on the cap: inner loops of a curved face, meshed around.
