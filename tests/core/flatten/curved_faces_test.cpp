@@ -32,9 +32,10 @@ struct PipelineRun {
   std::vector<FaceRun> faces;
 };
 
-PipelineRun run_pipeline(Surface surface, double size) {
+PipelineRun run_pipeline(Surface surface, double size, std::vector<LocalControl> controls = {}) {
   SizingRequest sizing;
   sizing.global_size = size;
+  sizing.local_controls = std::move(controls);
   auto prepared = prepare_surface(std::move(surface), sizing, {}, PipelineLimits{});
   EXPECT_TRUE(prepared.ok()) << prepared.status();
   PipelineRun run{prepared.ok() ? *prepared : nullptr, {}};
@@ -210,6 +211,32 @@ TEST(CurvedFaces, CylinderCappedByAPlanarDiscConformsAcrossTheRim) {
   };
   expect_targets(run, size, "capped_cylinder", targets);
   expect_conforming(run, 70);  // the rim: 2π·10 / 0.8 = 79 segments
+}
+
+// A control on the rim of a capped cylinder: a chamber on each face, the
+// curved one laid in its own chart, the planar one in the disc's plane; both
+// meet the same boundary nodes, so the rim conforms.
+TEST(CurvedFaces, ChambersAcrossACurvedAndAPlanarFaceConform) {
+  const double r = 10, h = 8, size = 1.0;
+  for (SourceKind kind : {SourceKind::kEdgePoint, SourceKind::kFacePoint}) {
+    LocalControl c;
+    c.kind = kind;
+    c.location = kind == SourceKind::kEdgePoint ? Vec3(0, r, h) : Vec3(0, r, h - 3);
+    c.local_size = 0.25;
+    c.radius = 2.5;
+    const PipelineRun run = run_pipeline(test::capped_cylinder(r, h, 0.5), size, {c});
+    ASSERT_EQ(run.faces.size(), 2u);
+    std::size_t chamber_elements[2] = {0, 0};
+    for (std::size_t f = 0; f < 2; ++f) {
+      const FaceResult& face = run.faces[f].result;
+      EXPECT_EQ(face.quality.inverted, 0u);
+      EXPECT_GE(face.quality.triangle.min_angle_deg.min, 30.0);
+      for (Zone z : face.mesh.zones) chamber_elements[f] += z == Zone::kChamber;
+    }
+    EXPECT_GT(chamber_elements[0], 50u);  // the cylinder's
+    if (kind == SourceKind::kEdgePoint) EXPECT_GT(chamber_elements[1], 50u);  // the disc's
+    expect_conforming(run, 70);
+  }
 }
 
 // A chamber on a curved face is a disc of geodesic radius R on the surface
