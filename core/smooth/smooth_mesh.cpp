@@ -38,6 +38,12 @@ double quality(const Vec2& a, const Vec2& b, const Vec2& c) {
 // saves about a quarter of the time.
 constexpr double kGoodEnough = 0.8191520442889918 * 0.8191520442889918;
 
+// A move that lowers the star's worst triangle is still kept if that stays
+// at 45 degrees or more (sin^2 45) and the star as a whole gets better (its
+// sum of sines of smallest angles): the worst-only rule stops wherever two
+// triangles trade their angles, and graded meshes are full of such stars.
+constexpr double kFloor = 0.5;
+
 struct Stars {
   std::vector<int> tri_start, tris;  // CSR: incident triangles of each node
   std::vector<int> nbr_start, nbrs;  // CSR: neighbour nodes of each node
@@ -83,8 +89,11 @@ absl::Status build_stars(const TriMesh2& mesh, const CancelToken* cancel, Stars*
 
 class Smoother {
  public:
-  Smoother(TriMesh2& mesh, const Stars& stars, const std::vector<double>& h)
-      : mesh_(mesh), stars_(stars), h_(h) {}
+  Smoother(TriMesh2& mesh, const Stars& stars, const SizeField2& size)
+      : mesh_(mesh), stars_(stars), size_(size), h_(mesh.points.size(), 0.0) {}
+
+  // The first size field value found invalid, as an error; OK if none.
+  const absl::Status& status() const { return status_; }
 
   // One attempt to move node v; true if it moved.
   bool relax(int v) {
@@ -92,32 +101,60 @@ class Smoother {
     if (nb1 - nb0 < 2) return false;
     const double before = worst(v);
     if (before >= kGoodEnough) return false;
+    const double before_sum = sum(v);
     Vec2 target(0, 0);
     double wsum = 0.0;
     for (int k = nb0; k < nb1; ++k) {
       const int w = stars_.nbrs[k];
-      const double weight = 2.0 / (h_[v] + h_[w]);  // 1 / h at the edge
+      const double weight = 2.0 / (h(v) + h(w));  // 1 / h at the edge
       target += weight * mesh_.points[w];
       wsum += weight;
     }
     target /= wsum;
+    if (!status_.ok()) return false;
     const Vec2 old = mesh_.points[v];
     // Full step, then shorter ones (the star may not be convex).
     double step = 1.0;
     for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
       mesh_.points[v] = old + step * (target - old);
-      if (valid(v) && worst(v) > before) return true;
+      if (valid(v)) {
+        const double w = worst(v);
+        if (w > before || (w >= std::min(before, kFloor) && sum(v) > before_sum + 1e-6)) return true;
+      }
     }
     mesh_.points[v] = old;
     return false;
   }
 
  private:
+  // Target size at node v, asked once, where the node was before it first
+  // moved (a node's own move always asks first): only the nodes the sweeps
+  // reach pay for a look-up.
+  double h(int v) {
+    if (h_[v] > 0.0) return h_[v];
+    const double value = size_.size_at(mesh_.points[v]);
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      if (status_.ok())
+        status_ = absl::InvalidArgumentError(absl::StrCat("smooth_mesh: the size field returned ", value, " at node ", v));
+      return 1.0;
+    }
+    return h_[v] = value;
+  }
+
   double worst(int v) const {
     double q = INFINITY;
     for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
       const auto& t = mesh_.triangles[stars_.tris[k]];
       q = std::min(q, quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]));
+    }
+    return q;
+  }
+  // Sum over the star of the sine of each triangle's smallest angle.
+  double sum(int v) const {
+    double q = 0;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      q += std::sqrt(std::max(0.0, quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]])));
     }
     return q;
   }
@@ -132,7 +169,9 @@ class Smoother {
 
   TriMesh2& mesh_;
   const Stars& stars_;
-  const std::vector<double>& h_;
+  const SizeField2& size_;
+  std::vector<double> h_;  // 0 = not asked yet
+  absl::Status status_;
 };
 
 }  // namespace
@@ -149,21 +188,15 @@ absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const S
       if (v < 0 || static_cast<std::size_t>(v) >= n)
         return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: triangle ", t, " has node ", v, " out of range"));
   if (passes == 0) return absl::OkStatus();
-  std::vector<double> h(n, 1.0);
-  for (std::size_t v = 0; v < n; ++v) {
-    BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
-    h[v] = size.size_at(mesh.points[v]);
-    if (!(h[v] > 0.0) || !std::isfinite(h[v]))
-      return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: the size field returned ", h[v], " at node ", v));
-  }
   Stars stars;
   BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
-  Smoother smoother(mesh, stars, h);
+  Smoother smoother(mesh, stars, size);
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t moved = 0;
     for (std::size_t v = 0; v < n; ++v) {
       BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
       if (!fixed[v]) moved += smoother.relax(static_cast<int>(v));
+      BICAMERAL_RETURN_IF_ERROR(smoother.status());
     }
     if (moved == 0) break;
   }

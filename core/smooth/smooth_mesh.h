@@ -5,9 +5,12 @@
 // hard as the long ones on the coarse side, so the gradation is kept instead
 // of being flattened (in 1D the fixed point is exactly edge length = h).
 // A move is kept only if no incident triangle inverts or degenerates (exact
-// orient2d) and the worst incident triangle (by its smallest angle) gets
-// better; otherwise shorter
-// steps are tried, then the node stays.
+// orient2d) and either the worst incident triangle (by its smallest angle)
+// gets better, or it stays at 45 degrees or more and the star as a whole
+// gets better (the sum of the sines of its smallest angles); otherwise
+// shorter steps are tried, then the node stays. Stars whose angles are all
+// 55 degrees or more are left alone, and the size field is asked only at
+// the nodes a sweep reaches.
 #pragma once
 
 #include <vector>
@@ -27,8 +30,8 @@ namespace bicameral {
 // @param[in]     cancel  optional; polled every few thousand nodes
 // @return OK; InvalidArgument if fixed has the wrong length, passes is out
 //   of range, a triangle index is out of range, or the size field returns a
-//   non-finite or non-positive value; the cancel token's status (the mesh is
-//   then valid but partly smoothed).
+//   non-finite or non-positive value where it is asked; the cancel token's
+//   status (the mesh is then valid but partly smoothed).
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
                          const CancelToken* cancel = nullptr);
 

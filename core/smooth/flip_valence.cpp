@@ -1,0 +1,91 @@
+// File: flip_valence.cpp
+// One sweep of valence flips (see flip_valence.h) over the mesh's edges,
+// found by sorting half-edges.
+#include "core/smooth/flip_valence.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "core/geom/predicates.h"
+
+namespace bicameral {
+namespace {
+
+double min_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+  if (la <= 0 || lb <= 0 || lc <= 0) return 0;
+  auto angle = [](double opp, double s1, double s2) {
+    return std::acos(std::clamp((s1 * s1 + s2 * s2 - opp * opp) / (2 * s1 * s2), -1.0, 1.0));
+  };
+  return std::min({angle(la, lb, lc), angle(lb, lc, la), angle(lc, la, lb)}) * 180 / M_PI;
+}
+
+struct HalfEdge {
+  std::uint64_t key;  // (min node, max node)
+  int triangle;
+  int corner;  // the corner opposite the edge
+};
+
+}  // namespace
+
+std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bool>& fixed, double floor_deg) {
+  const std::size_t n = m.points.size();
+  std::vector<HalfEdge> half;
+  half.reserve(3 * m.triangles.size());
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = m.triangles[t][(k + 1) % 3], b = m.triangles[t][(k + 2) % 3];
+      if (a > b) std::swap(a, b);
+      half.push_back({(static_cast<std::uint64_t>(a) << 32) | b, static_cast<int>(t), k});
+    }
+  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
+  // Edge counts, boundary nodes (on an edge with one triangle) and angle sums.
+  std::vector<int> valence(n, 0);
+  std::vector<char> boundary(n, 0);
+  for (std::size_t i = 0; i < half.size();) {
+    std::size_t j = i + 1;
+    while (j < half.size() && half[j].key == half[i].key) ++j;
+    const int a = static_cast<int>(half[i].key >> 32), b = static_cast<int>(half[i].key & 0xffffffffu);
+    ++valence[a], ++valence[b];
+    if (j - i == 1) boundary[a] = boundary[b] = 1;
+    i = j;
+  }
+  std::vector<double> angle(n, 0);
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 u = m.points[t[(k + 1) % 3]] - m.points[t[k]], v = m.points[t[(k + 2) % 3]] - m.points[t[k]];
+      angle[t[k]] += std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+    }
+  auto ideal = [&](int v) { return boundary[v] ? static_cast<int>(std::lround(angle[v] / (M_PI / 3))) + 1 : 6; };
+  std::vector<char> touched(m.triangles.size(), 0);
+  std::vector<bool> flipped(n, false);
+  for (std::size_t i = 0; i + 1 < half.size(); ++i) {
+    if (half[i].key != half[i + 1].key || (i + 2 < half.size() && half[i + 2].key == half[i].key)) continue;
+    const int t0 = half[i].triangle, t1 = half[i + 1].triangle;
+    if (touched[t0] || touched[t1]) continue;
+    const auto T0 = m.triangles[t0], T1 = m.triangles[t1];
+    // T0 = (c, a, b) and T1 = (d, b, a), counter-clockwise.
+    const int c = T0[half[i].corner], a = T0[(half[i].corner + 1) % 3], b = T0[(half[i].corner + 2) % 3];
+    const int d = T1[half[i + 1].corner];
+    if (fixed[a] && fixed[b]) continue;
+    const Vec2 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
+    if (orient2d(pc, pa, pd) != Orientation::kPositive || orient2d(pd, pb, pc) != Orientation::kPositive) continue;
+    auto dev = [&](int v, int delta) { return std::abs(valence[v] + delta - ideal(v)); };
+    const int before_dev = dev(a, 0) + dev(b, 0) + dev(c, 0) + dev(d, 0);
+    const int after_dev = dev(a, -1) + dev(b, -1) + dev(c, 1) + dev(d, 1);
+    if (after_dev >= before_dev) continue;
+    const double before = std::min(min_angle_deg(pc, pa, pb), min_angle_deg(pd, pb, pa));
+    const double after = std::min(min_angle_deg(pc, pa, pd), min_angle_deg(pd, pb, pc));
+    if (after < std::min(before, floor_deg)) continue;
+    m.triangles[t0] = {c, a, d};
+    m.triangles[t1] = {d, b, c};
+    --valence[a], --valence[b], ++valence[c], ++valence[d];
+    touched[t0] = touched[t1] = 1;
+    flipped[a] = flipped[b] = flipped[c] = flipped[d] = true;
+  }
+  return flipped;
+}
+
+}  // namespace bicameral
