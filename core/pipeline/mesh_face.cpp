@@ -258,12 +258,15 @@ double scale_variation(const FaceChart& chart, const LocalChamber& c, const std:
 // whose chart is exact). A patch that cannot be flattened (its boundary
 // pinches, rare) is retried larger, then the chamber is laid in the face
 // chart at its source's scale, as a geodesic disc to first order.
-std::vector<std::unique_ptr<FaceChart>> own_charts(const PreparedSurface& prepared, const TopoFace& face,
-                                                   const FaceChart& chart, const std::vector<LocalChamber>& chambers,
-                                                   const std::vector<Vec2>& points) {
+absl::StatusOr<std::vector<std::unique_ptr<FaceChart>>> own_charts(const PreparedSurface& prepared,
+                                                                   const TopoFace& face, const FaceChart& chart,
+                                                                   const std::vector<LocalChamber>& chambers,
+                                                                   const std::vector<Vec2>& points,
+                                                                   const CancelToken* cancel) {
   std::vector<std::unique_ptr<FaceChart>> out(chambers.size());
   if (chart.planar()) return out;
   for (std::size_t i = 0; i < chambers.size(); ++i) {
+    if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     const LocalChamber& c = chambers[i];
     if (scale_variation(chart, c, points) <= kScaleTolerance) continue;
     const double stretch = chart.stretch_at(c.source);
@@ -546,8 +549,9 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     for (std::size_t k = 0; k < loops.embedded_source.size(); ++k)
       zoned.source_of_point[loops.boundary_nodes + k] = loops.embedded_source[k];
   } else {
-    auto m = mesh_with_chambers(loops, chambers, *chart, own_charts(prepared, face, *chart, chambers, loops.domain.points),
-                                residual_field, front, cancel);
+    BICAMERAL_ASSIGN_OR_RETURN(const auto own,
+                               own_charts(prepared, face, *chart, chambers, loops.domain.points, cancel));
+    auto m = mesh_with_chambers(loops, chambers, *chart, own, residual_field, front, cancel);
     if (!m.ok())
       return absl::Status(m.status().code(), absl::StrFormat("face %d: %s", face.id, m.status().message()));
     zoned = *std::move(m);
