@@ -163,7 +163,13 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   if (!(alpha > 1e-6 && alpha < kTwoPi - 1e-6))
     return absl::InvalidArgumentError(absl::StrFormat("degenerate opening %g rad at the chamber's source", alpha));
   if (c.triangle_shape == TriangleShape::kRight) {
-    const ChamberRays rays(c, points, std::max(1, static_cast<int>(std::lround(alpha / (0.5 * M_PI)))));
+    // The sector count whose cells are squarest: a cell is a rhombus of
+    // angle β = α/m, scaled Jacobian sin β (a 135° corner: two sectors of
+    // 67.5°, 0.924, not one of 135°, 0.707; rounding α/90° picks either).
+    int m = 1;
+    for (int k = 2; k <= 8; ++k)
+      if (std::sin(alpha / k) > std::sin(alpha / m) + 1e-9) m = k;
+    const ChamberRays rays(c, points, m);
     return square_grid_pattern(rays, rays.fronts_to_cover(c.radius));
   }
   int best = 1;

@@ -96,13 +96,11 @@ TEST(QuadChambers, Corner90) {
   check("corner90", testing::sample("plate.msh"), {control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)});
 }
 TEST(QuadChambers, Corner135) {
-  // Below the target (measured 0.844 at >= 0.9, worst 0.707, 49% of
-  // sides on size): the two 67.5° rhombus lattices are fine, but the
-  // triangles along each boundary side fall in different layers, stay
-  // unpaired and split into kites. (Relaxing these right triangles towards
-  // equilateral, as before, evened the sides, 68%, but skewed the quads: 60%.)
+  // Two sectors of 67.5° rhombi (scaled Jacobian 0.924): with one sector of
+  // 135° (α/90° = 1.5 rounded down) the cells had SJ 0.707, the pairing
+  // made 67.5° rhombi across them and left a kite triple along every side.
   check("corner135", testing::polygon_plate(regular_polygon(8, 30)),
-        {control(SourceKind::kFaceVertex, {30, 0, 0}, 0.5, 5)}, {0.8, 0.7, 0.45});
+        {control(SourceKind::kFaceVertex, {30, 0, 0}, 0.5, 5)});
 }
 TEST(QuadChambers, Corner270) {
   check("corner270", testing::polygon_plate({{0, 0}, {60, 0}, {60, 30}, {30, 30}, {30, 60}, {0, 60}}),
