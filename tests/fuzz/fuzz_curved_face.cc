@@ -1,0 +1,74 @@
+// libFuzzer: the per-face pipeline on curved faces, where each chamber may
+// be laid in a chart of its own (core/flatten/local_chart.h,
+// core/chamber/chamber_chart.h). The bytes pick a surface built in code (a
+// cylinder, a capped or split one, a spherical cap, a bumpy grid, optionally
+// holed), its tessellation size, the element type and up to three controls
+// placed at, on the edge through, or near input nodes. Any accepted input
+// must mesh or fail with a status; a mesh must have no inverted element and
+// only finite nodes.
+#include <cmath>
+
+#include "core/pipeline/mesh_face.h"
+#include "tests/core/flatten/test_surfaces.h"
+#include "tests/fuzz/fuzz_input.h"
+
+namespace {
+
+using bicameral::Surface;
+using bicameral::Vec3;
+
+Surface surface_from(bicameral::fuzz::Bytes& in) {
+  const double r = 3.0 + in.next() % 28;  // 3 .. 30
+  const double h = 2.0 + in.next() % 19;  // 2 .. 20
+  // Input edge: at most a few thousand triangles per surface.
+  const double edge = std::max(0.25 + 0.125 * (in.next() % 16), std::sqrt(2 * M_PI * r * h / 3000.0));
+  Surface s;
+  switch (in.next() % 6) {
+    case 0: s = bicameral::test::cylinder(r, h, edge); break;
+    case 1: s = bicameral::test::cylinder(r, h, edge, 2 + in.next() % 3); break;
+    case 2: s = bicameral::test::capped_cylinder(r, h, edge); break;
+    case 3: s = bicameral::test::sphere_zone(r, 0.2 + 0.1 * (in.next() % 12), edge); break;
+    case 4: s = bicameral::test::sphere_zone(r, 1.0 + 0.1 * (in.next() % 10), edge, 0.1 + 0.05 * (in.next() % 8)); break;
+    default: s = bicameral::test::bumpy_grid(4 + in.next() % 20, 0.05 * (in.next() % 8), 0.5 * (in.next() % 12)); break;
+  }
+  if (in.next() % 4 == 0 && !s.nodes.empty()) {
+    const Vec3 centre = s.nodes[in.next() % s.nodes.size()];
+    s = bicameral::test::punch(s, centre, 0.5 + 0.5 * (in.next() % 8));
+  }
+  return s;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  bicameral::fuzz::Bytes in(data, size);
+  Surface surface = surface_from(in);
+  if (surface.nodes.empty()) return 0;
+  bicameral::SizingRequest sizing;
+  sizing.global_size = 0.5 + 0.5 * (in.next() % 12);
+  sizing.element_type = in.next() % 3 == 0 ? bicameral::ElementType::kQuad : bicameral::ElementType::kTriangle;
+  const int controls = in.next() % 4;
+  for (int c = 0; c < controls; ++c) {
+    bicameral::LocalControl lc;
+    lc.kind = static_cast<bicameral::SourceKind>(in.next() % 3);
+    const Vec3& node = surface.nodes[(in.next() | in.next() << 8) % surface.nodes.size()];
+    lc.location = node + 0.05 * Vec3(in.next() % 3 - 1.0, in.next() % 3 - 1.0, in.next() % 3 - 1.0);
+    lc.local_size = 0.1 + 0.1 * (in.next() % 16);
+    lc.radius = lc.local_size * (1 + in.next() % 24);
+    if (in.next() % 4 == 0) lc.layer_function = static_cast<bicameral::LayerFunction>(in.next() % 5);
+    if (in.next() % 4 == 0) lc.chamber_end_size = lc.local_size * (1 + in.next() % 4);
+    sizing.local_controls.push_back(lc);
+  }
+  bicameral::PipelineLimits limits;
+  limits.max_output_elements = 30000;  // keep each run short
+  auto prepared = bicameral::prepare_surface(std::move(surface), std::move(sizing), {}, limits);
+  if (!prepared.ok()) return 0;
+  for (int f = 0; f < static_cast<int>((*prepared)->topology.faces.size()); ++f) {
+    auto face = bicameral::mesh_face(**prepared, f);
+    if (!face.ok()) continue;
+    if (face->quality.inverted != 0) __builtin_trap();
+    for (const Vec3& p : face->mesh.nodes)
+      if (!p.allFinite()) __builtin_trap();
+  }
+  return 0;
+}
