@@ -287,7 +287,9 @@ ChamberRim chamber_rim(const FaceMesh& m, double local_size, const std::function
 
 void expect_geodesic_chamber(const std::string& name, Surface surface, const Vec3& source, double size, double local,
                              double radius, const std::function<double(const Vec3&)>& geodesic,
-                             ElementType element = ElementType::kTriangle) {
+                             ElementType element = ElementType::kTriangle,
+                             ChamberShape shape = ChamberShape::kCircle, const Vec3& direction = Vec3::Zero(),
+                             double inner_layers = 1.0) {
   SizingRequest sizing;
   sizing.global_size = size;
   sizing.element_type = element;
@@ -296,6 +298,8 @@ void expect_geodesic_chamber(const std::string& name, Surface surface, const Vec
   c.location = source;
   c.local_size = local;
   c.radius = radius;
+  c.shape = shape;
+  c.direction = direction;
   sizing.local_controls = {c};
   auto prepared = prepare_surface(std::move(surface), sizing, {}, PipelineLimits{});
   ASSERT_TRUE(prepared.ok()) << prepared.status();
@@ -316,9 +320,10 @@ void expect_geodesic_chamber(const std::string& name, Surface surface, const Vec
   // cut by the circle at cell centroids: its rim lies within half a cell
   // diagonal, √2 s_l, of R.
   const double layer = element == ElementType::kQuad ? std::sqrt(2.0) * local : local;
-  EXPECT_GE(rim.min_rim, radius - layer);
-  EXPECT_LE(rim.max_rim, radius + layer);
-  EXPECT_LE(rim.max_node, radius + layer);
+  const double rounding = 1e-3 * local;  // of the map through the surface
+  EXPECT_GE(rim.min_rim, radius - inner_layers * layer - rounding);
+  EXPECT_LE(rim.max_rim, radius + layer + rounding);
+  EXPECT_LE(rim.max_node, radius + layer + rounding);
   EXPECT_GE(static_cast<double>(rim.edges_on_size), 0.95 * static_cast<double>(rim.edges));
   EXPECT_GE(static_cast<double>(rim.square_quads), 0.95 * static_cast<double>(rim.quads));
 }
@@ -358,6 +363,24 @@ TEST(CurvedFaces, QuadChamberOnAFullCylinderIsSquareWithGeodesicRadiusR) {
   const Vec3 source(r * std::cos(1.0), r * std::sin(1.0), h / 2);
   expect_geodesic_chamber("cylinder quad chamber", test::cylinder(r, h, 0.3), source, 2.0, 0.4, 4.0,
                           [&](const Vec3& p) { return cylinder_geodesic(r, source, p); }, ElementType::kQuad);
+}
+
+// A square chamber, its sides along the axis and around: on the unrolled
+// cylinder its rim is the square of half-side R (max-norm distance R).
+TEST(CurvedFaces, SquareChamberOnAFullCylinderIsAGeodesicSquare) {
+  const double r = 10, h = 12;
+  const Vec3 source(r, 0, h / 2);
+  auto square_distance = [&](const Vec3& p) {
+    const double around = r * std::abs(std::atan2(p.y(), p.x()));
+    return std::max(around, std::abs(p.z() - source.z()));
+  };
+  // Triangles: the lattice's rows fit the two sides along them, and its
+  // corners are notched by up to 1.5 s_l, as in the plane (a square chamber
+  // of the same size on the plate has its rim at 3.40 .. 4.20 too).
+  expect_geodesic_chamber("cylinder square chamber", test::cylinder(r, h, 0.3), source, 2.0, 0.4, 4.0, square_distance,
+                          ElementType::kTriangle, ChamberShape::kSquare, Vec3(0, 0, 1), 1.5);
+  expect_geodesic_chamber("cylinder square quad chamber", test::cylinder(r, h, 0.3), source, 2.0, 0.4, 4.0,
+                          square_distance, ElementType::kQuad, ChamberShape::kSquare, Vec3(0, 0, 1));
 }
 
 // Two holes on the cap: inner loops of a curved face, meshed around.
