@@ -62,7 +62,10 @@ std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bo
   std::vector<char> touched(m.triangles.size(), 0);
   std::vector<bool> flipped(n, false);
   for (std::size_t i = 0; i + 1 < half.size(); ++i) {
-    if (half[i].key != half[i + 1].key || (i + 2 < half.size() && half[i + 2].key == half[i].key)) continue;
+    // Interior manifold edges only: exactly two half-edges with this key.
+    if (half[i].key != half[i + 1].key || (i > 0 && half[i - 1].key == half[i].key) ||
+        (i + 2 < half.size() && half[i + 2].key == half[i].key))
+      continue;
     const int t0 = half[i].triangle, t1 = half[i + 1].triangle;
     if (touched[t0] || touched[t1]) continue;
     const auto T0 = m.triangles[t0], T1 = m.triangles[t1];
