@@ -17,11 +17,18 @@ namespace {
 using bicameral::Surface;
 using bicameral::Vec3;
 
-Surface surface_from(bicameral::fuzz::Bytes& in) {
+// Each run must stay well inside libFuzzer's 10 s under ASan + UBSan: about
+// 1,000 input triangles and 4,000 output elements at most (an upper bound
+// of every shape's area sets the edge and the global size).
+constexpr double kInputTriangles = 1000, kOutputElements = 4000;
+double area_bound(double r, double h) { return 2 * M_PI * r * std::max(r, h); }
+double edge_for(double area, double count) { return std::sqrt(area / (0.433 * count)); }
+
+Surface surface_from(bicameral::fuzz::Bytes& in, double* area) {
   const double r = 3.0 + in.next() % 28;  // 3 .. 30
   const double h = 2.0 + in.next() % 19;  // 2 .. 20
-  // Input edge: at most a few thousand triangles per surface.
-  const double edge = std::max(0.25 + 0.125 * (in.next() % 16), std::sqrt(2 * M_PI * r * h / 3000.0));
+  *area = area_bound(r, h);
+  const double edge = std::max(0.25 + 0.125 * (in.next() % 16), edge_for(*area, kInputTriangles));
   Surface s;
   switch (in.next() % 6) {
     case 0: s = bicameral::test::cylinder(r, h, edge); break;
@@ -42,10 +49,11 @@ Surface surface_from(bicameral::fuzz::Bytes& in) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   bicameral::fuzz::Bytes in(data, size);
-  Surface surface = surface_from(in);
+  double area = 0;
+  Surface surface = surface_from(in, &area);
   if (surface.nodes.empty()) return 0;
   bicameral::SizingRequest sizing;
-  sizing.global_size = 0.5 + 0.5 * (in.next() % 12);
+  sizing.global_size = std::max(0.5 + 0.5 * (in.next() % 12), edge_for(area, kOutputElements));
   sizing.element_type = in.next() % 3 == 0 ? bicameral::ElementType::kQuad : bicameral::ElementType::kTriangle;
   const int controls = in.next() % 4;
   for (int c = 0; c < controls; ++c) {
@@ -60,7 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sizing.local_controls.push_back(lc);
   }
   bicameral::PipelineLimits limits;
-  limits.max_output_elements = 30000;  // keep each run short
+  limits.max_output_elements = 2 * kOutputElements;  // chambers add theirs; more is refused before meshing
   auto prepared = bicameral::prepare_surface(std::move(surface), std::move(sizing), {}, limits);
   if (!prepared.ok()) return 0;
   for (int f = 0; f < static_cast<int>((*prepared)->topology.faces.size()); ++f) {
