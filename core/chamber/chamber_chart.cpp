@@ -1,12 +1,73 @@
 // File: chamber_chart.cpp
-// A chamber laid in its own chart, then moved into the face chart (see
-// chamber_chart.h).
+// Which chambers get a chart of their own, and a chamber laid there, then
+// moved into the face chart (see chamber_chart.h).
 #include "core/chamber/chamber_chart.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/chamber/chamber_template.h"
+#include "core/flatten/local_chart.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
+namespace {
+
+// Patch radius of a chamber's own chart beyond R: its outer layer's nodes
+// reach R + s_l, and the pattern's next ring must map without clamping.
+constexpr double kOwnChartMarginSizes = 3.0;
+
+// Where the face chart's scale stays within this factor of the source's
+// over the chamber's disc, the chamber is laid in the face chart: the rim
+// then stays within 2% of R of the geodesic circle, and an own chart would
+// only add its rounding, which can flip the choice between near-equal
+// corner patterns (chamber_template.cpp).
+constexpr double kScaleTolerance = 1.02;
+
+// The largest ratio of the face chart's stretch over the chamber's disc (on
+// rings at R/2 and R, and at the side nodes) to the stretch at the source.
+double scale_variation(const FaceChart& chart, const LocalChamber& c, const std::vector<Vec2>& points) {
+  const double s0 = chart.stretch_at(c.source);
+  double worst = 1.0;
+  auto take = [&](const Vec2& q) {
+    const double s = chart.stretch_at(q);
+    worst = std::max({worst, s / s0, s0 / s});
+  };
+  constexpr int kRing = 24;
+  for (double r : {0.5 * c.radius, c.radius})
+    for (int k = 0; k < kRing; ++k)
+      take(c.source + r * Vec2(std::cos(2 * M_PI * k / kRing), std::sin(2 * M_PI * k / kRing)));
+  for (const std::vector<int>* side : {&c.side_a, &c.side_b})
+    for (int i : *side) take(points[i]);
+  return worst;
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<std::unique_ptr<FaceChart>>> chamber_charts(const Surface& surface, const TopoFace& face,
+                                                                       const FaceChart& chart,
+                                                                       const std::vector<LocalChamber>& chambers,
+                                                                       const std::vector<Vec2>& points,
+                                                                       const CancelToken* cancel) {
+  std::vector<std::unique_ptr<FaceChart>> out(chambers.size());
+  if (chart.planar()) return out;
+  for (std::size_t i = 0; i < chambers.size(); ++i) {
+    if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+    const LocalChamber& c = chambers[i];
+    if (scale_variation(chart, c, points) <= kScaleTolerance) continue;
+    const double stretch = chart.stretch_at(c.source);
+    const double radius = (c.radius + kOwnChartMarginSizes * c.size) * stretch;
+    for (double grow : {1.0, 1.2, 1.5}) {
+      auto own = chart_around(surface, face, chart.to_3d(c.source), grow * radius);
+      if (own.ok()) {
+        out[i] = *std::move(own);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 
 absl::StatusOr<ChamberTemplate> build_chamber_template_in_own_chart(const LocalChamber& chamber,
                                                                     const std::vector<Vec2>& domain_points,

@@ -13,13 +13,35 @@
 // face-interior chamber's centre stays its source.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "core/chamber/local_chamber.h"
 #include "core/flatten/face_chart.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
+
+// The chart each chamber is laid in: a chart of its own (chart_around, the
+// input triangles within R + 3 s_l) where the face chart's scale varies by
+// more than 2% over the chamber's disc, null elsewhere (always on a planar
+// face, whose chart is exact; below 2% an own chart would only add its
+// rounding, which can flip the choice between near-equal corner patterns).
+// A patch that cannot be flattened (its boundary pinches, rare) is retried
+// 1.2x and 1.5x larger, then the chamber is laid in the face chart at its
+// source's scale, as a geodesic disc to first order.
+// @param[in] surface, face  the curved face's input triangles
+// @param[in] chart          the face's chart
+// @param[in] chambers       face_chambers() of the face
+// @param[in] points         the face's domain points in the chart
+// @param[in] cancel         optional, polled once per chamber
+// @return #chambers charts or nulls; the cancel token's status when stopped.
+absl::StatusOr<std::vector<std::unique_ptr<FaceChart>>> chamber_charts(const Surface& surface, const TopoFace& face,
+                                                                       const FaceChart& chart,
+                                                                       const std::vector<LocalChamber>& chambers,
+                                                                       const std::vector<Vec2>& points,
+                                                                       const CancelToken* cancel = nullptr);
 
 // @param[in] chamber        the chamber in the face chart (face_chambers.h)
 // @param[in] domain_points  the face's points in the face chart

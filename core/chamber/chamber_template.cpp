@@ -38,16 +38,6 @@ double template_score(const ChamberTemplate& t, const LocalChamber& c) {
 
 }  // namespace
 
-double min_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
-  if (la <= 0 || lb <= 0 || lc <= 0) return 0;
-  auto angle = [](double opp, double s1, double s2) {
-    return std::acos(std::clamp((s1 * s1 + s2 * s2 - opp * opp) / (2 * s1 * s2), -1.0, 1.0));
-  };
-  const double m = std::min({angle(la, lb, lc), angle(lb, lc, la), angle(lc, la, lb)});
-  return m * 180.0 / M_PI;
-}
-
 ChamberRays::ChamberRays(const LocalChamber& chamber, const std::vector<Vec2>& domain_points, int sectors)
     : sectors_(std::max(1, sectors)), chamber_(&chamber), points_(&domain_points) {
   source_ = domain_points[chamber.source_point];

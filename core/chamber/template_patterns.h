@@ -23,6 +23,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/chamber/local_chamber.h"
+#include "core/geom/min_angle.h"
 
 namespace bicameral {
 
@@ -74,8 +75,5 @@ absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std:
 
 // Bound on the triangles of one template (ResourceExhausted beyond it).
 inline constexpr std::size_t kMaxTemplateTriangles = 8'000'000;
-
-// The smallest angle of a triangle in degrees (0 for a degenerate one).
-double min_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c);
 
 }  // namespace bicameral

@@ -12,15 +12,11 @@
 #include "core/flatten/closest_point_on_triangle.h"
 #include "core/flatten/flatten_face.h"
 #include "core/flatten/flattened_chart.h"
+#include "core/geom/edge_key.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
 namespace {
-
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 // The triangles of `face` within `radius` of `centre`, connected through
 // shared edges to the nearest one, in the face's order.
@@ -42,7 +38,7 @@ std::vector<int> patch_triangles(const Surface& surface, const TopoFace& face, c
   absl::flat_hash_map<std::uint64_t, std::vector<int>> by_edge;  // edge → positions in near
   for (int i = 0; i < static_cast<int>(near.size()); ++i) {
     const auto& tri = surface.triangles[near[i]];
-    for (int k = 0; k < 3; ++k) by_edge[edge_key(tri[k], tri[(k + 1) % 3])].push_back(i);
+    for (int k = 0; k < 3; ++k) by_edge[undirected_edge_key(tri[k], tri[(k + 1) % 3])].push_back(i);
   }
   std::vector<char> reached(near.size(), 0);
   std::vector<int> stack{seed};
@@ -52,7 +48,7 @@ std::vector<int> patch_triangles(const Surface& surface, const TopoFace& face, c
     stack.pop_back();
     const auto& tri = surface.triangles[near[i]];
     for (int k = 0; k < 3; ++k)
-      for (int j : by_edge[edge_key(tri[k], tri[(k + 1) % 3])])
+      for (int j : by_edge[undirected_edge_key(tri[k], tri[(k + 1) % 3])])
         if (!reached[j]) reached[j] = 1, stack.push_back(j);
   }
   std::vector<int> out;

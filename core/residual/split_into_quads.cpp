@@ -7,16 +7,12 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "core/geom/edge_key.h"
 
 namespace bicameral {
 namespace {
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 double quad_sj(const QuadMesh2& m, int q) {
   const auto& Q = m.quads[q];
@@ -258,7 +254,7 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& gro
     for (int k = 0; k < 3; ++k) {
       const auto& T = tri.triangles[t];
       const int u = T[(k + 1) % 3], v = T[(k + 2) % 3];
-      auto [it, inserted] = first_use.try_emplace(edge_key(u, v), t, k);
+      auto [it, inserted] = first_use.try_emplace(undirected_edge_key(u, v), t, k);
       if (inserted) continue;
       const int t1 = it->second.first;
       if (group[t1] != group[t]) continue;
@@ -295,12 +291,12 @@ absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vecto
   std::unordered_map<std::uint64_t, int> midpoint;
   midpoint.reserve(2 * nt + given.size());
   for (std::size_t i = 0; i < given.size(); ++i) {
-    midpoint.emplace(edge_key(given[i].a, given[i].b), static_cast<int>(out.points.size()));
+    midpoint.emplace(undirected_edge_key(given[i].a, given[i].b), static_cast<int>(out.points.size()));
     out.points.push_back(given[i].point);
   }
   std::size_t given_used = 0;
   auto mid = [&](int a, int b) {
-    auto [it, inserted] = midpoint.try_emplace(edge_key(a, b), static_cast<int>(out.points.size()));
+    auto [it, inserted] = midpoint.try_emplace(undirected_edge_key(a, b), static_cast<int>(out.points.size()));
     if (inserted) {
       out.points.push_back(0.5 * (tri.points[a] + tri.points[b]));  // a + b is symmetric: both sides agree
     } else if (it->second < static_cast<int>(tri.points.size() + given.size())) {

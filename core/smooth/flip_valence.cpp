@@ -8,19 +8,12 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/geom/edge_key.h"
+#include "core/geom/min_angle.h"
 #include "core/geom/predicates.h"
 
 namespace bicameral {
 namespace {
-
-double min_angle_deg(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
-  if (la <= 0 || lb <= 0 || lc <= 0) return 0;
-  auto angle = [](double opp, double s1, double s2) {
-    return std::acos(std::clamp((s1 * s1 + s2 * s2 - opp * opp) / (2 * s1 * s2), -1.0, 1.0));
-  };
-  return std::min({angle(la, lb, lc), angle(lb, lc, la), angle(lc, la, lb)}) * 180 / M_PI;
-}
 
 struct HalfEdge {
   std::uint64_t key;  // (min node, max node)
@@ -36,9 +29,8 @@ std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bo
   half.reserve(3 * m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = m.triangles[t][(k + 1) % 3], b = m.triangles[t][(k + 2) % 3];
-      if (a > b) std::swap(a, b);
-      half.push_back({(static_cast<std::uint64_t>(a) << 32) | b, static_cast<int>(t), k});
+      half.push_back({undirected_edge_key(m.triangles[t][(k + 1) % 3], m.triangles[t][(k + 2) % 3]),
+                      static_cast<int>(t), k});
     }
   std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
   // Edge counts, boundary nodes (on an edge with one triangle) and angle sums.

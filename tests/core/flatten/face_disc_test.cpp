@@ -9,16 +9,9 @@
 namespace bicameral {
 namespace {
 
-TopoFace whole(const Surface& s) {
-  TopoFace f;
-  f.id = 3;
-  for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) f.triangles.push_back(t);
-  return f;
-}
-
 TEST(FaceDisc, CapIsADiscWithoutFans) {
   const Surface s = test::sphere_zone(10, M_PI / 3, 1.0);
-  auto d = make_face_disc(s, whole(s));
+  auto d = make_face_disc(s, test::whole_face(s, 3));
   ASSERT_TRUE(d.ok()) << d.status();
   EXPECT_EQ(d->face_id, 3);
   EXPECT_EQ(d->real_nodes, s.nodes.size());
@@ -30,7 +23,7 @@ TEST(FaceDisc, CapIsADiscWithoutFans) {
 
 TEST(FaceDisc, CylinderKeepsOneRimOpenAndFillsTheOther) {
   const Surface s = test::cylinder(5, 4, 0.8);
-  auto d = make_face_disc(s, whole(s));
+  auto d = make_face_disc(s, test::whole_face(s, 3));
   ASSERT_TRUE(d.ok()) << d.status();
   ASSERT_EQ(d->holes.size(), 1u);
   const std::size_t rim = d->outer_loop.size();
@@ -47,7 +40,7 @@ TEST(FaceDisc, CylinderKeepsOneRimOpenAndFillsTheOther) {
 
 TEST(FaceDisc, OuterLoopIsTheLongest) {
   const Surface s = test::sphere_zone(10, 2.0, 1.0, 0.5);  // a zone: rims of radius 10 sin 0.5 and 10 sin 2
-  auto d = make_face_disc(s, whole(s));
+  auto d = make_face_disc(s, test::whole_face(s, 3));
   ASSERT_TRUE(d.ok()) << d.status();
   ASSERT_EQ(d->holes.size(), 1u);
   EXPECT_GT(d->outer_loop.size(), d->holes[0].size());

@@ -17,13 +17,6 @@
 namespace bicameral {
 namespace {
 
-TopoFace whole(const Surface& s) {
-  TopoFace f;
-  f.id = 1;
-  for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) f.triangles.push_back(t);
-  return f;
-}
-
 double diagonal(const Surface& s) {
   Eigen::AlignedBox3d box;
   for (const Vec3& p : s.nodes) box.extend(p);
@@ -38,7 +31,7 @@ std::vector<Surface> surfaces() {
 
 TEST(FlattenedChart, ChartFaceBuildsOneForCurvedFaces) {
   for (const Surface& s : surfaces()) {
-    auto chart = chart_face(s, whole(s));
+    auto chart = chart_face(s, test::whole_face(s));
     ASSERT_TRUE(chart.ok()) << chart.status();
     EXPECT_NE(dynamic_cast<const FlattenedChart*>(chart->get()), nullptr);
   }
@@ -46,7 +39,7 @@ TEST(FlattenedChart, ChartFaceBuildsOneForCurvedFaces) {
 
 TEST(FlattenedChart, MapsRoundTripAndStayOnTheSurface) {
   for (const Surface& s : surfaces()) {
-    auto chart = chart_face(s, whole(s));
+    auto chart = chart_face(s, test::whole_face(s));
     ASSERT_TRUE(chart.ok()) << chart.status();
     const double d = diagonal(s);
     const TriangleGrid3 input(s.nodes, s.triangles);
@@ -65,7 +58,7 @@ TEST(FlattenedChart, MapsRoundTripAndStayOnTheSurface) {
 
 TEST(FlattenedChart, PointsOutsideTheChartMapOntoTheSurfaceBoundary) {
   const Surface s = test::sphere_zone(10, M_PI / 3, 0.7);
-  auto chart = chart_face(s, whole(s));
+  auto chart = chart_face(s, test::whole_face(s));
   ASSERT_TRUE(chart.ok());
   const TriangleGrid3 input(s.nodes, s.triangles);
   for (int i = 0; i < 16; ++i) {
@@ -78,7 +71,7 @@ TEST(FlattenedChart, PointsOutsideTheChartMapOntoTheSurfaceBoundary) {
 
 TEST(FlattenedChart, BoundaryNodesLandOnTheChartBoundarySegment) {
   const Surface s = test::sphere_zone(10, M_PI / 3, 0.7);
-  auto chart = chart_face(s, whole(s));
+  auto chart = chart_face(s, test::whole_face(s));
   ASSERT_TRUE(chart.ok());
   // The rim's first two nodes and points between them.
   const int rim = static_cast<int>(s.nodes.size()) - test::ring_count(2 * M_PI * 10 * std::sin(M_PI / 3), 0.7);
@@ -92,7 +85,7 @@ TEST(FlattenedChart, BoundaryNodesLandOnTheChartBoundarySegment) {
 
 TEST(FlattenedChart, NormalsPointOutward) {
   const Surface s = test::cylinder(5, 6, 0.5);
-  auto chart = chart_face(s, whole(s));
+  auto chart = chart_face(s, test::whole_face(s));
   ASSERT_TRUE(chart.ok());
   for (std::size_t n = 0; n < s.nodes.size(); n += 11) {
     const Vec3& p = s.nodes[n];
@@ -102,7 +95,7 @@ TEST(FlattenedChart, NormalsPointOutward) {
 
 TEST(FlattenedChart, StretchIsTheLengthScaleOfTheMap) {
   const Surface s = test::sphere_zone(10, M_PI / 3, 0.5);
-  auto chart = chart_face(s, whole(s));
+  auto chart = chart_face(s, test::whole_face(s));
   ASSERT_TRUE(chart.ok());
   // A short chart step from a node, mapped back: its 3D length over its 2D
   // length is the stretch there (the map is conformal: any direction).

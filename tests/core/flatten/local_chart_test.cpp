@@ -13,19 +13,12 @@
 namespace bicameral {
 namespace {
 
-TopoFace whole(const Surface& s) {
-  TopoFace f;
-  f.id = 1;
-  for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) f.triangles.push_back(t);
-  return f;
-}
-
 Vec3 on_cylinder(double r, double angle, double z) { return Vec3(r * std::cos(angle), r * std::sin(angle), z); }
 
 TEST(LocalChart, CylinderPatchIsUnrolledIsometrically) {
   const double r = 10, h = 12;
   const Surface cylinder = test::cylinder(r, h, 0.3);
-  const TopoFace face = whole(cylinder);
+  const TopoFace face = test::whole_face(cylinder);
   auto face_chart = chart_face(cylinder, face);
   ASSERT_TRUE(face_chart.ok()) << face_chart.status();
   const Vec3 centre = on_cylinder(r, 0.5, 6);
@@ -58,7 +51,7 @@ TEST(LocalChart, ARadiusBeyondTheFaceTakesTheWholeFace) {
   // The patch is then the whole annulus, which flattens like the face: a
   // point on the far side maps back onto itself.
   const Surface cylinder = test::cylinder(5, 6, 0.5);
-  auto own = chart_around(cylinder, whole(cylinder), on_cylinder(5, 0, 3), 100);
+  auto own = chart_around(cylinder, test::whole_face(cylinder), on_cylinder(5, 0, 3), 100);
   ASSERT_TRUE(own.ok()) << own.status();
   const Vec3 far = on_cylinder(5, M_PI, 1);
   EXPECT_LT(((*own)->to_3d((*own)->to_2d(far)) - far).norm(), 0.05);
@@ -66,7 +59,7 @@ TEST(LocalChart, ARadiusBeyondTheFaceTakesTheWholeFace) {
 
 TEST(LocalChart, APointFarFromTheFaceIsFailedPrecondition) {
   const Surface cylinder = test::cylinder(5, 6, 0.5);
-  auto own = chart_around(cylinder, whole(cylinder), Vec3(100, 0, 0), 2);
+  auto own = chart_around(cylinder, test::whole_face(cylinder), Vec3(100, 0, 0), 2);
   EXPECT_EQ(own.status().code(), absl::StatusCode::kFailedPrecondition) << own.status();
   EXPECT_NE(own.status().message().find("face 1"), std::string::npos) << own.status();
 }

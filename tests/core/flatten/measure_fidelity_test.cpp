@@ -22,13 +22,6 @@ class StretchedPlane final : public FaceChart {
   double sx_;
 };
 
-TopoFace whole(const Surface& s) {
-  TopoFace f;
-  f.id = 1;
-  for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) f.triangles.push_back(t);
-  return f;
-}
-
 FaceMesh as_mesh(const Surface& s, const Vec3& shift) {
   FaceMesh m;
   m.face_id = 1;
@@ -40,7 +33,7 @@ FaceMesh as_mesh(const Surface& s, const Vec3& shift) {
 
 TEST(MeasureFidelity, OutputEqualToInputIsExact) {
   const Surface s = test::square(10);
-  const ChartFidelity f = measure_fidelity(s, whole(s), as_mesh(s, Vec3::Zero()), StretchedPlane(1));
+  const ChartFidelity f = measure_fidelity(s, test::whole_face(s), as_mesh(s, Vec3::Zero()), StretchedPlane(1));
   EXPECT_NEAR(f.bounding_box_diagonal, std::sqrt(200.0), 1e-9);
   EXPECT_EQ(f.max_node_distance, 0.0);
   EXPECT_EQ(f.max_vertex_distance, 0.0);
@@ -52,7 +45,7 @@ TEST(MeasureFidelity, OutputEqualToInputIsExact) {
 
 TEST(MeasureFidelity, LiftedOutputIsAsFarAsItWasLifted) {
   const Surface s = test::square(10);
-  const ChartFidelity f = measure_fidelity(s, whole(s), as_mesh(s, Vec3(0, 0, 0.25)), StretchedPlane(1));
+  const ChartFidelity f = measure_fidelity(s, test::whole_face(s), as_mesh(s, Vec3(0, 0, 0.25)), StretchedPlane(1));
   EXPECT_NEAR(f.max_node_distance, 0.25, 1e-12);
   EXPECT_NEAR(f.max_vertex_distance, 0.25, 1e-12);
   EXPECT_NEAR(f.max_node_distance_relative, 0.25 / std::sqrt(200.0), 1e-12);
@@ -60,7 +53,7 @@ TEST(MeasureFidelity, LiftedOutputIsAsFarAsItWasLifted) {
 
 TEST(MeasureFidelity, StretchedChartHasThatAngleDistortionAndNoAreaDistortion) {
   const Surface s = test::planar_disc(5, 0.8);
-  const ChartFidelity f = measure_fidelity(s, whole(s), as_mesh(s, Vec3::Zero()), StretchedPlane(2));
+  const ChartFidelity f = measure_fidelity(s, test::whole_face(s), as_mesh(s, Vec3::Zero()), StretchedPlane(2));
   EXPECT_NEAR(f.max_angle_distortion, 2.0, 1e-9);
   EXPECT_NEAR(f.mean_angle_distortion, 2.0, 1e-9);
   EXPECT_NEAR(f.max_area_distortion, 1.0, 1e-9);  // uniform scaling of every area
@@ -68,7 +61,7 @@ TEST(MeasureFidelity, StretchedChartHasThatAngleDistortionAndNoAreaDistortion) {
 
 TEST(MeasureFidelity, MirroredChartFlipsEveryTriangle) {
   const Surface s = test::planar_disc(5, 0.8);
-  const ChartFidelity f = measure_fidelity(s, whole(s), as_mesh(s, Vec3::Zero()), StretchedPlane(-1));
+  const ChartFidelity f = measure_fidelity(s, test::whole_face(s), as_mesh(s, Vec3::Zero()), StretchedPlane(-1));
   EXPECT_EQ(f.flipped_triangles, s.triangles.size());
 }
 

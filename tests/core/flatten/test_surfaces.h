@@ -10,8 +10,17 @@
 #include <vector>
 
 #include "core/mesh/surface.h"
+#include "core/topology/topology.h"
 
 namespace bicameral::test {
+
+// Every triangle of s as one face (the tests' surfaces are one face each).
+inline TopoFace whole_face(const Surface& s, int id = 1) {
+  TopoFace f;
+  f.id = id;
+  for (int t = 0; t < static_cast<int>(s.triangles.size()); ++t) f.triangles.push_back(t);
+  return f;
+}
 
 // A closed ring of nodes by angle about the z axis (one node: a pole).
 struct Ring {
