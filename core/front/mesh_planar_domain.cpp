@@ -11,6 +11,7 @@
 #include "core/front/triangulation.h"
 #include "core/front/validate_planar_domain.h"
 #include "core/mesh/status_macros.h"
+#include "core/smooth/collapse_short_edges.h"
 #include "core/smooth/flip_valence.h"
 #include "core/smooth/smooth_mesh.h"
 
@@ -43,11 +44,14 @@ absl::Status export_mesh(const Triangulation& tri, int domain_points, const Canc
 
 // A valence flip may leave a pair's smallest angle at this, if it was larger.
 constexpr double kValenceFlipFloorDeg = 35.0;
+// A short-edge collapse may leave its star's smallest angle at this.
+constexpr double kCollapseFloorDeg = 40.0;
 
 // Smoothing, then Delaunay flips: once nodes moved, the other diagonal of
 // some quadrilaterals is the better one (the Delaunay one maximises the
-// smaller angle); then flips towards regular valence (flip_valence.h) and a
-// last smoothing. Domain points are fixed.
+// smaller angle); then collapses of the edges far shorter than their size
+// (collapse_short_edges.h), flips towards regular valence (flip_valence.h)
+// and a last smoothing of what these changed. Domain points are fixed.
 absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes,
                              const CancelToken* cancel, TriMesh2* mesh) {
   std::vector<bool> fixed(mesh->points.size(), false);
@@ -56,13 +60,16 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size,
   for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
   BICAMERAL_RETURN_IF_ERROR(tri->make_delaunay(cancel));
   BICAMERAL_RETURN_IF_ERROR(export_mesh(*tri, np, cancel, mesh));
+  auto collapsed = collapse_short_edges(*mesh, fixed, size, kCollapseFloorDeg);
+  if (!collapsed.ok()) return collapsed.status();
   // Then flips towards regular valence, and the smoother once more on the
-  // flipped nodes and their neighbours (one round gives what four gave on
+  // changed nodes and their neighbours (one round gives what four gave on
   // the plate cases).
   const std::vector<bool> flipped = flip_towards_regular_valence(*mesh, fixed, kValenceFlipFloorDeg);
   std::vector<bool> still(mesh->points.size(), true);
   for (const auto& t : mesh->triangles)
-    if (flipped[t[0]] || flipped[t[1]] || flipped[t[2]])
+    if (flipped[t[0]] || flipped[t[1]] || flipped[t[2]] || collapsed->touched[t[0]] || collapsed->touched[t[1]] ||
+        collapsed->touched[t[2]])
       for (int v : t) still[v] = fixed[v];
   return smooth_mesh(*mesh, still, size, passes, cancel);
 }

@@ -1,1 +1,1 @@
-bicameral_test(NAME bicameral_smooth_test SOURCES smooth_mesh_test.cpp flip_valence_test.cpp LIBS bicameral_smooth)
+bicameral_test(NAME bicameral_smooth_test SOURCES smooth_mesh_test.cpp flip_valence_test.cpp collapse_short_edges_test.cpp LIBS bicameral_smooth)

@@ -1,0 +1,218 @@
+// File: collapse_short_edges.cpp
+// See collapse_short_edges.h. Node stars are kept as triangle lists and
+// updated in place; the mesh is compacted once at the end.
+#include "core/smooth/collapse_short_edges.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "absl/strings/str_cat.h"
+#include "core/geom/edge_key.h"
+#include "core/geom/min_angle.h"
+#include "core/geom/predicates.h"
+
+namespace bicameral {
+namespace {
+
+struct Candidate {
+  double ratio;
+  int a, b;
+};
+
+class Collapser {
+ public:
+  Collapser(TriMesh2& mesh, const std::vector<bool>& fixed, const std::vector<double>& h, const SizeField2& size,
+            double floor_deg)
+      : m_(mesh), fixed_(fixed), h_(h), size_(size), floor_(floor_deg), star_(mesh.points.size()),
+        dead_node_(mesh.points.size(), 0), dead_tri_(mesh.triangles.size(), 0) {
+    for (std::size_t t = 0; t < m_.triangles.size(); ++t)
+      for (int v : m_.triangles[t]) star_[v].push_back(static_cast<int>(t));
+  }
+
+  double ratio(int a, int b) const { return (m_.points[a] - m_.points[b]).norm() / (0.5 * (h_[a] + h_[b])); }
+  bool alive(int v) const { return !dead_node_[v]; }
+  const std::vector<char>& dead_nodes() const { return dead_node_; }
+  const std::vector<char>& dead_triangles() const { return dead_tri_; }
+
+  // Collapses a-b if every condition of the header holds.
+  bool try_collapse(int a, int b) {
+    if (fixed_[a] && fixed_[b]) return false;
+    if (fixed_[a]) std::swap(a, b);  // a is removed, b is kept
+    // The two triangles of the edge and their opposite nodes.
+    std::vector<int> shared, opposite;
+    for (int t : star_[a]) {
+      const auto& tr = m_.triangles[t];
+      if (tr[0] != b && tr[1] != b && tr[2] != b) continue;
+      shared.push_back(t);
+      for (int v : tr)
+        if (v != a && v != b) opposite.push_back(v);
+    }
+    if (shared.size() != 2 || opposite[0] == opposite[1]) return false;
+    // Link condition: a and b have no other common neighbour.
+    std::vector<int> na = neighbours(a), nb = neighbours(b), common;
+    std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
+    std::sort(opposite.begin(), opposite.end());
+    if (common != opposite) return false;
+    double before = 180;
+    for (int v : {a, b})
+      for (int t : star_[v]) before = std::min(before, min_angle_of(m_.triangles[t]));
+    // Where the kept node goes: onto a fixed b; else the best of the
+    // midpoint, either end and the centroid of the merged ring.
+    std::vector<Vec2> places;
+    if (fixed_[b]) {
+      places.push_back(m_.points[b]);
+    } else {
+      Vec2 ring = Vec2::Zero();
+      int count = 0;
+      for (const auto* n : {&na, &nb})
+        for (int w : *n)
+          if (w != a && w != b) ring += m_.points[w], ++count;
+      places = {0.5 * (m_.points[a] + m_.points[b]), m_.points[a], m_.points[b], ring / std::max(count, 1)};
+    }
+    double best = -1, hp = 0;
+    Vec2 p = Vec2::Zero();
+    for (const Vec2& q : places) {
+      const double hq = fixed_[b] ? h_[b] : size_.size_at(q);
+      if (!(hq > 0) || !std::isfinite(hq)) return false;
+      const double angle = kept_star_quality(a, b, shared, na, nb, q, hq);
+      if (angle > best) best = angle, p = q, hp = hq;
+    }
+    if (best < std::min(before, floor_)) return false;
+    // Apply.
+    m_.points[b] = p;
+    h_[b] = hp;
+    dead_node_[a] = 1;
+    for (int t : shared) {
+      dead_tri_[t] = 1;
+      for (int v : m_.triangles[t]) erase(star_[v], t);
+    }
+    for (int t : star_[a]) {
+      for (int& w : m_.triangles[t])
+        if (w == a) w = b;
+      star_[b].push_back(t);
+    }
+    star_[a].clear();
+    return true;
+  }
+
+ private:
+  // The smallest angle of the triangles that stay when a and b meet at p
+  // (size hp there); -1 if one of them turns or a new edge is too long.
+  double kept_star_quality(int a, int b, const std::vector<int>& shared, const std::vector<int>& na,
+                           const std::vector<int>& nb, const Vec2& p, double hp) const {
+    for (const auto* n : {&na, &nb})
+      for (int w : *n)
+        if (w != a && w != b && (m_.points[w] - p).norm() > kCollapseLongest * 0.5 * (h_[w] + hp)) return -1;
+    double worst = 180;
+    for (int v : {a, b})
+      for (int t : star_[v]) {
+        if (t == shared[0] || t == shared[1]) continue;
+        std::array<Vec2, 3> q;
+        for (int k = 0; k < 3; ++k) {
+          const int w = m_.triangles[t][k];
+          q[k] = (w == a || w == b) ? p : m_.points[w];
+        }
+        if (orient2d(q[0], q[1], q[2]) != Orientation::kPositive) return -1;
+        worst = std::min(worst, min_angle_deg(q[0], q[1], q[2]));
+      }
+    return worst;
+  }
+
+  static void erase(std::vector<int>& v, int x) { v.erase(std::remove(v.begin(), v.end(), x), v.end()); }
+
+  std::vector<int> neighbours(int v) const {
+    std::vector<int> n;
+    for (int t : star_[v])
+      for (int w : m_.triangles[t])
+        if (w != v) n.push_back(w);
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+    return n;
+  }
+
+  double min_angle_of(const std::array<int, 3>& t) const {
+    return min_angle_deg(m_.points[t[0]], m_.points[t[1]], m_.points[t[2]]);
+  }
+
+  TriMesh2& m_;
+  const std::vector<bool>& fixed_;
+  std::vector<double> h_;
+  const SizeField2& size_;
+  double floor_;
+  std::vector<std::vector<int>> star_;
+  std::vector<char> dead_node_, dead_tri_;
+};
+
+}  // namespace
+
+absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
+                                                    const SizeField2& size, double floor_deg) {
+  const std::size_t n = mesh.points.size();
+  if (fixed.size() != n)
+    return absl::InvalidArgumentError(absl::StrCat("fixed has ", fixed.size(), " flags for ", n, " points"));
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b && !(fixed[a] && fixed[b])) edges.push_back(undirected_edge_key(a, b));
+    }
+  std::vector<double> h(n, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    h[v] = size.size_at(mesh.points[v]);
+    if (!(h[v] > 0) || !std::isfinite(h[v]))
+      return absl::InvalidArgumentError(absl::StrCat("the size field returned ", h[v], " at node ", v));
+  }
+  Collapser c(mesh, fixed, h, size, floor_deg);
+  std::vector<Candidate> candidates;
+  for (std::uint64_t key : edges) {
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    const double r = c.ratio(a, b);
+    if (r < kCollapseBelow) candidates.push_back({r, a, b});
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& x, const Candidate& y) { return x.ratio < y.ratio; });
+  CollapseResult out;
+  std::vector<char> touched(n, 0);
+  for (const Candidate& e : candidates) {
+    if (!c.alive(e.a) || !c.alive(e.b) || c.ratio(e.a, e.b) >= kCollapseBelow) continue;
+    if (!c.try_collapse(e.a, e.b)) continue;
+    ++out.collapsed;
+    touched[e.a] = touched[e.b] = 1;
+  }
+  if (out.collapsed == 0) {
+    out.touched.assign(n, false);
+    return out;
+  }
+  // Compact. A removed node's neighbours changed too: mark every node of a
+  // triangle that now uses a collapse's kept node.
+  std::vector<int> index(n, -1);
+  int next = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!c.dead_nodes()[v]) index[v] = next++;
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(mesh.triangles.size());
+  std::vector<bool> new_touched(next, false);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (c.dead_triangles()[t]) continue;
+    const auto& tr = mesh.triangles[t];
+    const bool changed = touched[tr[0]] || touched[tr[1]] || touched[tr[2]];
+    std::array<int, 3> q{index[tr[0]], index[tr[1]], index[tr[2]]};
+    if (changed)
+      for (int v : q) new_touched[v] = true;
+    triangles.push_back(q);
+  }
+  std::vector<Vec2> points;
+  std::vector<bool> new_fixed;
+  points.reserve(next), new_fixed.reserve(next);
+  for (std::size_t v = 0; v < n; ++v)
+    if (index[v] >= 0) points.push_back(mesh.points[v]), new_fixed.push_back(fixed[v]);
+  mesh.points = std::move(points);
+  mesh.triangles = std::move(triangles);
+  fixed = std::move(new_fixed);
+  out.touched = std::move(new_touched);
+  return out;
+}
+
+}  // namespace bicameral

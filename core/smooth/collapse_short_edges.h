@@ -1,0 +1,49 @@
+// File: collapse_short_edges.h
+// Collapses of edges much shorter than the size field asks (DESIGN.md §7's
+// conformity band is [1/√2, √2]). Where fronts close, or meet a chamber
+// loop or a corner, the frontal mesher leaves a few edges near half the
+// target length; neither smoothing (it keeps the node count) nor flips
+// remove them. Collapsing such an edge removes one node; its neighbours are
+// smoothed afterwards (mesh_planar_domain.cpp).
+//
+// Edge a-b (at least one free node) is a candidate when
+// |ab| < kCollapseBelow · sqrt(h(a)·h(b)); shortest first. A free node
+// collapses onto a fixed one; two free nodes meet at their midpoint. A
+// collapse is made only if the two nodes share exactly the two nodes
+// opposite the edge (the mesh stays manifold), every changed triangle stays
+// counter-clockwise (exact orient2d), their smallest angle stays at least
+// min(the stars' smallest angle before, floor_deg), and no new edge is
+// longer than kCollapseLongest times its target. Each node is removed at
+// most once, so the pass ends after at most #free nodes collapses.
+#pragma once
+
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/front/size_field.h"
+#include "core/front/tri_mesh2.h"
+
+namespace bicameral {
+
+inline constexpr double kCollapseBelow = 0.75;   // inside 1/√2
+inline constexpr double kCollapseLongest = 1.3;  // just inside √2
+
+struct CollapseResult {
+  int collapsed = 0;
+  // #points of the compacted mesh: true for nodes whose star changed.
+  std::vector<bool> touched;
+};
+
+// @param[in,out] mesh       triangles counter-clockwise; compacted on return
+//                           (removed nodes and triangles dropped; fixed nodes
+//                           keep their indices, since they come first)
+// @param[in,out] fixed      #points: true = never moves nor disappears;
+//                           compacted with the mesh
+// @param[in]     size       target edge length field
+// @param[in]     floor_deg  the smallest angle a collapse may leave (if it was larger)
+// @return the collapses; InvalidArgument if fixed has the wrong length or the
+//   size field returns a non-finite or non-positive value.
+absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
+                                                    const SizeField2& size, double floor_deg);
+
+}  // namespace bicameral
