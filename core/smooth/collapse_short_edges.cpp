@@ -58,7 +58,9 @@ class Collapser {
     for (int v : {a, b})
       for (int t : star_[v]) before = std::min(before, min_angle_of(m_.triangles[t]));
     // Where the kept node goes: onto a fixed b; else the best of the
-    // midpoint, either end and the centroid of the merged ring.
+    // midpoint, either end and the mean of both nodes' neighbours (the two
+    // opposite nodes, neighbours of both, count twice: it pulls towards the
+    // edge, which measured slightly better than the plain ring centroid).
     std::vector<Vec2> places;
     if (fixed_[b]) {
       places.push_back(m_.points[b]);

@@ -8,7 +8,8 @@
 //
 // Edge a-b (at least one free node) is a candidate when
 // |ab| < kCollapseBelow · sqrt(h(a)·h(b)); shortest first. A free node
-// collapses onto a fixed one; two free nodes meet at their midpoint. A
+// collapses onto a fixed one; two free nodes meet at the best of a few
+// places (midpoint, either end, the mean of their neighbours). A
 // collapse is made only if the two nodes share exactly the two nodes
 // opposite the edge (the mesh stays manifold), every changed triangle stays
 // counter-clockwise (exact orient2d), their smallest angle stays at least

@@ -57,7 +57,7 @@ TEST(CollapseShortEdges, TwoFreeNodesMeetAndTheHexagonIsRegularAgain) {
   EXPECT_FALSE(fixed[6]);
   expect_valid(m);
   EXPECT_NEAR(area(m), a0, 1e-12);
-  // The kept node went to the ring's centroid: six equilateral triangles.
+  // The best place is where the centre was: six equilateral triangles again.
   EXPECT_NEAR(m.points[6].norm(), 0.0, 1e-12);
   for (const auto& t : m.triangles) EXPECT_NEAR(min_angle_deg(m.points[t[0]], m.points[t[1]], m.points[t[2]]), 60, 1e-9);
   ASSERT_EQ(r->touched.size(), 7u);
