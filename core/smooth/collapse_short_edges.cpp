@@ -80,7 +80,9 @@ class Collapser {
       const double angle = kept_star_quality(a, b, shared, na, nb, q, hq);
       if (angle > best) best = angle, p = q, hp = hq;
     }
-    if (best < std::min(before, floor_)) return false;
+    std::vector<std::pair<int, Vec2>> moved;
+    if (best < std::min(before, floor_) && !relaxed(a, b, shared, na, nb, p, moved)) return false;
+    for (const auto& [w, q] : moved) m_.points[w] = q;
     // Apply.
     m_.points[b] = p;
     h_[b] = hp;
@@ -99,6 +101,74 @@ class Collapser {
   }
 
  private:
+  // A collapse judged after a few Laplacian sweeps over the kept node (if
+  // free) and the free nodes of its ring, on the merged mesh: the smallest
+  // angle over every triangle these touch must stay >= min(before, floor).
+  bool relaxed(int a, int b, const std::vector<int>& shared, const std::vector<int>& na, const std::vector<int>& nb,
+               Vec2& p, std::vector<std::pair<int, Vec2>>& moved) const {
+    std::vector<int> ring;
+    std::set_union(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(ring));
+    std::vector<int> movable;
+    if (!fixed_[b]) movable.push_back(b);
+    for (int w : ring)
+      if (w != a && w != b && !fixed_[w]) movable.push_back(w);
+    // Every triangle that a moved node or the merge touches, as it will be.
+    std::vector<int> tris;
+    for (int v : {a, b}) tris.insert(tris.end(), star_[v].begin(), star_[v].end());
+    for (int w : movable) tris.insert(tris.end(), star_[w].begin(), star_[w].end());
+    std::sort(tris.begin(), tris.end());
+    tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+    double before = 180;
+    for (int t : tris) before = std::min(before, min_angle_of(m_.triangles[t]));
+    const double need = std::min(before, floor_);
+    std::vector<std::array<int, 3>> merged;
+    for (int t : tris) {
+      if (t == shared[0] || t == shared[1]) continue;
+      auto tr = m_.triangles[t];
+      for (int& w : tr)
+        if (w == a) w = b;
+      merged.push_back(tr);
+    }
+    std::vector<Vec2> pos;  // positions of movable nodes, in movable order
+    auto where = [&](int w) -> Vec2 {
+      for (std::size_t i = 0; i < movable.size(); ++i)
+        if (movable[i] == w) return pos[i];
+      return w == b ? p : m_.points[w];
+    };
+    for (int w : movable) pos.push_back(w == b ? p : m_.points[w]);
+    auto worst_of = [&](int only) {
+      double q = 180;
+      for (const auto& tr : merged) {
+        if (only >= 0 && tr[0] != only && tr[1] != only && tr[2] != only) continue;
+        const Vec2 x = where(tr[0]), y = where(tr[1]), z = where(tr[2]);
+        if (orient2d(x, y, z) != Orientation::kPositive) return -1.0;
+        q = std::min(q, min_angle_deg(x, y, z));
+      }
+      return q;
+    };
+    for (int sweep = 0; sweep < 4; ++sweep)
+      for (std::size_t i = 0; i < movable.size(); ++i) {
+        const int w = movable[i];
+        Vec2 c = Vec2::Zero();
+        int count = 0;
+        for (const auto& tr : merged)
+          if (tr[0] == w || tr[1] == w || tr[2] == w)
+            for (int u : tr)
+              if (u != w) c += where(u), ++count;
+        if (count == 0) continue;
+        const double old_q = worst_of(w);
+        const Vec2 old = pos[i];
+        pos[i] = c / count;
+        if (worst_of(w) <= old_q) pos[i] = old;
+      }
+    if (worst_of(-1) < need) return false;
+    for (std::size_t i = 0; i < movable.size(); ++i) {
+      if (movable[i] == b) p = pos[i];
+      else moved.emplace_back(movable[i], pos[i]);
+    }
+    return true;
+  }
+
   // The smallest angle of the triangles that stay when a and b meet at p
   // (size hp there); -1 if one of them turns or a new edge is too long.
   double kept_star_quality(int a, int b, const std::vector<int>& shared, const std::vector<int>& na,

@@ -12,9 +12,11 @@
 // places (midpoint, either end, the mean of their neighbours). A
 // collapse is made only if the two nodes share exactly the two nodes
 // opposite the edge (the mesh stays manifold), every changed triangle stays
-// counter-clockwise (exact orient2d), their smallest angle stays at least
-// min(the stars' smallest angle before, floor_deg), and no new edge is
-// longer than kCollapseLongest times its target. Each node is removed at
+// counter-clockwise (exact orient2d), no new edge is longer than
+// kCollapseLongest times its target, and their smallest angle stays at least
+// min(the stars' smallest angle before, floor_deg); where it would not, the
+// collapse is judged again after four Laplacian sweeps over the kept node
+// and the free nodes of its ring (those moves are kept with it). Each node is removed at
 // most once, so the pass ends after at most #free nodes collapses.
 #pragma once
 
