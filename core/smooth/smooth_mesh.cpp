@@ -113,17 +113,29 @@ class Smoother {
     target /= wsum;
     if (!status_.ok()) return false;
     const Vec2 old = mesh_.points[v];
-    // Full step, then shorter ones (the star may not be convex).
-    double step = 1.0;
-    for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
-      mesh_.points[v] = old + step * (target - old);
-      if (valid(v)) {
-        const double w = worst(v);
-        if (w > before || (w >= std::min(before, kFloor) && sum(v) > before_sum + 1e-6)) return true;
+    // Two places to go: the weighted centroid, and halfway from it to the
+    // mean apex of equilateral triangles over the star's opposite edges
+    // (the apexes alone round triangles faster but let the worst ones
+    // fall). The move that passes and makes the star best is kept.
+    const Vec2 places[2] = {target, 0.5 * (target + ideal_apex(v))};
+    Vec2 best = old;
+    double best_sum = before_sum + 1e-6;
+    bool moved = false;
+    for (const Vec2& place : places) {
+      // Full step, then shorter ones (the star may not be convex).
+      double step = 1.0;
+      for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
+        mesh_.points[v] = old + step * (place - old);
+        if (!valid(v)) continue;
+        const double w = worst(v), s = sum(v);
+        if (w > before || (w >= std::min(before, kFloor) && s > before_sum + 1e-6)) {
+          if (!moved || s > best_sum) best = mesh_.points[v], best_sum = s, moved = true;
+          break;
+        }
       }
     }
-    mesh_.points[v] = old;
-    return false;
+    mesh_.points[v] = moved ? best : old;
+    return moved;
   }
 
  private:
@@ -139,6 +151,22 @@ class Smoother {
       return 1.0;
     }
     return h_[v] = value;
+  }
+
+  // The mean over v's triangles of the apex, on v's side, of the
+  // equilateral triangle over the edge opposite v.
+  Vec2 ideal_apex(int v) const {
+    Vec2 sum(0, 0);
+    const int t0 = stars_.tri_start[v], t1 = stars_.tri_start[v + 1];
+    for (int k = t0; k < t1; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+      const Vec2& a = mesh_.points[t[(i + 1) % 3]];
+      const Vec2& b = mesh_.points[t[(i + 2) % 3]];
+      const Vec2 d = b - a;
+      sum += 0.5 * (a + b) + (std::sqrt(3.0) / 2) * Vec2(-d.y(), d.x());
+    }
+    return sum / std::max(1, t1 - t0);
   }
 
   double worst(int v) const {

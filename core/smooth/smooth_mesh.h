@@ -4,6 +4,9 @@
 // 1 / h(edge): in a graded mesh the short edges on the fine side then pull as
 // hard as the long ones on the coarse side, so the gradation is kept instead
 // of being flattened (in 1D the fixed point is exactly edge length = h).
+// A second place is tried too, halfway from there to the mean apex of the
+// equilateral triangles over the star's opposite edges; of the moves that
+// pass (below), the one whose star is best is kept.
 // A move is kept only if no incident triangle inverts or degenerates (exact
 // orient2d) and either the worst incident triangle (by its smallest angle)
 // gets better, or it stays at 45 degrees or more and the star as a whole
