@@ -85,6 +85,13 @@ TEST(LocalChambers, Corner90) {
          {93, -1}, {101, 7}});
 }
 
+// The seam's defects cost about two triangles per layer, so the share
+// rises with the layer count: 20 layers (R = 20 s_l) reach the target.
+TEST(LocalChambers, Corner90WithTwentyLayersMeetsTheTarget) {
+  check({"corner90-20", plate(), 8.0, {control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 10)}, {100, 0, 0}, 0.5,
+         0.95, {88, -1}, {101, 12}});
+}
+
 TEST(LocalChambers, Corner135) {
   check({"corner135", testing::polygon_plate(regular_polygon(8, 30)), 8.0,
          {control(SourceKind::kFaceVertex, {30, 0, 0}, 0.5, 5)}, {30, 0, 0}, 0.5, 0.95, {23, -6}, {31, 6}});

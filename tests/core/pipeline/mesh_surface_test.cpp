@@ -280,9 +280,9 @@ TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
 
 // The residual chamber's field is H-shock limited (beta 1.4 by default). The
 // issue's target is a neighbour ratio (sqrt of the area ratio) within
-// beta + 10% = 1.54; the colliding case reaches 1.59 where a near-right
-// triangle of the front's merge meets an equilateral one, so this asserts
-// 1.6 and NOTES.md carries the gap.
+// beta + 10% = 1.54. Measured: fig19 1.501, colliding 1.526, edge 1.532 (a
+// single-element maximum: any change to the mesher moves it by a few
+// hundredths).
 TEST(MeshSurface, NeighbourSizeRatioStaysWithinBetaPlusTenPercent) {
   const std::vector<std::vector<LocalControl>> cases = {
       {testing::control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)},
@@ -294,7 +294,34 @@ TEST(MeshSurface, NeighbourSizeRatioStaysWithinBetaPlusTenPercent) {
     ASSERT_EQ(m.faces.size(), 1u);
     EXPECT_EQ(m.faces[0].quality.inverted, 0u);
     EXPECT_GT(m.faces[0].quality.neighbour_pairs, 100u);
-    EXPECT_LE(m.faces[0].quality.max_neighbour_size_ratio, 1.6);
+    EXPECT_LE(m.faces[0].quality.max_neighbour_size_ratio, 1.4 * 1.1);
+  }
+}
+
+// The triangle targets on the plate cases of ../shared/data: worst
+// angle >= 35°, 1st percentile >= 40°, far-field conformity >= 0.99 (against
+// the request's analytic field; measured 0.9915-0.9994).
+TEST(MeshSurface, TrianglePlateCasesMeetTheResidualTargets) {
+  struct Case {
+    const char* name;
+    double global_size;
+    std::vector<LocalControl> controls;
+  };
+  const std::vector<Case> cases = {
+      {"fig19", 8.0, {testing::control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)}},
+      {"colliding", 8.0, {testing::control(SourceKind::kFacePoint, {40, 50, 0}, 0.5, 5),
+                          testing::control(SourceKind::kFacePoint, {52, 50, 0}, 0.5, 5)}},
+      {"edge point", 8.0, {testing::control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5)}},
+      {"reverse", 2.0, {testing::control(SourceKind::kFacePoint, {50, 50, 0}, 8, 20)}}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Meshed m = mesh_sample("plate.msh", c.global_size, {}, ElementType::kTriangle, c.controls);
+    ASSERT_EQ(m.faces.size(), 1u);
+    const QualityStats& q = m.faces[0].quality;
+    EXPECT_EQ(q.inverted, 0u);
+    EXPECT_GE(q.triangle.min_angle_deg.min, 35.0);
+    EXPECT_GE(q.triangle.min_angle_deg.p1, 40.0);
+    EXPECT_GE(q.far_field.share(), 0.99);
   }
 }
 
