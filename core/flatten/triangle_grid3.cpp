@@ -91,6 +91,14 @@ TriangleGrid3::Hit TriangleGrid3::nearest(const Vec3& p) const {
     first_shell = std::max({first_shell, -c[a], c[a] - (extent_[a] - 1)});
     last_shell = std::max({last_shell, c[a], extent_[a] - 1 - c[a]});
   }
+  // p's distance to the nearest face of its own cell (0 if p lies outside
+  // it, as far from the grid, where the cell is clamped).
+  double margin = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    const double low = p[a] - (origin_[a] + c[a] * cell_);
+    margin = std::min({margin, low, cell_ - low});
+  }
+  if (!(margin > 0)) margin = 0;
   auto lo = [&](int a, int k) { return std::max(-k, -c[a]); };
   auto hi = [&](int a, int k) { return std::min(k, extent_[a] - 1 - c[a]); };
   for (int k = first_shell; k <= last_shell; ++k) {
@@ -104,8 +112,9 @@ TriangleGrid3::Hit TriangleGrid3::nearest(const Vec3& p) const {
           if (k > 0 && k <= hi(0, k)) scan_cell({c[0] + k, c[1] + dy, c[2] + dz}, p, best);
         }
       }
-    // Cells beyond shell k are at least k cells from p.
-    if (best.triangle >= 0 && best.distance <= k * cell_) break;
+    // A triangle in no cell scanned so far lies outside the cube of shells
+    // 0..k, which is k cells plus p's margin inside its own cell away.
+    if (best.triangle >= 0 && best.distance <= k * cell_ + margin) break;
   }
   return best;
 }

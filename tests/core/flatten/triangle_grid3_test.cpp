@@ -37,6 +37,22 @@ TEST(TriangleGrid3, NearestMatchesBruteForce) {
   }
 }
 
+// Points on the surface (the queries fidelity and quality make) are mostly
+// answered from their own cell: the answer must still be the nearest.
+TEST(TriangleGrid3, PointsOnTheSurfaceFindTheirTriangle) {
+  const Surface s = test::sphere_zone(10, M_PI / 2, 0.7);
+  const TriangleGrid3 grid(s.nodes, s.triangles);
+  for (std::size_t t = 0; t < s.triangles.size(); t += 3) {
+    const auto& tr = s.triangles[t];
+    const Vec3 centroid = (s.nodes[tr[0]] + s.nodes[tr[1]] + s.nodes[tr[2]]) / 3;
+    for (const Vec3& p : std::array<Vec3, 4>{centroid, s.nodes[tr[0]], Vec3(0.999 * centroid), Vec3(1.001 * s.nodes[tr[1]])}) {
+      const TriangleGrid3::Hit hit = grid.nearest(p);
+      ASSERT_GE(hit.triangle, 0);
+      EXPECT_NEAR(hit.distance, brute_force_distance(s, p), 1e-12) << t;
+    }
+  }
+}
+
 // Far from the surface the search starts at the grid's edge, not at the
 // query: a point a million radii away is answered like a near one.
 TEST(TriangleGrid3, FarPointsAreAnsweredExactly) {
