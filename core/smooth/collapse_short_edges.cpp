@@ -80,8 +80,20 @@ class Collapser {
       const double angle = kept_star_quality(a, b, shared, na, nb, q, hq);
       if (angle > best) best = angle, p = q, hp = hq;
     }
+    if (best < 0) {
+      // Every place turns a triangle or makes a long edge: a fixed b stays
+      // as it is; a free one starts the relaxation from its ring's mean.
+      if (fixed_[b]) return false;
+      p = places.back();
+      hp = size_.size_at(p);
+      if (!(hp > 0) || !std::isfinite(hp)) return false;
+    }
     std::vector<std::pair<int, Vec2>> moved;
-    if (best < std::min(before, floor_) && !relaxed(a, b, shared, na, nb, p, moved)) return false;
+    if (best < std::min(before, floor_)) {
+      // hp stays the size at the place chosen: the sweeps move p by a
+      // fraction of an edge.
+      if (!relaxed(a, b, shared, na, nb, p, moved)) return false;
+    }
     for (const auto& [w, q] : moved) m_.points[w] = q;
     // Apply.
     m_.points[b] = p;

@@ -13,7 +13,8 @@
 // collapse is made only if the two nodes share exactly the two nodes
 // opposite the edge (the mesh stays manifold), every changed triangle stays
 // counter-clockwise (exact orient2d), no new edge is longer than
-// kCollapseLongest times its target, and their smallest angle stays at least
+// kCollapseLongest times its target (at the place chosen, before any
+// relaxation below), and their smallest angle stays at least
 // min(the stars' smallest angle before, floor_deg); where it would not, the
 // collapse is judged again after four Laplacian sweeps over the kept node
 // and the free nodes of its ring (those moves are kept with it). Each node is removed at
