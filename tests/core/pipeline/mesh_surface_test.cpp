@@ -280,7 +280,7 @@ TEST(MeshSurface, ReverseControlKeepsItsCoarseTransition) {
 
 // The residual chamber's field is H-shock limited (beta 1.4 by default). The
 // issue's target is a neighbour ratio (sqrt of the area ratio) within
-// beta + 10% = 1.54. Measured: fig19 1.501, colliding 1.526, edge 1.532 (a
+// beta + 10% = 1.54. Measured: fig19 1.501, colliding 1.485, edge 1.532 (a
 // single-element maximum: any change to the mesher moves it by a few
 // hundredths).
 TEST(MeshSurface, NeighbourSizeRatioStaysWithinBetaPlusTenPercent) {
