@@ -7,17 +7,19 @@
 // smoothed afterwards (mesh_planar_domain.cpp).
 //
 // Edge a-b (at least one free node) is a candidate when
-// |ab| < kCollapseBelow · sqrt(h(a)·h(b)); shortest first. A free node
+// |ab| < kCollapseBelow · (h(a) + h(b)) / 2; shortest first. A free node
 // collapses onto a fixed one; two free nodes meet at the best of a few
-// places (midpoint, either end, the mean of their neighbours). A
-// collapse is made only if the two nodes share exactly the two nodes
-// opposite the edge (the mesh stays manifold), every changed triangle stays
+// places (midpoint, either end, the mean of their neighbours). The two
+// nodes must share exactly the two nodes opposite the edge (the mesh stays
+// manifold). A place passes if every changed triangle stays
 // counter-clockwise (exact orient2d), no new edge is longer than
-// kCollapseLongest times its target (at the place chosen, before any
-// relaxation below), and their smallest angle stays at least
-// min(the stars' smallest angle before, floor_deg); where it would not, the
-// collapse is judged again after four Laplacian sweeps over the kept node
-// and the free nodes of its ring (those moves are kept with it). Each node is removed at
+// kCollapseLongest times its target, and their smallest angle stays at
+// least min(the stars' smallest angle before, floor_deg). Where the best
+// place fails the angle test, or (two free nodes) no place passes at all,
+// four Laplacian sweeps over the kept node and the free nodes of its ring
+// follow, from the best place or from the ring's mean, and the collapse is
+// made if every triangle they touch is then counter-clockwise and passes
+// the angle test (those moves are kept with it). Each node is removed at
 // most once, so the pass ends after at most #free nodes collapses.
 #pragma once
 
