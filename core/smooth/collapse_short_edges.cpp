@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/edge_key.h"
@@ -22,9 +23,9 @@ struct Candidate {
 
 class Collapser {
  public:
-  Collapser(TriMesh2& mesh, const std::vector<bool>& fixed, const std::vector<double>& h, const SizeField2& size,
+  Collapser(TriMesh2& mesh, const std::vector<bool>& fixed, std::vector<double> h, const SizeField2& size,
             double floor_deg)
-      : m_(mesh), fixed_(fixed), h_(h), size_(size), floor_(floor_deg), star_(mesh.points.size()),
+      : m_(mesh), fixed_(fixed), h_(std::move(h)), size_(size), floor_(floor_deg), star_(mesh.points.size()),
         dead_node_(mesh.points.size(), 0), dead_tri_(mesh.triangles.size(), 0) {
     for (std::size_t t = 0; t < m_.triangles.size(); ++t)
       for (int v : m_.triangles[t]) star_[v].push_back(static_cast<int>(t));
@@ -72,12 +73,16 @@ class Collapser {
           if (w != a && w != b) ring += m_.points[w], ++count;
       places = {0.5 * (m_.points[a] + m_.points[b]), m_.points[a], m_.points[b], ring / std::max(count, 1)};
     }
+    std::vector<int> both = star_[a];
+    both.insert(both.end(), star_[b].begin(), star_[b].end());
+    const std::vector<std::array<int, 3>> kept = merged(a, b, shared, both);
     double best = -1, hp = 0;
     Vec2 p = Vec2::Zero();
     for (const Vec2& q : places) {
       const double hq = fixed_[b] ? h_[b] : size_.size_at(q);
       if (!(hq > 0) || !std::isfinite(hq)) return false;
-      const double angle = kept_star_quality(a, b, shared, na, nb, q, hq);
+      if (long_edge(a, b, na, nb, q, hq)) continue;
+      const double angle = worst_angle(kept, [&](int w) { return w == b ? q : m_.points[w]; });
       if (angle > best) best = angle, p = q, hp = hq;
     }
     if (best < 0) {
@@ -133,14 +138,7 @@ class Collapser {
     double before = 180;
     for (int t : tris) before = std::min(before, min_angle_of(m_.triangles[t]));
     const double need = std::min(before, floor_);
-    std::vector<std::array<int, 3>> merged;
-    for (int t : tris) {
-      if (t == shared[0] || t == shared[1]) continue;
-      auto tr = m_.triangles[t];
-      for (int& w : tr)
-        if (w == a) w = b;
-      merged.push_back(tr);
-    }
+    const std::vector<std::array<int, 3>> after = merged(a, b, shared, tris);
     std::vector<Vec2> pos;  // positions of movable nodes, in movable order
     auto where = [&](int w) -> Vec2 {
       for (std::size_t i = 0; i < movable.size(); ++i)
@@ -148,22 +146,13 @@ class Collapser {
       return w == b ? p : m_.points[w];
     };
     for (int w : movable) pos.push_back(w == b ? p : m_.points[w]);
-    auto worst_of = [&](int only) {
-      double q = 180;
-      for (const auto& tr : merged) {
-        if (only >= 0 && tr[0] != only && tr[1] != only && tr[2] != only) continue;
-        const Vec2 x = where(tr[0]), y = where(tr[1]), z = where(tr[2]);
-        if (orient2d(x, y, z) != Orientation::kPositive) return -1.0;
-        q = std::min(q, min_angle_deg(x, y, z));
-      }
-      return q;
-    };
+    auto worst_of = [&](int only) { return worst_angle(after, where, only); };
     for (int sweep = 0; sweep < 4; ++sweep)
       for (std::size_t i = 0; i < movable.size(); ++i) {
         const int w = movable[i];
         Vec2 c = Vec2::Zero();
         int count = 0;
-        for (const auto& tr : merged)
+        for (const auto& tr : after)
           if (tr[0] == w || tr[1] == w || tr[2] == w)
             for (int u : tr)
               if (u != w) c += where(u), ++count;
@@ -181,26 +170,43 @@ class Collapser {
     return true;
   }
 
-  // The smallest angle of the triangles that stay when a and b meet at p
-  // (size hp there); -1 if one of them turns or a new edge is too long.
-  double kept_star_quality(int a, int b, const std::vector<int>& shared, const std::vector<int>& na,
-                           const std::vector<int>& nb, const Vec2& p, double hp) const {
+  // The triangles `tris` as they are once a is b, without the edge's two
+  // (duplicates in `tris` are kept: callers pass disjoint stars or unique lists).
+  std::vector<std::array<int, 3>> merged(int a, int b, const std::vector<int>& shared,
+                                         const std::vector<int>& tris) const {
+    std::vector<std::array<int, 3>> out;
+    out.reserve(tris.size());
+    for (int t : tris) {
+      if (t == shared[0] || t == shared[1]) continue;
+      auto tr = m_.triangles[t];
+      for (int& w : tr)
+        if (w == a) w = b;
+      out.push_back(tr);
+    }
+    return out;
+  }
+
+  // The smallest angle of `tris` (only those using node `only`, if >= 0)
+  // with node w at at(w); -1 if one of them is not counter-clockwise.
+  template <class At>
+  static double worst_angle(const std::vector<std::array<int, 3>>& tris, const At& at, int only = -1) {
+    double worst = 180;
+    for (const auto& tr : tris) {
+      if (only >= 0 && tr[0] != only && tr[1] != only && tr[2] != only) continue;
+      const Vec2 x = at(tr[0]), y = at(tr[1]), z = at(tr[2]);
+      if (orient2d(x, y, z) != Orientation::kPositive) return -1;
+      worst = std::min(worst, min_angle_deg(x, y, z));
+    }
+    return worst;
+  }
+
+  // True if the kept node at p (size hp) would be too far from a neighbour.
+  bool long_edge(int a, int b, const std::vector<int>& na, const std::vector<int>& nb, const Vec2& p,
+                 double hp) const {
     for (const auto* n : {&na, &nb})
       for (int w : *n)
-        if (w != a && w != b && (m_.points[w] - p).norm() > kCollapseLongest * 0.5 * (h_[w] + hp)) return -1;
-    double worst = 180;
-    for (int v : {a, b})
-      for (int t : star_[v]) {
-        if (t == shared[0] || t == shared[1]) continue;
-        std::array<Vec2, 3> q;
-        for (int k = 0; k < 3; ++k) {
-          const int w = m_.triangles[t][k];
-          q[k] = (w == a || w == b) ? p : m_.points[w];
-        }
-        if (orient2d(q[0], q[1], q[2]) != Orientation::kPositive) return -1;
-        worst = std::min(worst, min_angle_deg(q[0], q[1], q[2]));
-      }
-    return worst;
+        if (w != a && w != b && (m_.points[w] - p).norm() > kCollapseLongest * 0.5 * (h_[w] + hp)) return true;
+    return false;
   }
 
   static void erase(std::vector<int>& v, int x) { v.erase(std::remove(v.begin(), v.end(), x), v.end()); }
@@ -248,7 +254,7 @@ absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<
     if (!(h[v] > 0) || !std::isfinite(h[v]))
       return absl::InvalidArgumentError(absl::StrCat("the size field returned ", h[v], " at node ", v));
   }
-  Collapser c(mesh, fixed, h, size, floor_deg);
+  Collapser c(mesh, fixed, std::move(h), size, floor_deg);
   std::vector<Candidate> candidates;
   for (std::uint64_t key : edges) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);

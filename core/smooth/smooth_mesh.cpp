@@ -119,7 +119,7 @@ class Smoother {
     // fall). The move that passes and makes the star best is kept.
     const Vec2 places[2] = {target, 0.5 * (target + ideal_apex(v))};
     Vec2 best = old;
-    double best_sum = before_sum + 1e-6;
+    double best_sum = 0;
     bool moved = false;
     for (const Vec2& place : places) {
       // Full step, then shorter ones (the star may not be convex).
