@@ -74,7 +74,8 @@ absl::StatusOr<SourcePoint> resolve_edge_point(const std::vector<Polyline3>& lin
   return out;
 }
 
-absl::StatusOr<SourcePoint> resolve_face_point(const Surface& s, const Topology& topo, const LocalControl& c,
+absl::StatusOr<SourcePoint> resolve_face_point(const Surface& s, const Topology& topo,
+                                               const std::vector<Polyline3>& lines, const LocalControl& c,
                                                const std::string& path) {
   SourcePoint out;
   double best = kUnreached;
@@ -95,6 +96,18 @@ absl::StatusOr<SourcePoint> resolve_face_point(const Surface& s, const Topology&
     return absl::InvalidArgumentError(absl::StrFormat(
         "%s.location %s is %g from the surface, more than the tolerance (local_size %g)", path, where(c.location),
         best, c.local_size));
+  // Closer to the face's boundary than half its size, the source leaves no
+  // room for a node between it and the boundary: the elements there would be
+  // slivers (on the boundary itself, flat ones). That is an edge point.
+  for (const FaceLoop& loop : topo.faces[out.face].loops)
+    for (const EdgeUse& use : loop.uses) {
+      const double d = lines[use.edge].nearest(out.position).distance;
+      if (d < 0.5 * c.local_size)
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "%s.location %s is %g from the boundary of face %d, closer than half its local_size (%g): move it "
+            "inside the face or use SOURCE_KIND_EDGE_POINT",
+            path, where(c.location), d, topo.faces[out.face].id, c.local_size));
+    }
   return out;
 }
 
@@ -111,7 +124,7 @@ absl::StatusOr<std::vector<SourcePoint>> resolve_sources(const Surface& surface,
     switch (c.kind) {
       case SourceKind::kFaceVertex: source = resolve_vertex(surface, topology, c, path); break;
       case SourceKind::kEdgePoint: source = resolve_edge_point(edge_lines, c, path); break;
-      case SourceKind::kFacePoint: source = resolve_face_point(surface, topology, c, path); break;
+      case SourceKind::kFacePoint: source = resolve_face_point(surface, topology, edge_lines, c, path); break;
     }
     if (!source.ok()) return source.status();
     source->control = static_cast<int>(i);

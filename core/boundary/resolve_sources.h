@@ -16,8 +16,9 @@ namespace bicameral {
 
 // @param[in] edge_lines  the polyline of every topology edge
 // @return one SourcePoint per control; InvalidArgument naming
-//         "sizing.local_controls[i].location" (too far from the surface, or
-//         an edge point that sits on a vertex) or ".topology_ref" (no such
+//         "sizing.local_controls[i].location" (too far from the surface, an
+//         edge point that sits on a vertex, or a face point closer than half
+//         its local size to its face's boundary) or ".topology_ref" (no such
 //         vertex node or face).
 absl::StatusOr<std::vector<SourcePoint>> resolve_sources(const Surface& surface, const Topology& topology,
                                                          const std::vector<Polyline3>& edge_lines,

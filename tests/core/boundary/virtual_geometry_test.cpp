@@ -309,17 +309,25 @@ TEST(VirtualGeometry, SourcesOffTheSurfaceAreInvalidArgumentNamingTheControl) {
   LocalControl edge_on_vertex = control(SourceKind::kEdgePoint, {100, 0, 0}, 0.5, 5.0);
   LocalControl bad_ref = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5.0);
   bad_ref.topology_ref = 77;
+  // A face point on the face's boundary, or closer to it than half its size.
+  LocalControl face_on_edge = control(SourceKind::kFacePoint, {50, 0, 0}, 0.5, 5.0);
+  LocalControl face_near_edge = control(SourceKind::kFacePoint, {50, 0.2, 0}, 0.5, 5.0);
   for (const auto& [c, text] : std::vector<std::pair<LocalControl, std::string>>{
            {far_vertex, "sizing.local_controls[1].location"},
            {above, "sizing.local_controls[1].location"},
            {edge_far, "sizing.local_controls[1].location"},
            {edge_on_vertex, "FACE_VERTEX"},
-           {bad_ref, "sizing.local_controls[1].topology_ref = 77"}}) {
+           {bad_ref, "sizing.local_controls[1].topology_ref = 77"},
+           {face_on_edge, "sizing.local_controls[1].location (50, 0, 0) is 0 from the boundary of face 1"},
+           {face_near_edge, "SOURCE_KIND_EDGE_POINT"}}) {
     const SizingRequest sizing = request(8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 1.0, 5.0), c});
     auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
     EXPECT_EQ(vg.status().code(), absl::StatusCode::kInvalidArgument) << text;
     EXPECT_THAT(std::string(vg.status().message()), HasSubstr(text));
   }
+  // Half its size from the boundary is still inside.
+  const SizingRequest inside = request(8.0, {control(SourceKind::kFacePoint, {50, 0.25, 0}, 0.5, 5.0)});
+  EXPECT_TRUE(build_virtual_geometry(s.surface, s.topology, s.lines, inside).ok());
 }
 
 }  // namespace

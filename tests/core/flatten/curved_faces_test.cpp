@@ -234,7 +234,9 @@ TEST(CurvedFaces, ChambersAcrossACurvedAndAPlanarFaceConform) {
       for (Zone z : face.mesh.zones) chamber_elements[f] += z == Zone::kChamber;
     }
     EXPECT_GT(chamber_elements[0], 50u);  // the cylinder's
-    if (kind == SourceKind::kEdgePoint) EXPECT_GT(chamber_elements[1], 50u);  // the disc's
+    if (kind == SourceKind::kEdgePoint) {
+      EXPECT_GT(chamber_elements[1], 50u);  // the disc's
+    }
     expect_conforming(run, 70);
   }
 }
@@ -408,6 +410,27 @@ TEST(CurvedFaces, ClosedSphereIsRejectedNamingTheFace) {
   EXPECT_EQ(face.status().code(), absl::StatusCode::kFailedPrecondition) << face.status();
   EXPECT_NE(face.status().message().find("face 1"), std::string::npos) << face.status();
   EXPECT_NE(face.status().message().find("closed"), std::string::npos) << face.status();
+}
+
+// Found by fuzz_curved_face: a face point on a cylinder's rim (z = h) was
+// embedded on the boundary, and the quads beside it were flat (one measured
+// inverted in 3D). It is an edge point, and is refused as such.
+TEST(CurvedFaces, FacePointOnTheRimIsRefusedNamingTheControl) {
+  LocalControl lc;
+  lc.kind = SourceKind::kFacePoint;
+  lc.location = Vec3(1.3684195481701422, 3.6900649707416595, 7);
+  lc.local_size = 0.2;
+  lc.radius = 0.4;
+  SizingRequest sizing;
+  sizing.global_size = 2;
+  sizing.element_type = ElementType::kQuad;
+  sizing.local_controls = {lc};
+  auto prepared =
+      prepare_surface(test::punch(test::cylinder(4, 7, 0.63741899562524751), Vec3(4, 0, 0), 0.5), sizing, {}, {});
+  EXPECT_EQ(prepared.status().code(), absl::StatusCode::kInvalidArgument) << prepared.status();
+  EXPECT_NE(prepared.status().message().find("sizing.local_controls[0].location"), std::string::npos)
+      << prepared.status();
+  EXPECT_NE(prepared.status().message().find("from the boundary of face 1"), std::string::npos) << prepared.status();
 }
 
 }  // namespace
