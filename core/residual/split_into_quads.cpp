@@ -194,8 +194,12 @@ void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, Incidenc
 // Any quad still below `threshold` in scaled Jacobian: a diagonal swap
 // across each of its edges shared with another quad is tried (topology the
 // smoother cannot reach). Chamber quads (all nodes fixed) keep theirs; a free
-// node keeps at least 3 quads. Bounded: one sweep over the quads.
+// node keeps at least 3 quads. Bounded: one sweep over the quads, and as
+// many tries as there are quads (a try re-optimizes six nodes twice; where
+// most quads are bad, as in a strip one quad wide, trying every edge of
+// every quad cost 8 tries per quad and a hundred times the usual time).
 void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc, double threshold) {
+  std::size_t tries = m.quads.size();
   auto all_fixed = [&](int q) {
     for (int v : m.quads[q])
       if (!fixed[v]) return false;
@@ -214,6 +218,8 @@ void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc
       if (other < 0 || all_fixed(other)) continue;
       const auto keeps = [&](int v) { return inc.quads[v].size() >= (fixed[v] ? 2u : 4u); };
       if (!keeps(u) || !keeps(x)) continue;
+      if (tries == 0) return;
+      --tries;
       if (try_swap(m, fixed, inc, q, other, u)) break;
     }
   }
