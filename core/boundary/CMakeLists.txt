@@ -6,5 +6,6 @@ add_library(bicameral_boundary STATIC
   edge_polylines.cpp
   given_boundary.cpp
   loop_segments.cpp
+  quad_corner.cpp
   resolve_sources.cpp)
 target_link_libraries(bicameral_boundary PUBLIC bicameral_mesh bicameral_topology bicameral_sizing absl::str_format)

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 #include <queue>
 
 #include "absl/strings/str_format.h"
+#include "core/boundary/quad_corner.h"
 #include "core/boundary/resolve_sources.h"
 #include "core/mesh/status_macros.h"
 #include "core/sizing/combined_size.h"
@@ -147,6 +149,43 @@ double on_edge_distance(int v0, int v1, int edge_index, double length, const Sou
 // distance measured along the edge where the edge carries the source (the
 // paper's arc length) and straight through space otherwise. Self-contained,
 // so the profile outlives the geometry it was built from.
+// The side spacing of each corner chamber laid as a square grid (quads, or
+// right triangles): quad_corner.h's factor for the face's interior angle at
+// the vertex (the sum of its triangles' angles there, geodesic on a curved
+// face). The sides are edges every face at the vertex shares the spacing
+// of, so the factor applies only where all those faces agree on it.
+std::vector<double> corner_side_factors(const Surface& surface, const Topology& topology,
+                                        const SizingRequest& sizing, const std::vector<SourcePoint>& sources) {
+  std::vector<double> factors(sources.size(), 1.0);
+  std::map<int, std::vector<int>> controls_at_node;
+  for (std::size_t c = 0; c < sources.size(); ++c) {
+    const bool grid = sizing.element_type == ElementType::kQuad ||
+                      sizing.local_controls[c].triangle_shape == TriangleShape::kRight;
+    if (grid && sources[c].kind == SourceKind::kFaceVertex)
+      controls_at_node[topology.vertices[sources[c].vertex].node].push_back(static_cast<int>(c));
+  }
+  if (controls_at_node.empty()) return factors;
+  std::map<std::pair<int, int>, double> angle;  // (node, face) -> interior angle
+  for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
+    const auto& tri = surface.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      if (!controls_at_node.count(tri[k])) continue;
+      const Vec3 u = surface.nodes[tri[(k + 1) % 3]] - surface.nodes[tri[k]];
+      const Vec3 v = surface.nodes[tri[(k + 2) % 3]] - surface.nodes[tri[k]];
+      angle[{tri[k], topology.triangle_face[t]}] += std::atan2(u.cross(v).norm(), u.dot(v));
+    }
+  }
+  for (const auto& [node, controls] : controls_at_node) {
+    double factor = -1;
+    for (auto it = angle.lower_bound({node, -1}); it != angle.end() && it->first.first == node; ++it) {
+      const double f = plan_quad_corner(it->second).side_factor;
+      factor = factor < 0 || std::abs(f - factor) < 1e-9 ? f : 1.0;
+    }
+    for (int c : controls) factors[c] = factor > 0 ? factor : 1.0;
+  }
+  return factors;
+}
+
 struct EdgeLawSet {
   int edge_index = -1, v0 = -1, v1 = -1;
   double length = 0, global_size = 0;
@@ -154,13 +193,15 @@ struct EdgeLawSet {
   std::vector<EdgeSizeLaw> laws;
   std::vector<SourcePoint> sources;
   std::vector<bool> on_edge;
+  std::vector<double> side_factors, radii;
 
   double size_at(double s) const {
     SizeCombiner combiner(global_size);
     for (std::size_t k = 0; k < laws.size(); ++k) {
       const double d = on_edge[k] ? on_edge_distance(v0, v1, edge_index, length, sources[k], s)
                                   : (line->point_at(s) - sources[k].position).norm();
-      combiner.add(laws[k].size_at(d));
+      const bool side = on_edge[k] && d < radii[k];
+      combiner.add((side ? side_factors[k] : 1.0) * laws[k].size_at(d));
     }
     return combiner.result();
   }
@@ -189,6 +230,7 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
     BICAMERAL_ASSIGN_OR_RETURN(EdgeSizeLaw law, law_of(sizing.local_controls[i], sizing, static_cast<int>(i)));
     vg.laws.push_back(std::move(law));
   }
+  vg.side_factors = corner_side_factors(surface, topology, sizing, vg.sources);
   const std::size_t ne = topology.edges.size(), nc = vg.sources.size();
   std::vector<std::vector<ZoneInterval>> zones(ne);
   vg.edge_end_distance.assign(nc, std::vector<std::array<double, 2>>(ne, {kUnreached, kUnreached}));
@@ -251,6 +293,8 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
       set->laws.push_back(vg.laws[reaching[k]]);
       set->sources.push_back(vg.sources[reaching[k]]);
       set->on_edge.push_back(on_edge[k]);
+      set->side_factors.push_back(vg.side_factors[reaching[k]]);
+      set->radii.push_back(sizing.local_controls[reaching[k]].radius);
     }
     profile.size = [set](double s) { return set->size_at(s); };
   }

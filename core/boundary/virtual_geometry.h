@@ -59,6 +59,9 @@ struct SubEdge {
 struct VirtualGeometry {
   std::vector<SourcePoint> sources;            // one per control, same order
   std::vector<EdgeSizeLaw> laws;               // one per control, same order
+  // One per control: the spacing of a square-grid corner chamber's sides
+  // inside R, in units of its local size (quad_corner.h); 1 elsewhere.
+  std::vector<double> side_factors;
   std::vector<SoftPoint> soft_points;
   std::vector<std::vector<VirtualVertex>> virtual_vertices;  // per edge, by arc
   // [control][edge]: distance along the edges from the source to the edge's

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "absl/strings/str_format.h"
+#include "core/boundary/quad_corner.h"
 #include "core/chamber/chamber_layers.h"
 #include "core/chamber/template_patterns.h"
 
@@ -156,11 +157,19 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
     // The sector count whose cells are squarest: a cell is a rhombus of
     // angle β = α/m, scaled Jacobian sin β (a 135° corner: two sectors of
     // 67.5°, 0.924, not one of 135°, 0.707; rounding α/90° picks either).
-    int m = 1;
-    for (int k = 2; k <= 8; ++k)
-      if (std::sin(alpha / k) > std::sin(alpha / m) + 1e-9) m = k;
-    const ChamberRays rays(c, points, m);
-    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius));
+    // Near 60° or 120° no rhombus is square enough, and the grid is mapped
+    // in polar coordinates, if the boundary stage spaced the sides for it
+    // (it does unless the faces at the vertex disagree on the spacing).
+    QuadCornerPlan plan = plan_quad_corner(alpha);
+    if (plan.polar) {
+      const double spacing =
+          0.5 * ((points[c.side_a[0]] - points[c.source_point]).norm() +
+                 (points[c.side_b[0]] - points[c.source_point]).norm()) / c.size;
+      if (std::abs(std::log(spacing / plan.side_factor)) >= std::abs(std::log(spacing)))
+        plan = {affine_grid_sectors(alpha), false, 1.0};
+    }
+    const ChamberRays rays(c, points, plan.sectors);
+    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar);
   }
   int best = 1;
   for (int m = 2; m <= 8; ++m)

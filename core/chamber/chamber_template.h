@@ -22,7 +22,11 @@
 //                          takes over, its fronts pinned to the boundary
 //                          nodes and closed across the sectors;
 //   tri = right            square grids in sectors of about 90° (right
-//                          isosceles triangles).
+//   (and every quad face)  isosceles triangles); near 60° or 120°, where no
+//                          sector count gives square enough rhombi, the
+//                          quadrant's grid mapped in polar coordinates onto
+//                          the corner, whose sides the boundary stage spaced
+//                          for it (core/boundary/quad_corner.h).
 // The boundary nodes at the source are never moved and none is added: the
 // fronts meet each side exactly at its k-th node (spacing from the edge size
 // law), and pattern nodes past the zone's last side node are forbidden.

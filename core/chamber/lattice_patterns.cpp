@@ -84,7 +84,32 @@ absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays
   return out;
 }
 
-absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts) {
+namespace {
+
+// The point at fractional front t on ray r: between its nodes k and k + 1
+// (k = 0 is the source).
+Vec2 ray_point_at(const ChamberRays& rays, int r, double t) {
+  const int k = static_cast<int>(std::floor(t));
+  const Vec2 lo = k == 0 ? rays.source() : rays.point(r, k);
+  return lo + (t - k) * (rays.point(r, k + 1) - lo);
+}
+
+// The quadrant's grid point (i, j) in polar coordinates (quad_corner.h):
+// radius hypot(i, j) and angle atan2(j, i) over 90°, carried onto the
+// sector between rays s and s + 1 (radius and angle interpolated between
+// them, so the sides' own spacing sets the scale).
+Vec2 polar_grid_point(const ChamberRays& rays, int s, int i, int j) {
+  const double t = std::hypot(i, j), u = std::atan2(j, i) / M_PI_2;
+  const Vec2 pb = ray_point_at(rays, s, t) - rays.source(), pa = ray_point_at(rays, s + 1, t) - rays.source();
+  const double open = std::atan2(pb.x() * pa.y() - pb.y() * pa.x(), pb.dot(pa));
+  const double theta = std::atan2(pb.y(), pb.x()) + u * open;
+  const double radius = (1 - u) * pb.norm() + u * pa.norm();
+  return rays.source() + radius * Vec2(std::cos(theta), std::sin(theta));
+}
+
+}  // namespace
+
+absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar) {
   const int m = rays.sectors();
   if (auto st = check_budget(2 * static_cast<std::size_t>(m) * fronts * fronts); !st.ok()) return st;
   ChamberTemplate out;
@@ -98,7 +123,9 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
     for (int k = 1; k <= fronts; ++k) grid[k][0] = ray[s][k - 1], grid[0][k] = ray[s + 1][k - 1];
     for (int i = 1; i <= fronts; ++i)
       for (int j = 1; j <= fronts; ++j)
-        grid[i][j] = add_free_node(out.nodes[grid[i][0]].point + out.nodes[grid[0][j]].point - S, out);
+        grid[i][j] = add_free_node(polar ? polar_grid_point(rays, s, i, j)
+                                         : out.nodes[grid[i][0]].point + out.nodes[grid[0][j]].point - S,
+                                   out);
     for (int i = 0; i < fronts; ++i)
       for (int j = 0; j < fronts; ++j) {
         // The diagonal that points away from the source: eight triangles meet at an interior S.

@@ -16,7 +16,8 @@
 //     polygon (or a circle, for interior chambers), n_k chosen for the best
 //     strip; consecutive fronts are zipped by the better of two diagonals;
 //   * square grid: 90° sectors of cells split along the diagonal that points
-//     away from S (right isosceles triangles, eight around an interior S).
+//     away from S (right isosceles triangles, eight around an interior S);
+//     in a sector far from 90° the grid is mapped in polar coordinates.
 #pragma once
 
 #include <vector>
@@ -69,7 +70,9 @@ class ChamberRays {
 int add_ray_node(const ChamberRays& rays, int r, int k, ChamberTemplate& out);
 
 absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays, int fronts);
-absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts);
+// polar: the quadrant's grid mapped in polar coordinates (quad_corner.h),
+// else the affine grid of the sides.
+absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar = false);
 // sizes[k - 1]: node spacing along front k.
 absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std::vector<double>& sizes, int fronts);
 

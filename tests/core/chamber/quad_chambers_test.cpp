@@ -86,11 +86,17 @@ TEST(QuadChambers, EdgeInteriorPoint) {
   check("edge", testing::sample("plate.msh"), {control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5)});
 }
 TEST(QuadChambers, Corner60) {
-  // Below the target by geometry: a quad at a 60° corner has at most
-  // sin 60° = 0.866 there, and the one-sector lattice makes every chamber
-  // quad that 60/120 rhombus.
+  // The quadrant's grid mapped in polar coordinates (quad_corner.h) on sides
+  // spaced 1.25 s_l: only the corner quad keeps the 60° angle (SJ 0.866).
+  // The affine grid made every quad the 60/120 rhombus.
   check("corner60", testing::polygon_plate({{0, 0}, {40, 0}, {20, 20 * kSqrt3}}),
-        {control(SourceKind::kFaceVertex, {0, 0, 0}, 0.5, 5)}, {0.0, 0.85, 0.9});
+        {control(SourceKind::kFaceVertex, {0, 0, 0}, 0.5, 5)});
+}
+TEST(QuadChambers, Corner120) {
+  // Polar as well, on sides spaced 0.866 s_l (one or two sectors of affine
+  // rhombi would have SJ 0.866).
+  check("corner120", testing::polygon_plate(regular_polygon(6, 30)),
+        {control(SourceKind::kFaceVertex, {30, 0, 0}, 0.5, 5)});
 }
 TEST(QuadChambers, Corner90) {
   check("corner90", testing::sample("plate.msh"), {control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)});
