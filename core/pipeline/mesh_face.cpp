@@ -347,8 +347,15 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
   // Triangles pair into quads within their group: the residual, or one layer
   // of one chamber (a ring of triangles becomes a ring of quads).
   const std::vector<int> partner = pair_triangles(tri.mesh, tri.pair_group, kQuadPairMinSj);
-  BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, partner, given, cancel));
   const int nt = static_cast<int>(tri.mesh.points.size());
+  // Pinned: the boundary, the sources and every chamber node.
+  std::vector<bool> pinned(nt, false);
+  for (int i = 0; i < nt; ++i)
+    pinned[i] = i < nb || (i < static_cast<int>(tri.source_of_point.size()) && tri.source_of_point[i] >= 0);
+  for (std::size_t t = 0; t < tri.mesh.triangles.size(); ++t)
+    if (tri.zones[t] == Zone::kChamber)
+      for (int v : tri.mesh.triangles[t]) pinned[v] = true;
+  BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, partner, given, pinned, cancel));
   const int ng = static_cast<int>(given.size());
   // Fixed: the boundary, the sources and every node of a chamber quad (the
   // smoother protects the chambers).

@@ -29,7 +29,9 @@ absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, c
   }
   const std::vector<int> partner =
       pair_triangles(*tri, std::vector<int>(tri->triangles.size(), 0), options.pair_min_sj);
-  absl::StatusOr<QuadMesh2> split = split_into_quads(*tri, partner, {}, cancel);
+  // No pinned nodes: the fixed midpoints below are found from the 4- and
+  // 3-splits' node order.
+  absl::StatusOr<QuadMesh2> split = split_into_quads(*tri, partner, {}, {}, cancel);
   if (!split.ok()) return split.status();
   QuadMesh2& out = *split;
   // Fixed: the domain's nodes (boundary and embedded) and the midpoints of

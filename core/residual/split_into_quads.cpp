@@ -224,6 +224,54 @@ void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc
     }
   }
 }
+// The corner k of quad q with an interior angle above 130° between two
+// pinned sides (the corner node and both its neighbours pinned), or -1. The
+// 4-split would give that whole angle to one quad and the smoother could
+// not open it (a 135° boundary corner, or the tip of a chamber's rim:
+// scaled Jacobian 0.707). A quad pinned at every node (a chamber's) is laid
+// as it must stay.
+int wide_pinned_corner(const TriMesh2& tri, const std::array<int, 4>& q, const std::vector<bool>& pinned) {
+  constexpr double kWideCorner = 130.0 * 3.14159265358979323846 / 180.0;
+  if (pinned.empty() || (pinned[q[0]] && pinned[q[1]] && pinned[q[2]] && pinned[q[3]])) return -1;
+  for (int k = 0; k < 4; ++k) {
+    if (!pinned[q[k]] || !pinned[q[(k + 1) % 4]] || !pinned[q[(k + 3) % 4]]) continue;
+    const Vec2 e1 = tri.points[q[(k + 1) % 4]] - tri.points[q[k]];
+    const Vec2 e2 = tri.points[q[(k + 3) % 4]] - tri.points[q[k]];
+    if (std::atan2(cross2(e1, e2), e1.dot(e2)) > kWideCorner) return k;
+  }
+  return -1;
+}
+
+// Quad q split into 7 so that its corner j gets two quads: with q = (P0 ..
+// P3) from the corner, bilinear coordinates (s, t) along P0P1 and P0P3 and
+// the side midpoints kept (the neighbours' splits share them), four inner
+// nodes c1 (on the diagonal from P0), c2, c3 (beside it) and z (towards P2):
+//   (P0, m01, c2, c1) (P0, c1, c3, m30) (c1, c2, z, c3) (m01, P1, m12, c2)
+//   (c2, m12, P2, z) (z, P2, m23, c3) (c3, m23, P3, m30).
+// c1 and z have three quads each; the smoother evens the shapes out.
+void split_wide_corner(const TriMesh2& tri, const std::array<int, 4>& q, const std::array<int, 4>& m, int j,
+                       int parent, QuadMesh2& out) {
+  const int P0 = q[j], P1 = q[(j + 1) % 4], P2 = q[(j + 2) % 4], P3 = q[(j + 3) % 4];
+  const int m01 = m[j], m12 = m[(j + 1) % 4], m23 = m[(j + 2) % 4], m30 = m[(j + 3) % 4];
+  auto at = [&](double s, double t) {
+    const int n = static_cast<int>(out.points.size());
+    out.points.push_back((1 - s) * (1 - t) * tri.points[P0] + s * (1 - t) * tri.points[P1] + s * t * tri.points[P2] +
+                         (1 - s) * t * tri.points[P3]);
+    return n;
+  };
+  const int c1 = at(0.25, 0.25), c2 = at(0.55, 0.3), c3 = at(0.3, 0.55), z = at(0.65, 0.65);
+  for (const std::array<int, 4>& quad : std::array<std::array<int, 4>, 7>{{{P0, m01, c2, c1},
+                                                                          {P0, c1, c3, m30},
+                                                                          {c1, c2, z, c3},
+                                                                          {m01, P1, m12, c2},
+                                                                          {c2, m12, P2, z},
+                                                                          {z, P2, m23, c3},
+                                                                          {c3, m23, P3, m30}}}) {
+    out.quads.push_back(quad);
+    out.parent.push_back(parent);
+  }
+}
+
 }  // namespace
 
 double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
@@ -284,12 +332,16 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& gro
 }
 
 absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<int>& partner,
-                                           const std::vector<SegmentMidpoint>& given, const CancelToken* cancel) {
+                                           const std::vector<SegmentMidpoint>& given, const std::vector<bool>& pinned,
+                                           const CancelToken* cancel) {
   QuadMesh2 out;
   const std::size_t nt = tri.triangles.size();
   if (!partner.empty() && partner.size() != nt)
     return absl::InvalidArgumentError(
         absl::StrCat("split_into_quads: ", partner.size(), " partners for ", nt, " triangles"));
+  if (!pinned.empty() && pinned.size() != tri.points.size())
+    return absl::InvalidArgumentError(
+        absl::StrCat("split_into_quads: ", pinned.size(), " pinned flags for ", tri.points.size(), " points"));
   out.points = tri.points;
   out.points.reserve(tri.points.size() + given.size() + 2 * nt);
   out.quads.reserve(3 * nt);
@@ -341,6 +393,10 @@ absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vecto
       if (O[j] != u && O[j] != v) b = O[j];
     const std::array<int, 4> q = {a, u, b, v};
     const std::array<int, 4> m = {mid(a, u), mid(u, b), mid(b, v), mid(v, a)};
+    if (const int j = wide_pinned_corner(tri, q, pinned); j >= 0) {
+      split_wide_corner(tri, q, m, j, static_cast<int>(t), out);
+      continue;
+    }
     const int g = static_cast<int>(out.points.size());
     out.points.push_back(0.25 * (tri.points[a] + tri.points[u] + tri.points[b] + tri.points[v]));
     for (int j = 0; j < 4; ++j) {

@@ -48,13 +48,19 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& gro
 //                     midpoints and centre (an unpaired one into 3)
 // @param[in] given    midpoints to use instead of the exact ones; the i-th
 //                     becomes point tri.points.size() + i of the result
+// @param[in] pinned   empty, or #tri.points: nodes the smoother will not
+//                     move; a paired quad with a corner above 130° at one
+//                     is split into 7 instead, so that the node gets two
+//                     quads (the side midpoints stay, so the split conforms)
 // @return points: tri.points (unchanged, in order), the given midpoints, the
 //   other edge midpoints (exact, the same from either side), one centre per
-//   quad or unpaired triangle; parent = the (first) triangle of each quad.
-//   InvalidArgument for a given midpoint on no triangle edge or bad
-//   partners; the cancel token's status.
+//   quad or unpaired triangle (four inner nodes per 7-split quad); parent =
+//   the (first) triangle of each quad. InvalidArgument for a given midpoint
+//   on no triangle edge, bad partners or pinned flags; the cancel token's
+//   status.
 absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vector<int>& partner,
                                            const std::vector<SegmentMidpoint>& given,
+                                           const std::vector<bool>& pinned = {},
                                            const CancelToken* cancel = nullptr);
 
 // Length-weighted smoothing of the free nodes (short edges pull less), then,

@@ -108,6 +108,27 @@ TEST(QuadChambers, Corner135) {
   check("corner135", testing::polygon_plate(regular_polygon(8, 30)),
         {control(SourceKind::kFaceVertex, {30, 0, 0}, 0.5, 5)});
 }
+// Issue 5's quad targets where a residual quad met a 135° corner it could
+// not open: at an octagon's corners, and at the tip of the corner chamber's
+// rim (a 135° notch in the residual). Each had one quad with that whole
+// angle, scaled Jacobian 0.707; the 7-split gives the corner two quads.
+TEST(QuadChambers, ObtuseCornersOutsideTheChamberMeetTheResidualTargets) {
+  for (bool with_chamber : {false, true}) {
+    std::vector<LocalControl> controls;
+    if (with_chamber) controls.push_back(control(SourceKind::kFaceVertex, {30, 0, 0}, 0.5, 5));
+    auto m = testing::run(testing::polygon_plate(regular_polygon(8, 30)), 8.0, controls, ElementType::kQuad);
+    ASSERT_EQ(m.faces.size(), 1u);
+    const QualityStats& q = m.faces[0].quality;
+    std::printf("[quad octagon] chamber %d: %llu quads, SJ min %.3f, angles %.1f-%.1f\n", with_chamber,
+                static_cast<unsigned long long>(q.quads), q.quad.scaled_jacobian.min, q.quad.min_angle_deg.min,
+                q.quad.max_angle_deg.max);
+    EXPECT_EQ(q.triangles, 0u);
+    EXPECT_EQ(q.inverted, 0u);
+    EXPECT_GE(q.quad.scaled_jacobian.min, 0.75);
+    EXPECT_GE(q.quad.min_angle_deg.min, 50.0);
+    EXPECT_LE(q.quad.max_angle_deg.max, 130.0);
+  }
+}
 TEST(QuadChambers, Corner270) {
   check("corner270", testing::polygon_plate({{0, 0}, {60, 0}, {60, 30}, {30, 30}, {30, 60}, {0, 60}}),
         {control(SourceKind::kFaceVertex, {30, 30, 0}, 0.5, 5)});

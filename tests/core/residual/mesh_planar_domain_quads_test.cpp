@@ -13,6 +13,7 @@
 #include <map>
 
 #include "core/mesh/cancel.h"
+#include "core/residual/split_into_quads.h"
 #include "tests/core/front/test_domains.h"
 
 namespace bicameral {
@@ -151,6 +152,45 @@ TEST(MeshPlanarDomainQuads, LShape) {
   add_even_loop(&d, {{0, 0}, {100, 0}, {100, 50}, {50, 50}, {50, 100}, {0, 100}}, 8);
   const QuadStats s = run_case("L-shape h=8", d, 8, 7500);
   expect_issue5_quad_targets(s);
+}
+
+// A paired quad with a 135° corner between pinned sides splits into 7, the
+// corner in two quads, its side midpoints kept (so it conforms with what
+// the 4-split of a neighbour makes), every quad counter-clockwise and the
+// area conserved; unpinned, it splits into 4.
+TEST(SplitIntoQuads, WideCornerBetweenPinnedSidesGetsTwoQuads) {
+  TriMesh2 tri;
+  const double c = std::cos(kPi / 4), sn = std::sin(kPi / 4);
+  tri.points = {{0, 0}, {4, 0}, {4 - 4 * c + 4, 4 * sn}, {-4 * c, 4 * sn}};  // 135° at node 0
+  tri.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const std::vector<int> partner = {1, 0};
+  for (bool pin : {false, true}) {
+    const std::vector<bool> pinned = {pin, pin, false, pin};
+    auto q = split_into_quads(tri, partner, {}, pinned);
+    ASSERT_TRUE(q.ok()) << q.status();
+    ASSERT_EQ(q->quads.size(), pin ? 7u : 4u);
+    int at_corner = 0;
+    double area = 0;
+    for (const auto& Q : q->quads) {
+      double a = 0;
+      for (int k = 0; k < 4; ++k) a += 0.5 * (q->points[Q[k]].x() * q->points[Q[(k + 1) % 4]].y() -
+                                              q->points[Q[(k + 1) % 4]].x() * q->points[Q[k]].y());
+      EXPECT_GT(quad_scaled_jacobian2({q->points[Q[0]], q->points[Q[1]], q->points[Q[2]], q->points[Q[3]]}), 0.0);
+      area += a;
+      at_corner += std::count(Q.begin(), Q.end(), 0);
+    }
+    EXPECT_EQ(at_corner, pin ? 2 : 1);
+    const double expected = 0.5 * std::abs((tri.points[2] - tri.points[0]).x() * (tri.points[1] - tri.points[3]).y() -
+                                           (tri.points[2] - tri.points[0]).y() * (tri.points[1] - tri.points[3]).x());
+    EXPECT_NEAR(area, expected, 1e-9);
+    // The side midpoints are the exact ones, as a neighbour's split makes them.
+    for (auto [a, b] : std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 3}, {3, 0}}) {
+      const Vec2 m = 0.5 * (tri.points[a] + tri.points[b]);
+      EXPECT_TRUE(std::any_of(q->points.begin(), q->points.end(), [&](const Vec2& p) { return (p - m).norm() < 1e-12; }))
+          << a << "-" << b;
+    }
+  }
+  EXPECT_EQ(split_into_quads(tri, partner, {}, {true}).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(MeshPlanarDomainQuads, BadOptionsAndCancel) {
