@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "core/geom/circumcenter.h"
 #include "core/geom/predicates.h"
 #include "core/mesh/status_macros.h"
 
@@ -113,11 +114,12 @@ class Smoother {
     target /= wsum;
     if (!status_.ok()) return false;
     const Vec2 old = mesh_.points[v];
-    // Two places to go: the weighted centroid, and halfway from it to the
-    // mean apex of equilateral triangles over the star's opposite edges
-    // (the apexes alone round triangles faster but let the worst ones
-    // fall). The move that passes and makes the star best is kept.
-    const Vec2 places[2] = {target, 0.5 * (target + ideal_apex(v))};
+    // Three places to go: the weighted centroid, and halfway from it to the
+    // mean apex of equilateral triangles over the star's opposite edges, or
+    // to the star's optimal-Delaunay place (the apexes or that place alone
+    // round triangles faster but let the worst ones and the neighbour size
+    // ratio slip). The move that passes and makes the star best is kept.
+    const Vec2 places[3] = {target, 0.5 * (target + ideal_apex(v)), 0.5 * (target + odt_point(v))};
     Vec2 best = old;
     double best_sum = 0;
     bool moved = false;
@@ -151,6 +153,30 @@ class Smoother {
       return 1.0;
     }
     return h_[v] = value;
+  }
+
+  // The optimal Delaunay triangulation place of v (Chen and Xu): the mean
+  // of the circumcentres of its triangles weighted by area / h (h at the
+  // triangle's nodes). Weights by area alone flatten a size gradation;
+  // area / h² lost the neighbour size ratio on the plate cases.
+  Vec2 odt_point(int v) {
+    Vec2 sum(0, 0);
+    double wsum = 0;
+    const int t0 = stars_.tri_start[v], t1 = stars_.tri_start[v + 1];
+    for (int k = t0; k < t1; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      const Vec2& a = mesh_.points[t[0]];
+      const Vec2& b = mesh_.points[t[1]];
+      const Vec2& c = mesh_.points[t[2]];
+      Vec2 cc;
+      const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+      if (!(area > 0) || !circumcenter(a, b, c, &cc)) return mesh_.points[v];
+      const double hh = (h(t[0]) + h(t[1]) + h(t[2])) / 3;
+      const double w = area / hh;
+      sum += w * cc;
+      wsum += w;
+    }
+    return wsum > 0 ? Vec2(sum / wsum) : mesh_.points[v];
   }
 
   // The mean over v's triangles of the apex, on v's side, of the
