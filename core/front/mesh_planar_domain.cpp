@@ -52,11 +52,11 @@ constexpr double kCollapseFloorDeg = 40.0;
 // smaller angle); then collapses of the edges far shorter than their size
 // (collapse_short_edges.h), flips towards regular valence (flip_valence.h)
 // and a last smoothing of what these changed. Domain points are fixed.
-absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes,
+absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes, bool optimal_delaunay,
                              const CancelToken* cancel, TriMesh2* mesh) {
   std::vector<bool> fixed(mesh->points.size(), false);
   for (int v = 0; v < np; ++v) fixed[v] = true;
-  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes, cancel));
+  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes, cancel, optimal_delaunay));
   for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
   BICAMERAL_RETURN_IF_ERROR(tri->make_delaunay(cancel));
   BICAMERAL_RETURN_IF_ERROR(export_mesh(*tri, np, cancel, mesh));
@@ -71,7 +71,7 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size,
     if (flipped[t[0]] || flipped[t[1]] || flipped[t[2]] || collapsed->touched[t[0]] || collapsed->touched[t[1]] ||
         collapsed->touched[t[2]])
       for (int v : t) still[v] = fixed[v];
-  return smooth_mesh(*mesh, still, size, passes, cancel);
+  return smooth_mesh(*mesh, still, size, passes, cancel, optimal_delaunay);
 }
 
 }  // namespace
@@ -103,7 +103,7 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   TriMesh2 mesh;
   BICAMERAL_RETURN_IF_ERROR(export_mesh(tri, np, cancel, &mesh));
   if (options.smoothing_passes > 0)
-    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, cancel, &mesh));
+    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, options.optimal_delaunay_smoothing, cancel, &mesh));
   return mesh;
 }
 

@@ -20,6 +20,10 @@ namespace bicameral {
 struct FrontOptions {
   std::size_t max_points = 20'000'000;  // hard bound: ResourceExhausted beyond it
   int smoothing_passes = 3;             // 0 = off
+  // Smoothing also tries each star's optimal-Delaunay place (smooth_mesh.h).
+  // Off for the triangles of a quad face: with it, the L-shaped plate's 90°
+  // corners came out with two quads of 45° each (scaled Jacobian 0.707).
+  bool optimal_delaunay_smoothing = true;
 };
 
 // @param[in] domain   loops of boundary nodes (planar_domain.h); also any

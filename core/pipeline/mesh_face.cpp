@@ -445,6 +445,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const ScaledSizeField2 size(size_exact, quads ? kQuadInteriorFactor : 1.0);
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? 6 : 0;
+  front.optimal_delaunay_smoothing = !quads;
   std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
   // In a quad face every chamber is an evenly spaced lattice of right
   // triangles at twice the size: a square cell's two triangles share a layer,

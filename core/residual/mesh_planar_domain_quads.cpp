@@ -20,7 +20,9 @@ absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, c
         absl::StrCat("QuadOptions.smoothing_passes must be in [0, 100], got ", options.smoothing_passes));
   }
   const ScaledSizeField2 tri_size(size, options.triangle_size_factor);
-  absl::StatusOr<TriMesh2> tri = mesh_planar_domain(domain, tri_size, options.front, cancel);
+  FrontOptions front = options.front;
+  front.optimal_delaunay_smoothing = false;  // see FrontOptions: the triangles are paired into quads
+  absl::StatusOr<TriMesh2> tri = mesh_planar_domain(domain, tri_size, front, cancel);
   if (!tri.ok()) return tri.status();
 
   if (tri->points.size() + 2 * tri->triangles.size() > static_cast<std::size_t>(options.front.max_points)) {

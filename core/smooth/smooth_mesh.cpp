@@ -90,8 +90,8 @@ absl::Status build_stars(const TriMesh2& mesh, const CancelToken* cancel, Stars*
 
 class Smoother {
  public:
-  Smoother(TriMesh2& mesh, const Stars& stars, const SizeField2& size)
-      : mesh_(mesh), stars_(stars), size_(size), h_(mesh.points.size(), 0.0) {}
+  Smoother(TriMesh2& mesh, const Stars& stars, const SizeField2& size, bool optimal_delaunay)
+      : mesh_(mesh), stars_(stars), size_(size), optimal_delaunay_(optimal_delaunay), h_(mesh.points.size(), 0.0) {}
 
   // The first size field value found invalid, as an error; OK if none.
   const absl::Status& status() const { return status_; }
@@ -119,11 +119,14 @@ class Smoother {
     // to the star's optimal-Delaunay place (the apexes or that place alone
     // round triangles faster but let the worst ones and the neighbour size
     // ratio slip). The move that passes and makes the star best is kept.
-    const Vec2 places[3] = {target, 0.5 * (target + ideal_apex(v)), 0.5 * (target + odt_point(v))};
+    const Vec2 places[3] = {target, 0.5 * (target + ideal_apex(v)),
+                            optimal_delaunay_ ? Vec2(0.5 * (target + odt_point(v))) : target};
+    const int place_count = optimal_delaunay_ ? 3 : 2;
     Vec2 best = old;
     double best_sum = 0;
     bool moved = false;
-    for (const Vec2& place : places) {
+    for (int p = 0; p < place_count; ++p) {
+      const Vec2& place = places[p];
       // Full step, then shorter ones (the star may not be convex).
       double step = 1.0;
       for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
@@ -224,6 +227,7 @@ class Smoother {
   TriMesh2& mesh_;
   const Stars& stars_;
   const SizeField2& size_;
+  const bool optimal_delaunay_;
   std::vector<double> h_;  // 0 = not asked yet
   absl::Status status_;
 };
@@ -231,7 +235,7 @@ class Smoother {
 }  // namespace
 
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
-                         const CancelToken* cancel) {
+                         const CancelToken* cancel, bool optimal_delaunay) {
   const std::size_t n = mesh.points.size();
   if (fixed.size() != n)
     return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: fixed has ", fixed.size(), " flags for ", n, " points"));
@@ -244,7 +248,7 @@ absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const S
   if (passes == 0) return absl::OkStatus();
   Stars stars;
   BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
-  Smoother smoother(mesh, stars, size);
+  Smoother smoother(mesh, stars, size, optimal_delaunay);
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t moved = 0;
     for (std::size_t v = 0; v < n; ++v) {

@@ -31,11 +31,13 @@ namespace bicameral {
 // @param[in]     size    target edge length field (asked once per node)
 // @param[in]     passes  sweeps over the nodes, 0 .. 100 (0 = nothing)
 // @param[in]     cancel  optional; polled every few thousand nodes
+// @param[in]     optimal_delaunay  also try the star's optimal-Delaunay place
+//                        (raises the mean angle of graded triangle meshes)
 // @return OK; InvalidArgument if fixed has the wrong length, passes is out
 //   of range, a triangle index is out of range, or the size field returns a
 //   non-finite or non-positive value where it is asked; the cancel token's
 //   status (the mesh is then valid but partly smoothed).
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
-                         const CancelToken* cancel = nullptr);
+                         const CancelToken* cancel = nullptr, bool optimal_delaunay = true);
 
 }  // namespace bicameral

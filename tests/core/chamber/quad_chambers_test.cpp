@@ -3,8 +3,8 @@
 // quad face every chamber is a right-triangle lattice at 2 s_l whose square
 // cells pair and split into 4 squares. Over the chamber quads of face 0:
 // scaled Jacobian >= 0.9 for at least 95%, none below 0.5, sides within
-// [0.8, 1.25] s_l for 95%; the whole face all quads and valid. Each case
-// prints what it measured.
+// [0.8, 1.25] s_l for 95%; the whole face all quads, valid and at scaled
+// Jacobian >= 0.75. Each case prints what it measured.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -61,7 +61,7 @@ void check(const char* name, const Surface& surface, std::vector<LocalControl> c
     EXPECT_EQ(f.mesh.element_type, ElementType::kQuad);
     EXPECT_EQ(f.quality.triangles, 0u);
     EXPECT_EQ(f.quality.inverted, 0u);
-    EXPECT_GT(f.quality.quad.scaled_jacobian.min, 0.5);
+    EXPECT_GE(f.quality.quad.scaled_jacobian.min, 0.75);  // issue 5's all-quad target, over the whole face
   }
   const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, target);
   std::printf("[quad chamber] %-10s %zu quads, SJ min %.3f, >= 0.9: %.3f, sides in [0.8, 1.25] s_l: %.3f; "
