@@ -145,10 +145,6 @@ double on_edge_distance(int v0, int v1, int edge_index, double length, const Sou
   return kUnreached;
 }
 
-// The size law of one edge: every control that reaches it, with its
-// distance measured along the edge where the edge carries the source (the
-// paper's arc length) and straight through space otherwise. Self-contained,
-// so the profile outlives the geometry it was built from.
 // The side spacing of each corner chamber laid as a square grid (quads, or
 // right triangles): quad_corner.h's factor for the face's interior angle at
 // the vertex (the sum of its triangles' angles there, geodesic on a curved
@@ -186,6 +182,11 @@ std::vector<double> corner_side_factors(const Surface& surface, const Topology& 
   return factors;
 }
 
+// The size law of one edge: every control that reaches it, with its
+// distance measured along the edge where the edge carries the source (the
+// paper's arc length) and straight through space otherwise. Self-contained,
+// so the profile outlives the geometry it was built from. Inside R a corner
+// chamber's sides take its side factor.
 struct EdgeLawSet {
   int edge_index = -1, v0 = -1, v1 = -1;
   double length = 0, global_size = 0;
