@@ -103,7 +103,8 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   TriMesh2 mesh;
   BICAMERAL_RETURN_IF_ERROR(export_mesh(tri, np, cancel, &mesh));
   if (options.smoothing_passes > 0)
-    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes, options.optimal_delaunay_smoothing, cancel, &mesh));
+    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes,
+                                              options.optimal_delaunay_smoothing, cancel, &mesh));
   return mesh;
 }
 
