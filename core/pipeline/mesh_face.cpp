@@ -4,6 +4,7 @@
 #include "core/geom/polygon_area.h"
 #include "core/pipeline/mesh_face.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -357,11 +358,11 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
       for (int v : tri.mesh.triangles[t]) pinned[v] = true;
   BICAMERAL_ASSIGN_OR_RETURN(QuadMesh2 q, split_into_quads(tri.mesh, partner, given, pinned, cancel));
   const int ng = static_cast<int>(given.size());
-  // Fixed: the boundary, the sources and every node of a chamber quad (the
-  // smoother protects the chambers).
+  // Fixed: the pinned nodes, the given midpoints and every node of a chamber
+  // quad (the smoother protects the chambers).
   std::vector<bool> fixed(q.points.size(), false);
-  for (int i = 0; i < nt + ng; ++i)
-    fixed[i] = i < nb || i >= nt || (i < static_cast<int>(tri.source_of_point.size()) && tri.source_of_point[i] >= 0);
+  std::copy(pinned.begin(), pinned.end(), fixed.begin());
+  std::fill(fixed.begin() + nt, fixed.begin() + nt + ng, true);
   for (std::size_t k = 0; k < q.quads.size(); ++k)
     if (tri.zones[q.parent[k]] == Zone::kChamber)
       for (int v : q.quads[k]) fixed[v] = true;

@@ -231,7 +231,7 @@ void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, Incidence& inc
 // scaled Jacobian 0.707). A quad pinned at every node (a chamber's) is laid
 // as it must stay.
 int wide_pinned_corner(const TriMesh2& tri, const std::array<int, 4>& q, const std::vector<bool>& pinned) {
-  constexpr double kWideCorner = 130.0 * 3.14159265358979323846 / 180.0;
+  constexpr double kWideCorner = 130.0 * kPi / 180.0;
   if (pinned.empty() || (pinned[q[0]] && pinned[q[1]] && pinned[q[2]] && pinned[q[3]])) return -1;
   for (int k = 0; k < 4; ++k) {
     if (!pinned[q[k]] || !pinned[q[(k + 1) % 4]] || !pinned[q[(k + 3) % 4]]) continue;

@@ -119,9 +119,9 @@ class Smoother {
     // to the star's optimal-Delaunay place (the apexes or that place alone
     // round triangles faster but let the worst ones and the neighbour size
     // ratio slip). The move that passes and makes the star best is kept.
-    const Vec2 places[3] = {target, 0.5 * (target + ideal_apex(v)),
-                            optimal_delaunay_ ? Vec2(0.5 * (target + odt_point(v))) : target};
-    const int place_count = optimal_delaunay_ ? 3 : 2;
+    Vec2 places[3] = {target, 0.5 * (target + ideal_apex(v))};
+    int place_count = 2;
+    if (optimal_delaunay_) places[place_count++] = 0.5 * (target + odt_point(v));
     Vec2 best = old;
     double best_sum = 0;
     bool moved = false;
