@@ -44,6 +44,7 @@ struct StarQuality {
   double worst = 180;     // smallest angle over the star, degrees
   double deviation = 0;   // sum of (60° − smallest angle) over the star
   int good = 0;           // triangles whose smallest angle is >= 50°
+  double shortfall = 0;   // sum of squared (52° − smallest angle) where positive
   bool valid = true;
 };
 
@@ -70,6 +71,8 @@ StarQuality quality(const ChamberMesh& m, const std::vector<int>& star) {
     q.worst = std::min(q.worst, angle);
     q.deviation += 60 - angle;
     q.good += angle >= 50.0;
+    const double short_of = std::max(0.0, 52.0 - angle);
+    q.shortfall += short_of * short_of;
   }
   return q;
 }
@@ -88,12 +91,36 @@ Vec2 ideal_position(const ChamberMesh& m, int v, const std::vector<int>& star) {
   return sum / static_cast<double>(star.size());
 }
 
+// The nodes a sweep may skip: those it last tried without moving them,
+// while no node of their star has moved since.
+class QuietNodes {
+ public:
+  explicit QuietNodes(const ChamberMesh& m) : quiet_(m.points.size(), 0), seen_(m.points) {}
+  // Wakes every node whose star holds a node that moved since the last call.
+  void wake_moved(const ChamberMesh& m, const std::vector<std::vector<int>>& stars) {
+    for (std::size_t v = 0; v < quiet_.size(); ++v)
+      if (quiet_[v])
+        for (int t : stars[v])
+          for (int u : m.triangles[t])
+            if (m.points[u] != seen_[u]) quiet_[v] = 0;
+    seen_ = m.points;
+  }
+  void wake_all() { std::fill(quiet_.begin(), quiet_.end(), 0); }
+  bool quiet(std::size_t v) const { return quiet_[v]; }
+  void set_quiet(std::size_t v, bool q) { quiet_[v] = q; }
+
+ private:
+  std::vector<char> quiet_;
+  std::vector<Vec2> seen_;  // the points at the last wake_moved
+};
+
 // One sweep of node moves. @return the number of nodes moved.
 int relax_sweep(ChamberMesh& m, const std::vector<std::vector<int>>& stars, const std::vector<double>& limit,
-                const std::vector<Vec2>& origin) {
+                const std::vector<Vec2>& origin, QuietNodes& quiet) {
+  quiet.wake_moved(m, stars);
   int moved = 0;
   for (std::size_t v = 0; v < m.points.size(); ++v) {
-    if (limit[v] <= 0 || stars[v].empty()) continue;
+    if (limit[v] <= 0 || stars[v].empty() || quiet.quiet(v)) continue;
     const StarQuality before = quality(m, stars[v]);
     const Vec2 old = m.points[v];
     Vec2 target = ideal_position(m, static_cast<int>(v), stars[v]);
@@ -107,7 +134,74 @@ int relax_sweep(ChamberMesh& m, const std::vector<std::vector<int>>& stars, cons
       kept = better(after, before);
     }
     if (!kept) m.points[v] = old;
+    quiet.set_quiet(v, !kept);
     moved += kept;
+  }
+  return moved;
+}
+
+// The compass search's rule: no inversion, nothing new below the floor, no
+// triangle lost from 50°, and either one gained or a smaller shortfall.
+// The shortfall counts how far the triangles under 52° are from it, so it
+// pulls the bad ones up without pushing the good ones towards 60°.
+bool closer_to_50(const StarQuality& after, const StarQuality& before) {
+  if (!after.valid || after.worst < std::min(before.worst, kFloorDeg) - 1e-9 || after.good < before.good)
+    return false;
+  return after.good > before.good || after.shortfall < before.shortfall - 1e-9;
+}
+
+// A compass search near the triangles under 50° (at the nodes of the
+// triangles around their nodes): eight directions at steps of 0.3 down to
+// 0.025 of the star's mean edge, kept by closer_to_50. The ideal-apex move
+// stops where the mean of a star's apexes balances (at a dislocation the
+// bad triangle's apex is outvoted by the good ones); the search walks past
+// that. @return the number of nodes moved.
+int compass_sweep(ChamberMesh& m, const std::vector<std::vector<int>>& stars, const std::vector<double>& limit,
+                  const std::vector<Vec2>& origin, QuietNodes& quiet) {
+  quiet.wake_moved(m, stars);
+  const std::size_t n = m.points.size();
+  std::vector<char> near(n, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    bool bad = false;
+    for (int t : stars[v]) {
+      const auto& tr = m.triangles[t];
+      bad |= min_angle_deg(m.points[tr[0]], m.points[tr[1]], m.points[tr[2]]) < 50.0;
+    }
+    if (bad)
+      for (int t : stars[v])
+        for (int u : m.triangles[t]) near[u] = 1;
+  }
+  int moved = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (limit[v] <= 0 || stars[v].empty() || quiet.quiet(v) || !near[v]) continue;
+    StarQuality best = quality(m, stars[v]);
+    if (best.shortfall == 0) continue;
+    double edge = 0;
+    for (int t : stars[v])
+      for (int u : m.triangles[t])
+        if (u != static_cast<int>(v)) edge += (m.points[u] - m.points[v]).norm();
+    edge /= 2.0 * stars[v].size();
+    bool any = false;
+    for (double step : {0.3, 0.2, 0.1, 0.05, 0.025}) {
+      bool improved = true;
+      for (int walk = 0; walk < 6 && improved; ++walk) {
+        improved = false;
+        const Vec2 here = m.points[v];
+        Vec2 best_point = here;
+        for (int d = 0; d < 8; ++d) {
+          const double a = d * M_PI / 4;
+          const Vec2 p = here + step * edge * Vec2(std::cos(a), std::sin(a));
+          if ((p - origin[v]).norm() > limit[v]) continue;
+          m.points[v] = p;
+          const StarQuality q = quality(m, stars[v]);
+          if (closer_to_50(q, best)) best = q, best_point = p, improved = true;
+        }
+        m.points[v] = best_point;
+        any |= improved;
+      }
+    }
+    quiet.set_quiet(v, !any);
+    moved += any;
   }
   return moved;
 }
@@ -182,15 +276,18 @@ void relax_chambers(ChamberMesh& m, const std::vector<ChamberTemplate>& template
   std::vector<char> frozen(templates.size());
   for (std::size_t c = 0; c < templates.size(); ++c) frozen[c] = templates[c].lattice;
   const auto limit = move_limits(m, frozen, std::clamp(options.front_share, 0.0, 0.25));
+  QuietNodes quiet_relax(m), quiet_compass(m);
   for (int round = 0; round < rounds; ++round) {
     const auto stars = stars_of(m);
     int moved = 0;
     for (int pass = 0; pass < 10; ++pass) {
-      const int n = relax_sweep(m, stars, limit, origin);
+      const int n = relax_sweep(m, stars, limit, origin, quiet_relax);
       moved += n;
       if (n == 0) break;
     }
+    moved += compass_sweep(m, stars, limit, origin, quiet_compass);
     const int flips = flip_sweep(m, frozen, ideal_valence(m, stars, limit));
+    if (flips > 0) quiet_relax.wake_all(), quiet_compass.wake_all();  // stars changed
     if (flips == 0 && moved == 0) break;
   }
 }

@@ -7,7 +7,13 @@
 // point that makes it equilateral on its edge (a, b) — and the move is kept
 // only if no incident triangle inverts and the star improves: more of its
 // triangles reach 50° (without any falling below 40°), or as many with the
-// worst angle kept and the star closer to equilateral. Between sweeps,
+// worst angle kept and the star closer to equilateral. Near the triangles
+// still under 50°, a compass search (eight directions, shrinking steps)
+// then moves nodes past where the apex mean balances, keeping a move if
+// no triangle drops from 50° and one rises to it or the star's squared
+// shortfall below 52° shrinks (a 90° corner, 10 layers: 89.9% of triangles
+// at 50° or more without it, 96.8% with it). Nodes tried without a move
+// are skipped until a node of their star moves. Between sweeps,
 // interior edges of a chamber are flipped where the other diagonal brings
 // the edge counts of the four nodes closer to ideal (6 inside; at a front
 // or boundary node, one more than its angle holds at 60°) or raises the

@@ -77,17 +77,18 @@ TEST(LocalChambers, Corner60) {
          {control(SourceKind::kFaceVertex, {0, 0, 0}, 0.5, 5)}, {0, 0, 0}, 0.5, 0.95, {-1, -1}, {7, 7}});
 }
 
+// A 90° corner cannot hold one triangle lattice (the lattices of its two
+// sides are 30° apart), so the rows pattern meets them along the diagonal
+// with dislocations; the compass search of relax_chambers takes the share
+// from 0.899 to 0.968.
 TEST(LocalChambers, Corner90) {
-  // Below the 0.95: a 90° corner cannot hold one triangle lattice
-  // (the lattices of its two sides are 30° apart), so the rows pattern meets
-  // them along the diagonal with dislocations. Measured 0.899 with relaxation.
-  check({"corner90", plate(), 8.0, {control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)}, {100, 0, 0}, 0.5, 0.88,
+  check({"corner90", plate(), 8.0, {control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)}, {100, 0, 0}, 0.5, 0.95,
          {93, -1}, {101, 7}});
 }
 
-// The seam's defects cost about two triangles per layer, so the share
-// rises with the layer count: 20 layers (R = 20 s_l) reach the target.
-TEST(LocalChambers, Corner90WithTwentyLayersMeetsTheTarget) {
+// The seam's defects cost a few triangles per layer, so the share rises
+// with the layer count (20 layers: 0.990).
+TEST(LocalChambers, Corner90WithTwentyLayers) {
   check({"corner90-20", plate(), 8.0, {control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 10)}, {100, 0, 0}, 0.5,
          0.95, {88, -1}, {101, 12}});
 }
@@ -173,8 +174,8 @@ TEST(LocalChambers, FibonacciLayersEndAtR) {
   EXPECT_GE(s.min_angle, 30.0);
   // Below the 0.95: consecutive Fibonacci layers are ~1.7 times
   // thicker, and one row of triangles per layer cannot keep all angles >= 50°
-  // across that jump (see the report). Measured 0.52.
-  EXPECT_GE(s.share_50, 0.45);
+  // across that jump (see the report). Measured 0.65.
+  EXPECT_GE(s.share_50, 0.55);
   // The outermost front is the last layer radius, within its thickness (4).
   EXPECT_GE(s.outer_min, 10 - 4);
   EXPECT_LE(s.outer_max, 10 + 4);
