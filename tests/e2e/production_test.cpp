@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -73,6 +74,14 @@ struct Certificates {
         << "done\n";
     ok = std::system(("bash " + script + " > /dev/null 2>&1").c_str()) == 0;
   }
+  // Keys and certificates are test-only, but /tmp should not collect them.
+  ~Certificates() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+    std::filesystem::remove(dir + ".sh", ignored);
+  }
+  Certificates(const Certificates&) = delete;
+  Certificates& operator=(const Certificates&) = delete;
   std::string path(const std::string& name) const { return dir + "/" + name; }
   bool ok = false;
 };
