@@ -3,6 +3,7 @@
 // chamber element is a sliver.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "tests/core/chamber/chamber_test_support.h"
@@ -26,6 +27,8 @@ TEST(ChamberRobustness, PseudoRandomSourcesKeepEveryFaceValid) {
       const int kind = static_cast<int>(u(rng) * 3);
       Vec3 at(u(rng) * w, u(rng) * h, 0);
       if (on_hole && (at - Vec3(60, 40, 0)).norm() < 16) at = Vec3(60 + 17, 40, 0);
+      // A face point within half its size of the boundary is refused (resolve_sources).
+      at = Vec3(std::clamp(at.x(), size, w - size), std::clamp(at.y(), size, h - size), 0);
       LocalControl c = testing::control(SourceKind::kFacePoint, at, size, radius);
       if (kind == 1) {  // a corner
         c.kind = SourceKind::kFaceVertex;
