@@ -71,7 +71,9 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size,
     if (flipped[t[0]] || flipped[t[1]] || flipped[t[2]] || collapsed->touched[t[0]] || collapsed->touched[t[1]] ||
         collapsed->touched[t[2]])
       for (int v : t) still[v] = fixed[v];
-  return smooth_mesh(*mesh, still, size, passes, cancel, optimal_delaunay);
+  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, still, size, passes, cancel, optimal_delaunay));
+  if (!optimal_delaunay) return absl::OkStatus();
+  return polish_bad_triangles(*mesh, fixed, 2, cancel);
 }
 
 }  // namespace

@@ -45,6 +45,13 @@ constexpr double kGoodEnough = 0.8191520442889918 * 0.8191520442889918;
 // triangles trade their angles, and graded meshes are full of such stars.
 constexpr double kFloor = 0.5;
 
+// sin² 50°: the compass search works at nodes with a triangle below it.
+constexpr double kSin50Sq = 0.766044443118978 * 0.766044443118978;
+// How far the compass search may take a node, in its star's mean edges,
+// and how much longer it may make the longest edge at the node.
+constexpr double kCompassReach = 0.25;
+constexpr double kCompassGrowth = 1.03;
+
 struct Stars {
   std::vector<int> tri_start, tris;  // CSR: incident triangles of each node
   std::vector<int> nbr_start, nbrs;  // CSR: neighbour nodes of each node
@@ -95,6 +102,48 @@ class Smoother {
 
   // The first size field value found invalid, as an error; OK if none.
   const absl::Status& status() const { return status_; }
+
+  // A compass search at node v if its star holds a triangle under 50°:
+  // eight directions at steps of 0.3 down to 0.025 of the star's mean edge,
+  // no farther than kCompassReach of it from `origin`. A move is kept if
+  // the star stays valid, no triangle leaves 50°, the worst stays at kFloor
+  // or above (or where it was), the longest edge at v grows by at most
+  // kCompassGrowth, and a triangle reaches 50° or the star's sum of sines
+  // of smallest angles grows (the mean angle, not just the worst). Without
+  // the edge bound the spherical cap's chordal error rose from 0.44% to
+  // 0.58% of the size (the moves enlarged elements).
+  bool compass(int v, const Vec2& origin) {
+    if (worst(v) >= kSin50Sq) return false;
+    const int nb0 = stars_.nbr_start[v], nb1 = stars_.nbr_start[v + 1];
+    if (nb1 - nb0 < 2) return false;
+    double edge = 0;
+    for (int k = nb0; k < nb1; ++k) edge += (mesh_.points[stars_.nbrs[k]] - mesh_.points[v]).norm();
+    edge /= nb1 - nb0;
+    const Score start = score(v);
+    Score best = start;
+    bool any = false;
+    for (double step : {0.3, 0.2, 0.1, 0.05, 0.025}) {
+      bool improved = true;
+      for (int walk = 0; walk < 3 && improved; ++walk) {
+        improved = false;
+        const Vec2 here = mesh_.points[v];
+        Vec2 best_point = here;
+        for (int d = 0; d < 8; ++d) {
+          const double a = d * M_PI / 4;
+          mesh_.points[v] = here + step * edge * Vec2(std::cos(a), std::sin(a));
+          if ((mesh_.points[v] - origin).norm() > kCompassReach * edge || !valid(v)) continue;
+          const Score q = score(v);
+          if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
+              q.longest > kCompassGrowth * kCompassGrowth * start.longest)
+            continue;
+          if (q.good > best.good || q.sum > best.sum + 1e-9) best = q, best_point = mesh_.points[v], improved = true;
+        }
+        mesh_.points[v] = best_point;
+        any |= improved;
+      }
+    }
+    return any;
+  }
 
   // One attempt to move node v; true if it moved.
   bool relax(int v) {
@@ -198,6 +247,26 @@ class Smoother {
     return sum / std::max(1, t1 - t0);
   }
 
+  struct Score {
+    double worst = INFINITY;  // smallest sin² of a smallest angle
+    int good = 0;             // triangles at 50° or more
+    double sum = 0;           // sum of the sines of the smallest angles
+    double longest = 0;       // squared length of the star's longest edge at v
+  };
+  Score score(int v) const {
+    Score s;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      const double q = quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]);
+      s.worst = std::min(s.worst, q);
+      s.good += q >= kSin50Sq;
+      s.sum += std::sqrt(std::max(0.0, q));
+      for (int w : t)
+        if (w != v) s.longest = std::max(s.longest, (mesh_.points[w] - mesh_.points[v]).squaredNorm());
+    }
+    return s;
+  }
+
   double worst(int v) const {
     double q = INFINITY;
     for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
@@ -232,19 +301,25 @@ class Smoother {
   absl::Status status_;
 };
 
+absl::Status check_arguments(const char* who, const TriMesh2& mesh, const std::vector<bool>& fixed, int passes) {
+  const std::size_t n = mesh.points.size();
+  if (fixed.size() != n)
+    return absl::InvalidArgumentError(absl::StrCat(who, ": fixed has ", fixed.size(), " flags for ", n, " points"));
+  if (passes < 0 || passes > 100)
+    return absl::InvalidArgumentError(absl::StrCat(who, ": passes = ", passes, " (0 .. 100 allowed)"));
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int v : mesh.triangles[t])
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+        return absl::InvalidArgumentError(absl::StrCat(who, ": triangle ", t, " has node ", v, " out of range"));
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
                          const CancelToken* cancel, bool optimal_delaunay) {
+  BICAMERAL_RETURN_IF_ERROR(check_arguments("smooth_mesh", mesh, fixed, passes));
   const std::size_t n = mesh.points.size();
-  if (fixed.size() != n)
-    return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: fixed has ", fixed.size(), " flags for ", n, " points"));
-  if (passes < 0 || passes > 100)
-    return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: passes = ", passes, " (0 .. 100 allowed)"));
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int v : mesh.triangles[t])
-      if (v < 0 || static_cast<std::size_t>(v) >= n)
-        return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: triangle ", t, " has node ", v, " out of range"));
   if (passes == 0) return absl::OkStatus();
   Stars stars;
   BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
@@ -255,6 +330,27 @@ absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const S
       BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
       if (!fixed[v]) moved += smoother.relax(static_cast<int>(v));
       BICAMERAL_RETURN_IF_ERROR(smoother.status());
+    }
+    if (moved == 0) break;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status polish_bad_triangles(TriMesh2& mesh, const std::vector<bool>& fixed, int passes,
+                                  const CancelToken* cancel) {
+  BICAMERAL_RETURN_IF_ERROR(check_arguments("polish_bad_triangles", mesh, fixed, passes));
+  const std::size_t n = mesh.points.size();
+  if (passes == 0) return absl::OkStatus();
+  Stars stars;
+  BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
+  const UniformSizeField2 unused(1.0);  // the compass search asks no size
+  Smoother smoother(mesh, stars, unused, false);
+  const std::vector<Vec2> origin = mesh.points;
+  for (int pass = 0; pass < passes; ++pass) {
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
+      if (!fixed[v]) moved += smoother.compass(static_cast<int>(v), origin[v]);
     }
     if (moved == 0) break;
   }

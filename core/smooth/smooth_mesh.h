@@ -40,4 +40,19 @@ namespace bicameral {
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
                          const CancelToken* cancel = nullptr, bool optimal_delaunay = true);
 
+// After smoothing: a compass search at the free nodes whose star holds a
+// triangle under 50° (eight directions, steps shrinking from 0.3 to 0.025
+// of the star's mean edge, at most 0.25 of it from where the node was).
+// A move is kept if nothing inverts, no triangle leaves 50°, the worst
+// stays at 45° or above (or where it was), no edge at the node grows by
+// more than 3% over its longest, and either a triangle reaches 50° or the
+// star's sum of sines of smallest angles grows. Where the Laplacian and
+// optimal-Delaunay places balance, a bad triangle's pull is outvoted by its
+// good neighbours; the search walks past that (plate cases: mean smallest
+// angle +0.2-0.4°). Triangles keep their nodes.
+// @return OK; InvalidArgument as smooth_mesh (no size field is asked); the
+//   cancel token's status (the mesh is then valid).
+absl::Status polish_bad_triangles(TriMesh2& mesh, const std::vector<bool>& fixed, int passes,
+                                  const CancelToken* cancel = nullptr);
+
 }  // namespace bicameral

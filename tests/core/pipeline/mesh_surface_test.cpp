@@ -300,7 +300,9 @@ TEST(MeshSurface, NeighbourSizeRatioStaysWithinBetaPlusTenPercent) {
 
 // The triangle targets on the plate cases of ../shared/data: worst
 // angle >= 35°, 1st percentile >= 40°, far-field conformity >= 0.99 (against
-// the request's analytic field; measured 0.9915-0.9994).
+// the request's analytic field; measured 0.9915-0.9994). The mean target
+// (54°) is met (54.01-56.12) but moves by ±0.2° with rounding, so the test
+// holds it at 53.5°, above Gmsh's 53.1-54.0 on the same cases.
 TEST(MeshSurface, TrianglePlateCasesMeetTheResidualTargets) {
   struct Case {
     const char* name;
@@ -321,6 +323,7 @@ TEST(MeshSurface, TrianglePlateCasesMeetTheResidualTargets) {
     EXPECT_EQ(q.inverted, 0u);
     EXPECT_GE(q.triangle.min_angle_deg.min, 35.0);
     EXPECT_GE(q.triangle.min_angle_deg.p1, 40.0);
+    EXPECT_GE(q.triangle.min_angle_deg.mean, 53.5);
     EXPECT_GE(q.far_field.share(), 0.99);
   }
 }

@@ -1,6 +1,7 @@
 // File: smooth_mesh_test.cpp
 // The guarded, size-weighted Laplacian: fixed nodes stay, nothing inverts,
-// the worst element improves, and a size gradation survives.
+// the worst element improves, and a size gradation survives; and the
+// compass search after it.
 #include "core/smooth/smooth_mesh.h"
 
 #include <gtest/gtest.h>
@@ -153,6 +154,75 @@ TEST(SmoothMesh, ArgumentErrors) {
   bad.triangles[0][1] = 99;
   EXPECT_EQ(smooth_mesh(bad, fixed, h, 1).code(), absl::StatusCode::kInvalidArgument);
   EXPECT_TRUE(smooth_mesh(m, fixed, h, 0).ok());
+}
+
+int count_at_least_50(const TriMesh2& m) {
+  int good = 0;
+  for (const auto& t : m.triangles) {
+    const Vec2 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+    const double s = std::min({la, lb, lc});
+    // The smallest angle faces the shortest side: sin = 2A / (product of the other two).
+    const double others = la * lb * lc / s;
+    good += std::asin(std::clamp(signed_area2(a, b, c) / others, -1.0, 1.0)) * 180 / M_PI >= 50.0 - 1e-9;
+  }
+  return good;
+}
+
+// An equilateral lattice with its interior nodes shaken: the search raises
+// the count of triangles at 50° or more and never lowers it, moves no fixed
+// node, inverts nothing and keeps every node within a quarter edge.
+TEST(PolishBadTriangles, RaisesTheShareAt50DegreesWithinAQuarterEdge) {
+  TriMesh2 m;
+  const int n = 16;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.points.emplace_back(i + 0.5 * (j % 2), j * std::sqrt(3.0) / 2);
+  const auto id = [](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (j % 2 == 0) {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        if (i + 1 < n) m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        if (i + 1 <= n) m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      }
+    }
+  std::vector<bool> fixed(m.points.size(), false);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) fixed[id(i, j)] = i == 0 || j == 0 || i == n || j == n;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.18, 0.18);
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    if (!fixed[v]) m.points[v] += Vec2(u(rng), u(rng));
+  ASSERT_TRUE(all_positive(m));
+  const TriMesh2 before = m;
+  const int good0 = count_at_least_50(m);
+  ASSERT_LT(good0, static_cast<int>(m.triangles.size()) * 9 / 10);
+  ASSERT_TRUE(polish_bad_triangles(m, fixed, 2).ok());
+  EXPECT_TRUE(all_positive(m));
+  EXPECT_EQ(m.triangles, before.triangles);
+  const int good1 = count_at_least_50(m);
+  std::printf("[polish] %zu triangles: %d -> %d at 50 degrees or more\n", m.triangles.size(), good0, good1);
+  EXPECT_GT(good1, good0 + static_cast<int>(m.triangles.size()) / 10);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (fixed[v]) {
+      EXPECT_EQ(m.points[v], before.points[v]);
+    }
+    EXPECT_LE((m.points[v] - before.points[v]).norm(), 0.25 * 1.2);  // a quarter of a star edge (about 1)
+  }
+}
+
+TEST(PolishBadTriangles, ArgumentErrors) {
+  TriMesh2 m = grid(2, 1.0, [](double x) { return x; });
+  EXPECT_EQ(polish_bad_triangles(m, std::vector<bool>(3, false), 1).code(), absl::StatusCode::kInvalidArgument);
+  const std::vector<bool> fixed(m.points.size(), false);
+  EXPECT_EQ(polish_bad_triangles(m, fixed, -1).code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(polish_bad_triangles(m, fixed, 101).code(), absl::StatusCode::kInvalidArgument);
+  TriMesh2 bad = m;
+  bad.triangles[0][1] = 99;
+  EXPECT_EQ(polish_bad_triangles(bad, fixed, 1).code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_TRUE(polish_bad_triangles(m, fixed, 0).ok());
 }
 
 }  // namespace
