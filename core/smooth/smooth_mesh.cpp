@@ -346,13 +346,21 @@ absl::Status polish_bad_triangles(TriMesh2& mesh, const std::vector<bool>& fixed
   const UniformSizeField2 unused(1.0);  // the compass search asks no size
   Smoother smoother(mesh, stars, unused, false);
   const std::vector<Vec2> origin = mesh.points;
+  // A pass after the first revisits only the nodes whose star moved: the
+  // search at any other node would find what it found before.
+  std::vector<char> active(n, 1), next(n, 0);
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t moved = 0;
+    std::fill(next.begin(), next.end(), 0);
     for (std::size_t v = 0; v < n; ++v) {
       BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
-      if (!fixed[v]) moved += smoother.compass(static_cast<int>(v), origin[v]);
+      if (fixed[v] || !active[v] || !smoother.compass(static_cast<int>(v), origin[v])) continue;
+      ++moved;
+      next[v] = 1;
+      for (int k = stars.nbr_start[v]; k < stars.nbr_start[v + 1]; ++k) next[stars.nbrs[k]] = 1;
     }
     if (moved == 0) break;
+    active.swap(next);
   }
   return absl::OkStatus();
 }

@@ -103,6 +103,46 @@ TEST(LocalChambers, Corner270) {
          {control(SourceKind::kFaceVertex, {30, 30, 0}, 0.5, 5)}, {30, 30, 0}, 0.5, 0.95, {24, 24}, {36, 36}});
 }
 
+// A wedge of opening alpha at the origin (sides along 0 and alpha, closed
+// by an arc of radius 30 in steps of at most 20°, none at 180°: that arc
+// point would be collinear with the origin and the first side's end).
+Surface wedge_plate(double alpha_deg) {
+  std::vector<Vec2> p{{0, 0}};
+  int steps = static_cast<int>(std::ceil(alpha_deg / 20));
+  while (alpha_deg > 180 && std::abs(std::remainder(180 * steps / alpha_deg, 1.0)) < 1e-6) ++steps;
+  for (int i = 0; i <= steps; ++i) {
+    const double a = alpha_deg * M_PI / 180 * i / steps;
+    p.push_back(30 * Vec2(std::cos(a), std::sin(a)));
+  }
+  return testing::polygon_plate(p);
+}
+
+// Corners across the CAD range: every face valid, the face's worst angle
+// at least the corner's own or 35° (issue 5's target), and from 45° up the
+// chamber's triangles at the issue's 95% >= 50° (measured 98.9-100%).
+// Below 45° the chamber stops at the tip (1 to 4 triangles: with the sides
+// spaced s_l, the first fronts' chords are shorter than their sides and
+// every strip holds a sliver, which the advance refuses) and the residual
+// meshes the wedge.
+TEST(LocalChambers, CornerAnglesAcrossTheCadRange) {
+  for (double alpha : {20.0, 30.0, 45.0, 75.0, 100.0, 120.0, 150.0, 200.0, 240.0, 300.0, 330.0}) {
+    SCOPED_TRACE(alpha);
+    auto m = testing::run(wedge_plate(alpha), 8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 0.5, 5)});
+    ASSERT_EQ(m.faces.size(), 1u);
+    testing::expect_valid_face(*m.prepared, m.faces[0]);
+    const ChamberStats s = chamber_stats(m.faces[0].mesh, {0, 0, 0}, [](const Vec3&) { return 0.5; });
+    std::printf("[chamber] corner %3.0f: %s; face min angle %.2f\n", alpha, describe(s).c_str(),
+                m.faces[0].quality.triangle.min_angle_deg.min);
+    EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, std::min(alpha, 35.0) - 1e-6);
+    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+    if (alpha >= 45) {
+      EXPECT_GE(s.share_50, 0.95);
+      EXPECT_GE(s.min_angle, std::min(alpha, 45.0) - 1e-6);
+      EXPECT_GE(s.outer_max, 5 - kSqrt3 / 2 * 0.5);
+    }
+  }
+}
+
 TEST(LocalChambers, ReverseChamberCoarserThanGlobal) {
   check({"reverse", plate(), 2.0, {control(SourceKind::kFacePoint, {50, 50, 0}, 8, 20)}, {50, 50, 0}, 8, 0.95,
          {25, 25}, {75, 75}});
