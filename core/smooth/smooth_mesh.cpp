@@ -131,12 +131,14 @@ class Smoother {
         for (int d = 0; d < 8; ++d) {
           const double a = d * M_PI / 4;
           mesh_.points[v] = here + step * edge * Vec2(std::cos(a), std::sin(a));
-          if ((mesh_.points[v] - origin).norm() > kCompassReach * edge || !valid(v)) continue;
+          if ((mesh_.points[v] - origin).norm() > kCompassReach * edge) continue;
           const Score q = score(v);
           if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
               q.longest > kCompassGrowth * kCompassGrowth * start.longest)
             continue;
-          if (q.good > best.good || q.sum > best.sum + 1e-9) best = q, best_point = mesh_.points[v], improved = true;
+          // The exact orientation test only for a move that would be kept.
+          if ((q.good > best.good || q.sum > best.sum + 1e-9) && valid(v))
+            best = q, best_point = mesh_.points[v], improved = true;
         }
         mesh_.points[v] = best_point;
         any |= improved;
