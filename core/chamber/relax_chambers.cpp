@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/chamber/template_patterns.h"
+#include "core/geom/compass_search.h"
 #include "core/geom/predicates.h"
 
 namespace bicameral {
@@ -150,9 +151,9 @@ bool closer_to_50(const StarQuality& after, const StarQuality& before) {
   return after.good > before.good || after.shortfall < before.shortfall - 1e-9;
 }
 
-// A compass search near the triangles under 50° (at the nodes of the
-// triangles around their nodes): eight directions at steps of 0.3 down to
-// 0.025 of the star's mean edge, kept by closer_to_50. The ideal-apex move
+// A compass search (compass_search.h, six moves per step) near the
+// triangles under 50° (at the nodes of the triangles around their nodes),
+// kept by closer_to_50. The ideal-apex move
 // stops where the mean of a star's apexes balances (at a dislocation the
 // bad triangle's apex is outvoted by the good ones); the search walks past
 // that. @return the number of nodes moved.
@@ -181,25 +182,16 @@ int compass_sweep(ChamberMesh& m, const std::vector<std::vector<int>>& stars, co
       for (int u : m.triangles[t])
         if (u != static_cast<int>(v)) edge += (m.points[u] - m.points[v]).norm();
     edge /= 2.0 * stars[v].size();
-    bool any = false;
-    for (double step : {0.3, 0.2, 0.1, 0.05, 0.025}) {
-      bool improved = true;
-      for (int walk = 0; walk < 6 && improved; ++walk) {
-        improved = false;
-        const Vec2 here = m.points[v];
-        Vec2 best_point = here;
-        for (int d = 0; d < 8; ++d) {
-          const double a = d * M_PI / 4;
-          const Vec2 p = here + step * edge * Vec2(std::cos(a), std::sin(a));
-          if ((p - origin[v]).norm() > limit[v]) continue;
-          m.points[v] = p;
-          const StarQuality q = quality(m, stars[v]);
-          if (closer_to_50(q, best)) best = q, best_point = p, improved = true;
-        }
-        m.points[v] = best_point;
-        any |= improved;
-      }
-    }
+    Vec2 place = m.points[v];
+    const bool any = compass_search(place, edge, 6, [&](const Vec2& p) {
+      if ((p - origin[v]).norm() > limit[v]) return false;
+      m.points[v] = p;
+      const StarQuality q = quality(m, stars[v]);
+      if (!closer_to_50(q, best)) return false;
+      best = q;
+      return true;
+    });
+    m.points[v] = place;
     quiet.set_quiet(v, !any);
     moved += any;
   }

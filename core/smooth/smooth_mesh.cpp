@@ -9,6 +9,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/circumcenter.h"
+#include "core/geom/compass_search.h"
 #include "core/geom/predicates.h"
 #include "core/mesh/status_macros.h"
 
@@ -103,9 +104,9 @@ class Smoother {
   // The first size field value found invalid, as an error; OK if none.
   const absl::Status& status() const { return status_; }
 
-  // A compass search at node v if its star holds a triangle under 50°:
-  // eight directions at steps of 0.3 down to 0.025 of the star's mean edge,
-  // no farther than kCompassReach of it from `origin`. A move is kept if
+  // A compass search (compass_search.h, three moves per step) at node v if
+  // its star holds a triangle under 50°, no farther than kCompassReach of
+  // the star's mean edge from `origin`. A move is kept if
   // the star stays valid, no triangle leaves 50°, the worst stays at kFloor
   // or above (or where it was), the longest edge at v grows by at most
   // kCompassGrowth, and a triangle reaches 50° or the star's sum of sines
@@ -121,30 +122,21 @@ class Smoother {
     edge /= nb1 - nb0;
     const Score start = score(v);
     Score best = start;
-    bool any = false;
-    for (double step : {0.3, 0.2, 0.1, 0.05, 0.025}) {
-      bool improved = true;
-      for (int walk = 0; walk < 3 && improved; ++walk) {
-        improved = false;
-        const Vec2 here = mesh_.points[v];
-        Vec2 best_point = here;
-        for (int d = 0; d < 8; ++d) {
-          const double a = d * M_PI / 4;
-          mesh_.points[v] = here + step * edge * Vec2(std::cos(a), std::sin(a));
-          if ((mesh_.points[v] - origin).norm() > kCompassReach * edge) continue;
-          const Score q = score(v);
-          if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
-              q.longest > kCompassGrowth * kCompassGrowth * start.longest)
-            continue;
-          // The exact orientation test only for a move that would be kept.
-          if ((q.good > best.good || q.sum > best.sum + 1e-9) && valid(v))
-            best = q, best_point = mesh_.points[v], improved = true;
-        }
-        mesh_.points[v] = best_point;
-        any |= improved;
-      }
-    }
-    return any;
+    Vec2 place = mesh_.points[v];
+    const bool moved = compass_search(place, edge, 3, [&](const Vec2& p) {
+      if ((p - origin).norm() > kCompassReach * edge) return false;
+      mesh_.points[v] = p;
+      const Score q = score(v);
+      if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
+          q.longest > kCompassGrowth * kCompassGrowth * start.longest)
+        return false;
+      if (q.good == best.good && q.sum <= best.sum + 1e-9) return false;
+      if (!valid(v)) return false;  // the exact test only for a move that would be kept
+      best = q;
+      return true;
+    });
+    mesh_.points[v] = place;
+    return moved;
   }
 
   // One attempt to move node v; true if it moved.
