@@ -161,15 +161,11 @@ int compass_sweep(ChamberMesh& m, const std::vector<std::vector<int>>& stars, co
                   const std::vector<Vec2>& origin, QuietNodes& quiet) {
   quiet.wake_moved(m, stars);
   const std::size_t n = m.points.size();
-  std::vector<char> near(n, 0);
-  for (std::size_t v = 0; v < n; ++v) {
-    bool bad = false;
-    for (int t : stars[v]) {
-      const auto& tr = m.triangles[t];
-      bad |= min_angle_deg(m.points[tr[0]], m.points[tr[1]], m.points[tr[2]]) < 50.0;
-    }
-    if (bad)
-      for (int t : stars[v])
+  std::vector<char> near(n, 0);  // each angle once, not once per corner
+  for (const auto& tr : m.triangles) {
+    if (min_angle_deg(m.points[tr[0]], m.points[tr[1]], m.points[tr[2]]) >= 50.0) continue;
+    for (int w : tr)
+      for (int t : stars[w])
         for (int u : m.triangles[t]) near[u] = 1;
   }
   int moved = 0;

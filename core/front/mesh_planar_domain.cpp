@@ -46,6 +46,9 @@ absl::Status export_mesh(const Triangulation& tri, int domain_points, const Canc
 constexpr double kValenceFlipFloorDeg = 35.0;
 // A short-edge collapse may leave its star's smallest angle at this.
 constexpr double kCollapseFloorDeg = 40.0;
+// Passes of the compass search after smoothing (fig19's mean: 1 pass 53.97°,
+// 2 passes 54.01°, 3 passes 54.02°).
+constexpr int kPolishPasses = 2;
 
 // Smoothing, then Delaunay flips: once nodes moved, the other diagonal of
 // some quadrilaterals is the better one (the Delaunay one maximises the
@@ -73,7 +76,7 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size,
       for (int v : t) still[v] = fixed[v];
   BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, still, size, passes, cancel, optimal_delaunay));
   if (!optimal_delaunay) return absl::OkStatus();
-  return polish_bad_triangles(*mesh, fixed, 2, cancel);
+  return polish_bad_triangles(*mesh, fixed, kPolishPasses, cancel);
 }
 
 }  // namespace

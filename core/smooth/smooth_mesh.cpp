@@ -96,56 +96,80 @@ absl::Status build_stars(const TriMesh2& mesh, const CancelToken* cancel, Stars*
   return absl::OkStatus();
 }
 
+// Measures of a node's star, read from the mesh as it stands.
+class StarMeasures {
+ public:
+  StarMeasures(const TriMesh2& mesh, const Stars& stars) : mesh_(mesh), stars_(stars) {}
+
+  // Smallest quality (signed sin² of the smallest angle) over v's triangles.
+  double worst(int v) const {
+    double q = INFINITY;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) q = std::min(q, of(stars_.tris[k]));
+    return q;
+  }
+  // Sum over the star of the sine of each triangle's smallest angle.
+  double sum(int v) const {
+    double q = 0;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k)
+      q += std::sqrt(std::max(0.0, of(stars_.tris[k])));
+    return q;
+  }
+  // Every triangle of v's star counter-clockwise (exact).
+  bool valid(int v) const {
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      if (orient2d(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]) != Orientation::kPositive)
+        return false;
+    }
+    return true;
+  }
+
+  struct Score {
+    double worst = INFINITY;  // smallest sin² of a smallest angle
+    int good = 0;             // triangles at 50° or more
+    double sum = 0;           // sum of the sines of the smallest angles
+    double longest = 0;       // squared length of the star's longest edge at v
+  };
+  Score score(int v) const {
+    Score s;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = mesh_.triangles[stars_.tris[k]];
+      const double q = of(stars_.tris[k]);
+      s.worst = std::min(s.worst, q);
+      s.good += q >= kSin50Sq;
+      s.sum += std::sqrt(std::max(0.0, q));
+      for (int w : t)
+        if (w != v) s.longest = std::max(s.longest, (mesh_.points[w] - mesh_.points[v]).squaredNorm());
+    }
+    return s;
+  }
+
+ private:
+  double of(int tri) const {
+    const auto& t = mesh_.triangles[tri];
+    return quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]);
+  }
+
+  const TriMesh2& mesh_;
+  const Stars& stars_;
+};
+
 class Smoother {
  public:
   Smoother(TriMesh2& mesh, const Stars& stars, const SizeField2& size, bool optimal_delaunay)
-      : mesh_(mesh), stars_(stars), size_(size), optimal_delaunay_(optimal_delaunay), h_(mesh.points.size(), 0.0) {}
+      : mesh_(mesh), stars_(stars), star_(mesh, stars), size_(size), optimal_delaunay_(optimal_delaunay),
+        h_(mesh.points.size(), 0.0) {}
 
   // The first size field value found invalid, as an error; OK if none.
   const absl::Status& status() const { return status_; }
-
-  // A compass search (compass_search.h, three moves per step) at node v if
-  // its star holds a triangle under 50°, no farther than kCompassReach of
-  // the star's mean edge from `origin`. A move is kept if
-  // the star stays valid, no triangle leaves 50°, the worst stays at kFloor
-  // or above (or where it was), the longest edge at v grows by at most
-  // kCompassGrowth, and a triangle reaches 50° or the star's sum of sines
-  // of smallest angles grows (the mean angle, not just the worst). Without
-  // the edge bound the spherical cap's chordal error rose from 0.44% to
-  // 0.58% of the size (the moves enlarged elements).
-  bool compass(int v, const Vec2& origin) {
-    if (worst(v) >= kSin50Sq) return false;
-    const int nb0 = stars_.nbr_start[v], nb1 = stars_.nbr_start[v + 1];
-    if (nb1 - nb0 < 2) return false;
-    double edge = 0;
-    for (int k = nb0; k < nb1; ++k) edge += (mesh_.points[stars_.nbrs[k]] - mesh_.points[v]).norm();
-    edge /= nb1 - nb0;
-    const Score start = score(v);
-    Score best = start;
-    Vec2 place = mesh_.points[v];
-    const bool moved = compass_search(place, edge, 3, [&](const Vec2& p) {
-      if ((p - origin).norm() > kCompassReach * edge) return false;
-      mesh_.points[v] = p;
-      const Score q = score(v);
-      if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
-          q.longest > kCompassGrowth * kCompassGrowth * start.longest)
-        return false;
-      if (q.good == best.good && q.sum <= best.sum + 1e-9) return false;
-      if (!valid(v)) return false;  // the exact test only for a move that would be kept
-      best = q;
-      return true;
-    });
-    mesh_.points[v] = place;
-    return moved;
-  }
 
   // One attempt to move node v; true if it moved.
   bool relax(int v) {
     const int nb0 = stars_.nbr_start[v], nb1 = stars_.nbr_start[v + 1];
     if (nb1 - nb0 < 2) return false;
-    const double before = worst(v);
+    const double before = star_.worst(v);
     if (before >= kGoodEnough) return false;
-    const double before_sum = sum(v);
+    const double before_sum = star_.sum(v);
     Vec2 target(0, 0);
     double wsum = 0.0;
     for (int k = nb0; k < nb1; ++k) {
@@ -174,8 +198,8 @@ class Smoother {
       double step = 1.0;
       for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
         mesh_.points[v] = old + step * (place - old);
-        if (!valid(v)) continue;
-        const double w = worst(v), s = sum(v);
+        if (!star_.valid(v)) continue;
+        const double w = star_.worst(v), s = star_.sum(v);
         if (w > before || (w >= std::min(before, kFloor) && s > before_sum + 1e-6)) {
           if (!moved || s > best_sum) best = mesh_.points[v], best_sum = s, moved = true;
           break;
@@ -241,54 +265,9 @@ class Smoother {
     return sum / std::max(1, t1 - t0);
   }
 
-  struct Score {
-    double worst = INFINITY;  // smallest sin² of a smallest angle
-    int good = 0;             // triangles at 50° or more
-    double sum = 0;           // sum of the sines of the smallest angles
-    double longest = 0;       // squared length of the star's longest edge at v
-  };
-  Score score(int v) const {
-    Score s;
-    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
-      const double q = quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]);
-      s.worst = std::min(s.worst, q);
-      s.good += q >= kSin50Sq;
-      s.sum += std::sqrt(std::max(0.0, q));
-      for (int w : t)
-        if (w != v) s.longest = std::max(s.longest, (mesh_.points[w] - mesh_.points[v]).squaredNorm());
-    }
-    return s;
-  }
-
-  double worst(int v) const {
-    double q = INFINITY;
-    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
-      q = std::min(q, quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]));
-    }
-    return q;
-  }
-  // Sum over the star of the sine of each triangle's smallest angle.
-  double sum(int v) const {
-    double q = 0;
-    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
-      q += std::sqrt(std::max(0.0, quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]])));
-    }
-    return q;
-  }
-  bool valid(int v) const {
-    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
-      if (orient2d(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]) != Orientation::kPositive)
-        return false;
-    }
-    return true;
-  }
-
   TriMesh2& mesh_;
   const Stars& stars_;
+  const StarMeasures star_;
   const SizeField2& size_;
   const bool optimal_delaunay_;
   std::vector<double> h_;  // 0 = not asked yet
@@ -306,6 +285,41 @@ absl::Status check_arguments(const char* who, const TriMesh2& mesh, const std::v
       if (v < 0 || static_cast<std::size_t>(v) >= n)
         return absl::InvalidArgumentError(absl::StrCat(who, ": triangle ", t, " has node ", v, " out of range"));
   return absl::OkStatus();
+}
+
+// The compass search of polish_bad_triangles (compass_search.h, three
+// moves per step) at node v if its star holds a triangle under 50°, no
+// farther than kCompassReach of the star's mean edge from `origin`. A move
+// is kept if the star stays valid, no triangle leaves 50°, the worst stays
+// at kFloor or above (or where it was), the longest edge at v grows by at
+// most kCompassGrowth, and a triangle reaches 50° or the star's sum of
+// sines of smallest angles grows (the mean angle, not just the worst).
+// Without the edge bound the spherical cap's chordal error rose from 0.44%
+// to 0.58% of the size (the moves enlarged elements).
+bool polish_node(TriMesh2& mesh, const Stars& stars, const StarMeasures& star, int v, const Vec2& origin) {
+  const int nb0 = stars.nbr_start[v], nb1 = stars.nbr_start[v + 1];
+  if (nb1 - nb0 < 2) return false;
+  const StarMeasures::Score start = star.score(v);
+  if (start.worst >= kSin50Sq) return false;
+  double edge = 0;
+  for (int k = nb0; k < nb1; ++k) edge += (mesh.points[stars.nbrs[k]] - mesh.points[v]).norm();
+  edge /= nb1 - nb0;
+  StarMeasures::Score best = start;
+  Vec2 place = mesh.points[v];
+  const bool moved = compass_search(place, edge, 3, [&](const Vec2& p) {
+    if ((p - origin).norm() > kCompassReach * edge) return false;
+    mesh.points[v] = p;
+    const StarMeasures::Score q = star.score(v);
+    if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
+        q.longest > kCompassGrowth * kCompassGrowth * start.longest)
+      return false;
+    if (q.good == best.good && q.sum <= best.sum + 1e-9) return false;
+    if (!star.valid(v)) return false;  // the exact test only for a move that would be kept
+    best = q;
+    return true;
+  });
+  mesh.points[v] = place;
+  return moved;
 }
 
 }  // namespace
@@ -337,8 +351,7 @@ absl::Status polish_bad_triangles(TriMesh2& mesh, const std::vector<bool>& fixed
   if (passes == 0) return absl::OkStatus();
   Stars stars;
   BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
-  const UniformSizeField2 unused(1.0);  // the compass search asks no size
-  Smoother smoother(mesh, stars, unused, false);
+  const StarMeasures star(mesh, stars);
   const std::vector<Vec2> origin = mesh.points;
   // A pass after the first revisits only the nodes whose star moved: the
   // search at any other node would find what it found before.
@@ -348,7 +361,7 @@ absl::Status polish_bad_triangles(TriMesh2& mesh, const std::vector<bool>& fixed
     std::fill(next.begin(), next.end(), 0);
     for (std::size_t v = 0; v < n; ++v) {
       BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
-      if (fixed[v] || !active[v] || !smoother.compass(static_cast<int>(v), origin[v])) continue;
+      if (fixed[v] || !active[v] || !polish_node(mesh, stars, star, static_cast<int>(v), origin[v])) continue;
       ++moved;
       next[v] = 1;
       for (int k = stars.nbr_start[v]; k < stars.nbr_start[v + 1]; ++k) next[stars.nbrs[k]] = 1;

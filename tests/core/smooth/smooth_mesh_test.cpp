@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/geom/min_angle.h"
 #include "core/geom/predicates.h"
 
 namespace bicameral {
@@ -58,13 +59,18 @@ bool all_positive(const TriMesh2& m) {
   return true;
 }
 
+// Moves every free node by up to `amplitude` in x and y.
+void shake(TriMesh2& m, const std::vector<bool>& fixed, double amplitude, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    if (!fixed[v]) m.points[v] += Vec2(u(rng), u(rng));
+}
+
 TEST(SmoothMesh, ImprovesAPerturbedGridWithoutMovingFixedNodes) {
   TriMesh2 m = grid(20, 20.0, [](double x) { return x; });
   const std::vector<bool> fixed = boundary_flags(m, 20.0);
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  for (std::size_t v = 0; v < m.points.size(); ++v)
-    if (!fixed[v]) m.points[v] += Vec2(u(rng), u(rng));
+  shake(m, fixed, 0.3, 2);
   ASSERT_TRUE(all_positive(m));
   const TriMesh2 before = m;
   const double q0 = worst_quality(m);
@@ -158,14 +164,7 @@ TEST(SmoothMesh, ArgumentErrors) {
 
 int count_at_least_50(const TriMesh2& m) {
   int good = 0;
-  for (const auto& t : m.triangles) {
-    const Vec2 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
-    const double s = std::min({la, lb, lc});
-    // The smallest angle faces the shortest side: sin = 2A / (product of the other two).
-    const double others = la * lb * lc / s;
-    good += std::asin(std::clamp(signed_area2(a, b, c) / others, -1.0, 1.0)) * 180 / M_PI >= 50.0 - 1e-9;
-  }
+  for (const auto& t : m.triangles) good += min_angle_deg(m.points[t[0]], m.points[t[1]], m.points[t[2]]) >= 50.0 - 1e-9;
   return good;
 }
 
@@ -185,16 +184,13 @@ TEST(PolishBadTriangles, RaisesTheShareAt50DegreesWithinAQuarterEdge) {
         if (i + 1 < n) m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
       } else {
         m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-        if (i + 1 <= n) m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       }
     }
   std::vector<bool> fixed(m.points.size(), false);
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) fixed[id(i, j)] = i == 0 || j == 0 || i == n || j == n;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-0.18, 0.18);
-  for (std::size_t v = 0; v < m.points.size(); ++v)
-    if (!fixed[v]) m.points[v] += Vec2(u(rng), u(rng));
+  shake(m, fixed, 0.18, 7);
   ASSERT_TRUE(all_positive(m));
   const TriMesh2 before = m;
   const int good0 = count_at_least_50(m);
