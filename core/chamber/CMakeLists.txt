@@ -9,6 +9,7 @@ add_library(bicameral_chamber STATIC
   face_chambers.cpp
   grow_chambers.cpp
   lattice_patterns.cpp
+  polar_patterns.cpp
   relax_chambers.cpp
   residual_domains.cpp
   row_patterns.cpp

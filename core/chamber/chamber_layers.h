@@ -51,4 +51,19 @@ inline constexpr int kMaxChamberLayers = 100000;
 //         would be needed.
 absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber);
 
+// Graded quad chambers lay their layers as polar rings of kPolarQuadSectors
+// cells (template_patterns.h), each cell split into 2 x 2 quads: the quads
+// of layer k >= 2 have a tangential side 2π·r_mid / (2·sectors) and a radial
+// side t_k / 2. That fits layers that thicken about as fast as they widen
+// (Fibonacci: aspect 1.18 to 1.57), not a ramp out to a large R, whose outer
+// quads would be several times wider than thick.
+inline constexpr int kPolarQuadSectors = 8;
+inline constexpr double kPolarQuadMaxAspect = 2.0;
+
+struct PolarQuadFit {
+  int layer = 0;      // 1-based layer whose quads are farthest from square (0: none beyond the core)
+  double aspect = 1;  // tangential / radial side of that layer's quads
+};
+PolarQuadFit polar_quad_fit(const ChamberLayers& layers);
+
 }  // namespace bicameral

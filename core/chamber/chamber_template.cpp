@@ -124,6 +124,19 @@ namespace {
 
 absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
   const bool lattice = c.layer_function == LayerFunction::kConstant && c.end_size <= 0;
+  if (laid_as_polar_rings(c)) {
+    // Graded quad chamber: polar rings on the layer radii (prepare_surface
+    // refused graded right-triangle chambers in triangle faces, and layers
+    // that polar rings do not fit).
+    auto layers = chamber_layers(c);
+    if (!layers.ok()) return layers.status();
+    const PolarQuadFit fit = polar_quad_fit(*layers);
+    if (std::abs(std::log(fit.aspect)) > std::log(kPolarQuadMaxAspect))
+      return absl::UnimplementedError(absl::StrFormat(
+          "graded quad chamber: layer %d would be laid as quads of aspect %.2f", fit.layer, fit.aspect));
+    const ChamberRays rays(c, kPolarQuadSectors, layers->radii);
+    return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
+  }
   if (c.triangle_shape == TriangleShape::kRight || lattice) {
     // Even spacing: s_l, or R / N when the layer count is given.
     const double h = c.layer_count > 0 ? c.radius / c.layer_count : c.size;
@@ -202,6 +215,11 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
 }
 
 }  // namespace
+
+bool laid_as_polar_rings(const LocalChamber& c) {
+  const bool graded = c.layer_function != LayerFunction::kConstant || c.end_size > 0;
+  return graded && c.triangle_shape == TriangleShape::kRight && c.kind == SourceKind::kFacePoint;
+}
 
 absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,
                                                        const std::vector<Vec2>& domain_points) {

@@ -46,6 +46,10 @@ namespace bicameral {
 // @return the template; InvalidArgument for a chamber without sides or
 //         with a degenerate opening; ResourceExhausted past
 //         kMaxTemplateTriangles or kMaxChamberLayers.
+// True for a graded chamber of right-triangle cells about a face point:
+// what a quad face lays as polar rings (polar_patterns.cpp).
+bool laid_as_polar_rings(const LocalChamber& chamber);
+
 absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,
                                                        const std::vector<Vec2>& domain_points);
 

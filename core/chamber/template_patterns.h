@@ -17,7 +17,10 @@
 //     strip; consecutive fronts are zipped by the better of two diagonals;
 //   * square grid: 90° sectors of cells split along the diagonal that points
 //     away from S (right isosceles triangles, eight around an interior S);
-//     in a sector far from 90° the grid is mapped in polar coordinates.
+//     in a sector far from 90° the grid is mapped in polar coordinates;
+//   * polar rings (graded quad chambers): an even number of rays through
+//     every front, each ring of cells two triangles per cell, the core four
+//     kites about S (polar_patterns.cpp).
 #pragma once
 
 #include <vector>
@@ -75,6 +78,9 @@ absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays
 absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar = false);
 // sizes[k - 1]: node spacing along front k.
 absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std::vector<double>& sizes, int fronts);
+
+// rays: closed, an even sector count (kPolarQuadSectors), the layer radii.
+absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int fronts);
 
 // Bound on the triangles of one template (ResourceExhausted beyond it).
 inline constexpr std::size_t kMaxTemplateTriangles = 8'000'000;

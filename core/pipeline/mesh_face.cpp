@@ -169,6 +169,9 @@ struct ZonedMesh2 {
   // #triangles: which triangles may pair into one quad (same value), -1 for
   // none; a chamber's layer is a group of its own, so its quads stay layered.
   std::vector<int> pair_group;
+  // #triangles, or empty: cells of polar-ring chambers, whose split nodes
+  // settle_chamber_split_nodes places (the vertex average is wrong for kites).
+  std::vector<char> settle;
 };
 
 // Appends one residual domain's mesh; its loop (and embedded) points are
@@ -257,8 +260,10 @@ absl::StatusOr<ZonedMesh2> mesh_with_chambers(const FaceLoops& loops, const std:
   out.source_of_point.insert(out.source_of_point.end(), cm.source_of_node.begin(), cm.source_of_node.end());
   for (const auto& t : cm.triangles) out.mesh.triangles.push_back(t);
   out.zones.assign(cm.triangles.size(), Zone::kChamber);
-  for (std::size_t t = 0; t < cm.triangles.size(); ++t)
+  for (std::size_t t = 0; t < cm.triangles.size(); ++t) {
     out.pair_group.push_back(1 + cm.chamber_of[t] * 4096 + cm.layer_of[t]);
+    out.settle.push_back(laid_as_polar_rings(chambers[cm.chamber_of[t]]));
+  }
   embed_lost_sources(chambers, cm, domains, out);
   for (const ResidualDomain& rd : domains) {
     BICAMERAL_ASSIGN_OR_RETURN(const ResidualSizeField size, residual_field.make(rd.domain));
@@ -304,6 +309,8 @@ FaceMesh to_face_mesh_zoned(const TopoFace& face, int face_index, const FaceLoop
 constexpr double kQuadInteriorFactor = 2.3;
 // Least scaled Jacobian of a triangle pair worth merging (0.4-0.7 differ little).
 constexpr double kQuadPairMinSj = 0.5;
+// Sweeps of settle_chamber_split_nodes (a kite core settles in about 3).
+constexpr int kChamberSettlePasses = 6;
 
 struct CoarseLoops {
   std::vector<std::vector<LoopNode>> loops;  // the even nodes of each loop
@@ -363,9 +370,22 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
   std::vector<bool> fixed(q.points.size(), false);
   std::copy(pinned.begin(), pinned.end(), fixed.begin());
   std::fill(fixed.begin() + nt, fixed.begin() + nt + ng, true);
-  for (std::size_t k = 0; k < q.quads.size(); ++k)
-    if (tri.zones[q.parent[k]] == Zone::kChamber)
-      for (int v : q.quads[k]) fixed[v] = true;
+  // The split's own nodes inside the chambers (cell centres, midpoints
+  // between two chamber cells) are settled once, then fixed with the rest.
+  // Only polar-ring cells: the vertex average is right for the lattices'
+  // squares and rhombi, and moving their nodes would only trade side length.
+  std::vector<bool> settle(q.points.size(), false);
+  std::fill(settle.begin() + nt + ng, settle.end(), true);
+  for (std::size_t k = 0; k < q.quads.size(); ++k) {
+    const int t = q.parent[k];
+    const bool chamber = tri.zones[t] == Zone::kChamber;
+    const bool polar = chamber && t < static_cast<int>(tri.settle.size()) && tri.settle[t];
+    for (int v : q.quads[k]) {
+      if (chamber) fixed[v] = true;
+      if (!polar) settle[v] = false;
+    }
+  }
+  BICAMERAL_RETURN_IF_ERROR(settle_chamber_split_nodes(q, settle, kChamberSettlePasses, cancel));
   if (smoothing) BICAMERAL_RETURN_IF_ERROR(smooth_quads(q, fixed, 8, cancel));
   for (std::size_t k = 0; k < q.quads.size(); ++k) {
     const auto& Q = q.quads[k];
@@ -448,13 +468,17 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   front.smoothing_passes = prepared.options.smoothing ? 6 : 0;
   front.optimal_delaunay_smoothing = !quads;
   std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
-  // In a quad face every chamber is an evenly spaced lattice of right
-  // triangles at twice the size: a square cell's two triangles share a layer,
-  // pair into one quad, and its split gives 4 squares of side s_l (graded
-  // layers are refused there by prepare_surface).
+  // In a quad face every chamber is laid at twice the size as cells of two
+  // triangles that share a layer, pair into one quad and split into 2 x 2:
+  // an evenly spaced lattice of right triangles (squares of side s_l; N quad
+  // rings are N / 2 lattice layers), or, graded, polar rings on the layer
+  // radii (two rows of quads per layer; prepare_surface refused what they
+  // do not fit).
   for (LocalChamber& c : chambers) {
     c.size *= factor, c.end_size *= factor;
-    if (quads) c.triangle_shape = TriangleShape::kRight, c.layer_count /= 2;  // even: prepare_surface checked
+    const bool graded = c.layer_function != LayerFunction::kConstant || c.end_size > 0;
+    if (quads) c.triangle_shape = TriangleShape::kRight;
+    if (quads && !graded) c.layer_count /= 2;  // even: prepare_surface checked
   }
   // Layered chambers bring their own spacing (nullptr when there are none).
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<ChamberSizeField> layered,

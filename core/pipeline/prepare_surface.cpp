@@ -11,6 +11,7 @@
 #include "core/boundary/discretize_boundary.h"
 #include "core/boundary/edge_polylines.h"
 #include "core/boundary/given_boundary.h"
+#include "core/chamber/chamber_layers.h"
 #include "core/mesh/status_macros.h"
 #include "core/pipeline/prepared_surface.h"
 #include "core/validate/validate_sizing.h"
@@ -23,13 +24,15 @@ namespace {
 // Chambers (core/chamber) build every layer function, both triangle shapes,
 // circle and square zones and the lattice direction; quad faces are the
 // triangle mesh at twice the size split into quads (core/residual), chambers
-// included. Still refused: quad transition layers (rows of quads beyond R
-// need a paving front, not a split), graded layers or size functions on
-// right-triangle lattices (quad chambers), and layer functions of edge-based
-// chambers: their layers start from the boundary nodes, which the edge size
-// law spaces at s_l (or g) and which the neighbour face shares, so layers at
-// other radii would need the boundary discretization itself to place nodes
-// at those radii.
+// included, graded quad chambers as polar rings (chamber_layers.h). Still
+// refused: quad transition layers (rows of quads beyond R need a paving
+// front, not a split); graded right-triangle chambers in triangle faces;
+// graded quad chambers in a square zone, at an edge-based source, or with
+// layers that polar rings do not fit (a ramp to a large R); and layer
+// functions of edge-based chambers: their layers start from the boundary
+// nodes, which the edge size law spaces at s_l (or g) and which the
+// neighbour face shares, so layers at other radii would need the boundary
+// discretization itself to place nodes at those radii.
 absl::Status check_implemented(const SizingRequest& sizing) {
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const LocalControl& c = sizing.local_controls[i];
@@ -40,11 +43,34 @@ absl::Status check_implemented(const SizingRequest& sizing) {
     // Right-triangle lattices (every quad chamber, and triangle chambers on
     // request) are evenly spaced: R / layer_count, or s_l.
     const bool graded = c.layer_function != LayerFunction::kConstant || c.chamber_end_size > 0;
-    if (graded && (sizing.element_type == ElementType::kQuad || c.triangle_shape == TriangleShape::kRight))
+    const bool quads = sizing.element_type == ElementType::kQuad;
+    if (graded && !quads && c.triangle_shape == TriangleShape::kRight)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers / size_function: graded layers are built for equilateral triangle chambers only, not yet for "
-          "quad chambers or right-triangle chambers (their lattice is evenly spaced: use layers.count)",
+          "%s.layers / size_function: graded layers are built for equilateral triangle chambers and quad "
+          "chambers, not yet for right-triangle chambers (their lattice is evenly spaced: use layers.count)",
           path));
+    if (graded && quads) {
+      if (c.kind != SourceKind::kFacePoint || c.shape == ChamberShape::kSquare)
+        return absl::UnimplementedError(absl::StrFormat(
+            "%s.layers / size_function: graded quad chambers are built about face points in a circle zone only "
+            "(polar rings), not yet at vertex or edge sources or in a square zone",
+            path));
+      // The quad face lays its chambers at twice the size (mesh_face.cpp).
+      LocalChamber probe;
+      probe.radius = c.radius, probe.size = 2 * c.local_size, probe.end_size = 2 * c.chamber_end_size;
+      probe.layer_function = c.layer_function, probe.layer_count = c.layer_count, probe.layer_radii = c.layer_radii;
+      auto layers = chamber_layers(probe);
+      if (!layers.ok())
+        return absl::Status(layers.status().code(), absl::StrFormat("%s.layers: %s", path, layers.status().message()));
+      const PolarQuadFit fit = polar_quad_fit(*layers);
+      if (std::abs(std::log(fit.aspect)) > std::log(kPolarQuadMaxAspect))
+        return absl::UnimplementedError(absl::StrFormat(
+            "%s.layers / size_function: a graded quad chamber is laid as polar rings of %d cells, and layer %d "
+            "would give quads %.2f times as wide as thick (at most %g is built); layers that thicken about as "
+            "fast as their radius fit (Fibonacci), or use layers.count for square layers",
+            path, kPolarQuadSectors, fit.layer, fit.aspect, kPolarQuadMaxAspect));
+      continue;  // graded: its layer count is the layer function's, not the even count below
+    }
     if (sizing.element_type == ElementType::kQuad && c.layer_count % 2 != 0)
       return absl::UnimplementedError(absl::StrFormat(
           "%s.layers.count = %d: quad chambers take an even layer count (each triangle layer of the lattice "

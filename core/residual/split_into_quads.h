@@ -72,6 +72,18 @@ absl::StatusOr<QuadMesh2> split_into_quads(const TriMesh2& tri, const std::vecto
 absl::Status smooth_quads(QuadMesh2& mesh, const std::vector<bool>& fixed, int passes,
                           const CancelToken* cancel = nullptr);
 
+// Places nodes the split made inside a chamber (cell centres and midpoints
+// of edges between two chamber cells), which the smoother keeps fixed: a
+// node with a quad below a scaled Jacobian of 0.9 goes where the most of its
+// quads reach 0.9, then where the worst of them is best, never below
+// min(0.5, its worst before); the others stay at the vertex average. The
+// vertex average is right for a square or a trapezoid but not for a polar
+// chamber's core kites (quad_chambers_test). A compass search per node.
+// @param[in] movable  #points: the nodes that may move
+// @param[in] passes   sweeps over them, 0 .. 100
+absl::Status settle_chamber_split_nodes(QuadMesh2& mesh, const std::vector<bool>& movable, int passes,
+                                        const CancelToken* cancel = nullptr);
+
 // Scaled Jacobian of a planar quad: min over corners of
 // cross(next - p, prev - p) / (|next - p| |prev - p|); <= 0 means inverted.
 double quad_scaled_jacobian2(const std::array<Vec2, 4>& q);

@@ -7,6 +7,8 @@
 // Jacobian >= 0.75. Each case prints what it measured.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "tests/core/chamber/chamber_test_support.h"
@@ -156,16 +158,83 @@ TEST(QuadChambers, EvenLayerCount) {
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers.count"), std::string::npos) << st;
 }
 
-TEST(QuadChambers, GradedLayersAreUnimplementedNamingTheField) {
+// The paper's eq. 8 case of ../shared/data/README.md: six Fibonacci layers
+// to R = 10 (radii 0.5, 1, 2, 3.5, 6, 10) as polar rings of 8 cells, each
+// split into 2 x 2 quads. The four kite tips of the core are the disk's
+// unavoidable valence-3 nodes: one quad each stays under 0.9 (4 of 176).
+TEST(QuadChambers, FibonacciLayersArePolarRings) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
   c.layer_function = LayerFunction::kFibonacci;
   c.layer_count = 6;
-  const absl::Status st = prepare_plate(c, ElementType::kQuad);
+  auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& f = m.faces[0].mesh;
+  EXPECT_EQ(m.faces[0].quality.triangles, 0u);
+  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+  // Issue 5's all-quad targets over the whole face.
+  EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
+  EXPECT_GE(m.faces[0].quality.quad.min_angle_deg.min, 50.0);
+  EXPECT_LE(m.faces[0].quality.quad.max_angle_deg.max, 130.0);
+  const QuadChamberStats s = quad_chamber_stats(f, 1.0);
+  testing::maybe_write_svg(f, "fibonacci_quads", {38, 38}, {62, 62});
+  // The fronts: the farthest chamber node on R, the layers' radii among the
+  // node distances, and each quad about as long as wide: the rings are laid
+  // for an aspect of at most 2 at mid-layer; the outer ring's quads reach
+  // 2.07 (3.83 along the rim, 1.85 across).
+  const Vec3 S(50, 50, 0);
+  double farthest = 0, worst_aspect = 1;
+  std::vector<double> distances;
+  for (std::size_t e = 0; e < f.element_count(); ++e) {
+    if (f.zones[e] != Zone::kChamber) continue;
+    double lo = INFINITY, hi = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = f.nodes[f.elements[4 * e + k]];
+      const double l = (f.nodes[f.elements[4 * e + (k + 1) % 4]] - p).norm();
+      lo = std::min(lo, l), hi = std::max(hi, l);
+      farthest = std::max(farthest, (p - S).norm());
+      distances.push_back((p - S).norm());
+    }
+    worst_aspect = std::max(worst_aspect, hi / lo);
+  }
+  std::printf("[quad chamber] fibonacci  %zu quads, SJ min %.3f, >= 0.9: %.3f, longest / shortest side %.2f, "
+              "farthest node %.3f; face SJ min %.3f, angles %.1f-%.1f\n",
+              s.quads, s.min_sj, s.share_09, worst_aspect, farthest, m.faces[0].quality.quad.scaled_jacobian.min,
+              m.faces[0].quality.quad.min_angle_deg.min, m.faces[0].quality.quad.max_angle_deg.max);
+  EXPECT_EQ(s.quads, 176u);  // 4 kites + 5 rings of 8 cells, each 4 quads
+  EXPECT_GE(s.share_09, 0.95);
+  EXPECT_GE(s.min_sj, 0.5);
+  EXPECT_LE(worst_aspect, 2.1);
+  EXPECT_NEAR(farthest, 10.0, 1e-6);
+  for (double r : {1.0, 2.0, 3.5, 6.0})
+    EXPECT_TRUE(std::any_of(distances.begin(), distances.end(), [&](double d) { return std::abs(d - r) < 1e-6; }))
+        << "no node on the front of radius " << r;
+}
+
+TEST(QuadChambers, GradedLayersPolarRingsDoNotFitAreUnimplementedNamingTheField) {
+  // A ramp from 0.5 to 1.5 thick out to R = 10: the outer ring's quads would
+  // be about 5 times as wide as thick.
+  LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
+  c.layer_function = LayerFunction::kRamp;
+  absl::Status st = prepare_plate(c, ElementType::kQuad);
   EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers"), std::string::npos) << st;
-  // The same in a triangle request with right triangles.
+  EXPECT_NE(st.message().find("wide as thick"), std::string::npos) << st;
+  // Fibonacci in a square zone, and at an edge source (size function).
+  c.layer_function = LayerFunction::kFibonacci;
+  c.layer_count = 6;
+  c.shape = ChamberShape::kSquare;
+  st = prepare_plate(c, ElementType::kQuad);
+  EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(st.message().find("square zone"), std::string::npos) << st;
+  LocalControl e = control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 10);
+  e.chamber_end_size = 2;
+  EXPECT_EQ(prepare_plate(e, ElementType::kQuad).code(), absl::StatusCode::kUnimplemented);
+  // Graded right triangles in a triangle face.
+  c.shape = ChamberShape::kCircle;
   c.triangle_shape = TriangleShape::kRight;
-  EXPECT_EQ(prepare_plate(c, ElementType::kTriangle).code(), absl::StatusCode::kUnimplemented);
+  st = prepare_plate(c, ElementType::kTriangle);
+  EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(st.message().find("right-triangle"), std::string::npos) << st;
 }
 
 }  // namespace
