@@ -2,6 +2,7 @@
 #include "core/chamber/chamber_size_field.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/sizing/combined_size.h"
 
@@ -27,23 +28,34 @@ absl::StatusOr<std::unique_ptr<ChamberSizeField>> ChamberSizeField::create(const
       f->reach_.push_back(vg.laws[i].reaches_global_at());
       continue;
     }
+    // A quad face lays its chambers at twice the size (mesh_face.cpp): even
+    // layers as squares of side R / N, graded ones as polar rings.
+    const bool quads = sizing.element_type == ElementType::kQuad;
+    const bool polar = quads && (c.layer_function != LayerFunction::kConstant || c.chamber_end_size > 0);
     LocalChamber lc;
     lc.radius = c.radius;
-    lc.size = c.local_size;
-    lc.end_size = c.chamber_end_size;
+    lc.size = polar ? 2 * c.local_size : c.local_size;
+    lc.end_size = polar ? 2 * c.chamber_end_size : c.chamber_end_size;
     lc.layer_function = c.layer_function;
     lc.layer_count = c.layer_count;
     lc.layer_radii = c.layer_radii;
     auto layers = chamber_layers(lc);
     if (!layers.ok()) return layers.status();
+    if (quads && !polar) {
+      for (std::size_t k = 0; k < layers->sizes.size(); ++k)
+        layers->sizes[k] = layers->radii[k] - (k > 0 ? layers->radii[k - 1] : 0.0);
+    }
     EdgeSizeLawParams p = vg.laws[i].params();
-    p.local_size = layers->sizes.back();
+    // Outside R the law continues from the outermost front's spacing (for
+    // polar rings, the rim's half chords).
+    p.local_size = polar ? M_PI * layers->radii.back() / kPolarQuadSectors : layers->sizes.back();
     p.chamber_end_size.reset();
     auto law = EdgeSizeLaw::create(p);
     if (!law.ok()) return law.status();
     auto layered = std::make_unique<Layered>();
     layered->source = vg.sources[i].position;
     layered->radius = layers->radii.back();
+    layered->polar = polar;
     layered->layers = *std::move(layers);
     f->laws_.push_back(*law);
     f->reach_.push_back(law->reaches_global_at());
@@ -63,6 +75,17 @@ double ChamberSizeField::size_at(const Vec3& p) const {
       const auto& r = l->layers.radii;
       const auto& s = l->layers.sizes;
       const std::size_t j = std::lower_bound(r.begin(), r.end(), d) - r.begin();
+      if (l->polar) {
+        // Two rows of quads per layer, 2·sectors around: the geometric mean
+        // of the radial and the tangential side (the core: r_1 / 2).
+        if (j == 0) {
+          combiner.add(0.5 * r[0]);
+        } else {
+          const double radial = 0.5 * (r[j] - r[j - 1]), tangential = M_PI * d / kPolarQuadSectors;
+          combiner.add(std::sqrt(radial * tangential));
+        }
+        continue;
+      }
       if (j == 0) {
         combiner.add(s[0]);
       } else {

@@ -7,6 +7,9 @@
 // spacing of its outermost front instead of from s_l, so the residual
 // grades away from the chamber's real edge length. Every other control
 // keeps its law; the controls combine as in SourceSizeField (finest wins).
+// In a quad face the sizes are the quads': R / N for even layers, and for
+// graded layers (polar rings, chamber_layers.h) the geometric mean of a
+// ring quad's radial and tangential side.
 // Used for the residual mesher and as the quality stage's target.
 #pragma once
 
@@ -34,7 +37,8 @@ class ChamberSizeField {
   struct Layered {
     Vec3 source;
     double radius = 0;
-    ChamberLayers layers;
+    ChamberLayers layers;  // sizes: the front spacing (triangles), the quad side (even quad layers)
+    bool polar = false;    // a quad face's graded chamber: polar rings of kPolarQuadSectors cells
   };
   ChamberSizeField() = default;
 

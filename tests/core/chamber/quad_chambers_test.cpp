@@ -197,10 +197,14 @@ TEST(QuadChambers, FibonacciLayersArePolarRings) {
     worst_aspect = std::max(worst_aspect, hi / lo);
   }
   std::printf("[quad chamber] fibonacci  %zu quads, SJ min %.3f, >= 0.9: %.3f, longest / shortest side %.2f, "
-              "farthest node %.3f; face SJ min %.3f, angles %.1f-%.1f\n",
-              s.quads, s.min_sj, s.share_09, worst_aspect, farthest, m.faces[0].quality.quad.scaled_jacobian.min,
+              "farthest node %.3f, conformity %.3f; face SJ min %.3f, angles %.1f-%.1f\n",
+              s.quads, s.min_sj, s.share_09, worst_aspect, farthest, m.faces[0].quality.chamber.share(),
+              m.faces[0].quality.quad.scaled_jacobian.min,
               m.faces[0].quality.quad.min_angle_deg.min, m.faces[0].quality.quad.max_angle_deg.max);
   EXPECT_EQ(s.quads, 176u);  // 4 kites + 5 rings of 8 cells, each 4 quads
+  // The size field knows the rings (chamber_size_field.h): the chamber's
+  // edges conform to it (0.07 when it still held the triangle spacing).
+  EXPECT_GE(m.faces[0].quality.chamber.share(), 0.95);
   EXPECT_GE(s.share_09, 0.95);
   EXPECT_GE(s.min_sj, 0.5);
   EXPECT_LE(worst_aspect, 2.1);
