@@ -1,6 +1,7 @@
 // File: resolve_sources.cpp
 #include "core/boundary/resolve_sources.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_format.h"
@@ -129,6 +130,20 @@ absl::StatusOr<std::vector<SourcePoint>> resolve_sources(const Surface& surface,
     if (!source.ok()) return source.status();
     source->control = static_cast<int>(i);
     source->kind = c.kind;
+    // Two face points closer than half the smaller size leave no room for a
+    // node between them (the same rule as for the boundary): slivers, or,
+    // at one place, two nodes on one point.
+    if (c.kind == SourceKind::kFacePoint)
+      for (const SourcePoint& o : out) {
+        if (o.kind != SourceKind::kFacePoint || o.face != source->face) continue;
+        const double d = (o.position - source->position).norm();
+        const double limit = 0.5 * std::min(c.local_size, controls[o.control].local_size);
+        if (d < limit)
+          return absl::InvalidArgumentError(absl::StrFormat(
+              "%s.location %s is %g from the face point of sizing.local_controls[%d], closer than half the smaller "
+              "local_size (%g): merge the two controls or move one",
+              path, where(c.location), d, o.control, limit));
+      }
     out.push_back(*source);
   }
   return out;

@@ -200,6 +200,21 @@ void drop_meeting_proposals(const ClusterState& s, std::vector<Proposal>& props)
   }
 }
 
+// A cell's half whose partner is not proposed (or was dropped) is dropped
+// too: the quad face would split a lone half into three poor quads.
+void drop_lone_halves(const ClusterState& s, std::vector<Proposal>& props) {
+  auto key = [](int chamber, int triangle) {
+    return (static_cast<std::uint64_t>(chamber) << 32) | static_cast<std::uint32_t>(triangle);
+  };
+  std::unordered_set<std::uint64_t> alive;
+  for (const Proposal& p : props)
+    if (!p.dropped) alive.insert(key(p.chamber, p.triangle));
+  for (Proposal& p : props) {
+    const int partner = s.templates[p.chamber].triangles[p.triangle].partner;
+    if (!p.dropped && partner >= 0 && !alive.count(key(p.chamber, partner))) p.dropped = true;
+  }
+}
+
 // Keeps the proposals connected to what each chamber kept (edge-adjacent,
 // or at the source in the first layer). @return per chamber: kept any.
 std::vector<char> keep_connected(ClusterState& s, std::vector<Proposal>& props,
@@ -300,6 +315,7 @@ absl::StatusOr<ChamberMesh> grow_chambers(const PlanarDomain& domain, const std:
     }
     std::vector<Proposal> props = proposals(state, by_layer, active, k);
     drop_meeting_proposals(state, props);
+    drop_lone_halves(state, props);
     const std::vector<char> any = keep_connected(state, props, edges);
     bool still = false;
     for (std::size_t c = 0; c < chambers.size(); ++c) {

@@ -54,6 +54,10 @@ struct TemplateNode {
 struct TemplateTriangle {
   std::array<int, 3> nodes{};  // indices into ChamberTemplate::nodes, counter-clockwise
   int layer = 1;               // 1 = the first front advance
+  // The other half of this triangle's quad cell (polar rings), or -1: the
+  // advance keeps both halves or neither, since a lone half would be split
+  // into three poor quads.
+  int partner = -1;
 };
 
 // The ideal layered mesh of one chamber, as far as the pattern reaches; the

@@ -15,6 +15,7 @@
 // (three corners share 360°). The tips stand kKiteTipRadius × r_1 out, so
 // that the kite (scaled Jacobian 0.77) outscores the pairing of two
 // neighbouring kites' halves (0.64) and the pairing keeps the kites.
+#include <array>
 #include <cmath>
 
 #include "core/chamber/template_patterns.h"
@@ -49,18 +50,22 @@ absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int
     const Vec2 p = rays.point(j, 1);
     lower[j] = add_node(j % 2 ? Vec2(rays.source() + kKiteTipRadius * (p - rays.source())) : p, out);
   }
+  // The two halves of one cell, partners of each other.
+  auto add_cell = [&](std::array<int, 3> first, std::array<int, 3> second, int layer) {
+    const int t = static_cast<int>(out.triangles.size());
+    out.triangles.push_back({first, layer, t + 1});
+    out.triangles.push_back({second, layer, t});
+  };
   for (int i = 0; i < m; i += 2) {
     const int a = lower[i], tip = lower[i + 1], b = lower[(i + 2) % m];
-    out.triangles.push_back({{0, a, tip}, 1});
-    out.triangles.push_back({{0, tip, b}, 1});
+    add_cell({0, a, tip}, {0, tip, b}, 1);
   }
   for (int k = 2; k <= fronts; ++k) {
     std::vector<int> upper(m);
     for (int j = 0; j < m; ++j) upper[j] = add_node(rays.point(j, k), out);
     for (int j = 0; j < m; ++j) {
       const int a0 = lower[j], a1 = lower[(j + 1) % m], b0 = upper[j], b1 = upper[(j + 1) % m];
-      out.triangles.push_back({{a0, b0, b1}, k});
-      out.triangles.push_back({{a0, b1, a1}, k});
+      add_cell({a0, b0, b1}, {a0, b1, a1}, k);
     }
     lower = std::move(upper);
   }

@@ -167,6 +167,18 @@ bool drop_unreachable(ClusterState& s) {
   return changed;
 }
 
+// Drops a kept half of a quad cell whose partner is not kept (after a pinch
+// or a notch took one half): a lone half would split into three poor quads.
+bool drop_lone_halves(ClusterState& s) {
+  bool changed = false;
+  for (std::size_t c = 0; c < s.kept.size(); ++c)
+    for (std::size_t t = 0; t < s.kept[c].size(); ++t) {
+      const int partner = s.templates[c].triangles[t].partner;
+      if (s.kept[c][t] && partner >= 0 && !s.kept[c][partner]) s.kept[c][t] = 0, changed = true;
+    }
+  return changed;
+}
+
 }  // namespace
 
 void tidy_clusters(ClusterState& s) {
@@ -177,8 +189,9 @@ void tidy_clusters(ClusterState& s) {
   for (const auto& k : s.kept) total += k.size();
   for (std::size_t round = 0; round <= total; ++round) {
     const bool pinched = remove_pinches(s);
+    const bool halves = drop_lone_halves(s);
     const bool cut = drop_unreachable(s);
-    if (!pinched && !cut) break;
+    if (!pinched && !halves && !cut) break;
   }
   s.rebuild_kept_grid();
 }

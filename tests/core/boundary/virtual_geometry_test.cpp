@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "absl/strings/str_format.h"
 #include "core/boundary/discretize_boundary.h"
 #include "core/boundary/edge_polylines.h"
 #include "core/boundary/loop_segments.h"
@@ -328,6 +329,27 @@ TEST(VirtualGeometry, SourcesOffTheSurfaceAreInvalidArgumentNamingTheControl) {
   // Half its size from the boundary is still inside.
   const SizingRequest inside = request(8.0, {control(SourceKind::kFacePoint, {50, 0.25, 0}, 0.5, 5.0)});
   EXPECT_TRUE(build_virtual_geometry(s.surface, s.topology, s.lines, inside).ok());
+}
+
+// Two face points closer than half the smaller local size (the same point
+// was "points 68 and 69 coincide" from the mesher): refused naming both.
+TEST(VirtualGeometry, FacePointsCloserThanHalfTheirSizeAreInvalidArgumentNamingBoth) {
+  Sample s = load("plate.msh");
+  for (double x : {50.0, 50.2}) {
+    const SizingRequest sizing = request(8.0, {control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 4.0),
+                                               control(SourceKind::kFacePoint, {x, 50, 0}, 1.0, 9.0)});
+    auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
+    EXPECT_EQ(vg.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(std::string(vg.status().message()),
+                HasSubstr("sizing.local_controls[1].location (" + absl::StrFormat("%g", x) +
+                          ", 50, 0) is " + absl::StrFormat("%g", x - 50) + " from the face point of "
+                          "sizing.local_controls[0]"));
+  }
+  // Just over half the smaller size apart is allowed.
+  const SizingRequest apart = request(8.0, {control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 4.0),
+                                            control(SourceKind::kFacePoint, {50.26, 50, 0}, 1.0, 9.0)});
+  EXPECT_TRUE(build_virtual_geometry(s.surface, s.topology, s.lines, apart).ok())
+      << build_virtual_geometry(s.surface, s.topology, s.lines, apart).status();
 }
 
 }  // namespace

@@ -164,6 +164,35 @@ inline std::string describe(const ChamberStats& s) {
   return buf;
 }
 
+// The area enclosed by a face's discretized boundary loops (holes
+// subtracted), and its boundary segments by (smaller, larger) node id.
+inline double boundary_polygon(const PreparedSurface& p, int face_id,
+                               std::set<std::pair<std::int64_t, std::int64_t>>* segments = nullptr) {
+  double polygon = 0;
+  for (const auto& face : p.topology.faces) {
+    if (face.id != face_id) continue;
+    Vec3 normal = Vec3::Zero();
+    for (int t : face.triangles) {
+      const auto& tri = p.surface.triangles[t];
+      normal += (p.surface.nodes[tri[1]] - p.surface.nodes[tri[0]]).cross(p.surface.nodes[tri[2]] - p.surface.nodes[tri[0]]);
+    }
+    normal.normalize();
+    Vec3 twice = Vec3::Zero();
+    for (const auto& loop : face.loops)
+      for (const auto& use : loop.uses) {
+        const auto& d = p.boundary.edges[use.edge];
+        const std::size_t n = d.points.size();
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+          const std::size_t a = use.forward ? i : n - 1 - i, b = use.forward ? i + 1 : n - 2 - i;
+          twice += d.points[a].cross(d.points[b]);
+          if (segments) segments->insert({std::min(d.node_ids[a], d.node_ids[b]), std::max(d.node_ids[a], d.node_ids[b])});
+        }
+      }
+    polygon = 0.5 * twice.dot(normal);
+  }
+  return polygon;
+}
+
 // The face mesh is valid: every element counter-clockwise about +z... (the
 // face normal), area equal to the boundary polygon's, conforming edges (each
 // interior edge in two elements, each boundary segment in one).
@@ -183,28 +212,7 @@ inline void expect_valid_face(const PreparedSurface& p, const FaceResult& f) {
   }
   // Boundary polygon area and segments.
   std::set<std::pair<std::int64_t, std::int64_t>> segments;
-  double polygon = 0;
-  for (const auto& face : p.topology.faces) {
-    if (face.id != m.face_id) continue;
-    Vec3 normal = Vec3::Zero();
-    for (int t : face.triangles) {
-      const auto& tri = p.surface.triangles[t];
-      normal += (p.surface.nodes[tri[1]] - p.surface.nodes[tri[0]]).cross(p.surface.nodes[tri[2]] - p.surface.nodes[tri[0]]);
-    }
-    normal.normalize();
-    Vec3 twice = Vec3::Zero();
-    for (const auto& loop : face.loops)
-      for (const auto& use : loop.uses) {
-        const auto& d = p.boundary.edges[use.edge];
-        const std::size_t n = d.points.size();
-        for (std::size_t i = 0; i + 1 < n; ++i) {
-          const std::size_t a = use.forward ? i : n - 1 - i, b = use.forward ? i + 1 : n - 2 - i;
-          twice += d.points[a].cross(d.points[b]);
-          segments.insert({std::min(d.node_ids[a], d.node_ids[b]), std::max(d.node_ids[a], d.node_ids[b])});
-        }
-      }
-    polygon = 0.5 * twice.dot(normal);
-  }
+  const double polygon = boundary_polygon(p, m.face_id, &segments);
   EXPECT_NEAR(area, polygon, 1e-9 * std::abs(polygon));
   int bad = 0;
   for (const auto& [edge, n] : uses) {

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <map>
 
 #include "tests/core/chamber/chamber_test_support.h"
 
@@ -212,6 +214,86 @@ TEST(QuadChambers, FibonacciLayersArePolarRings) {
   for (double r : {1.0, 2.0, 3.5, 6.0})
     EXPECT_TRUE(std::any_of(distances.begin(), distances.end(), [&](double d) { return std::abs(d - r) < 1e-6; }))
         << "no node on the front of radius " << r;
+}
+
+// Fibonacci and explicit-radius quad chambers anywhere on the plate and the
+// holed plate, alone or several at once, truncated by the boundary, the
+// hole and each other: every face is all quads, tiles its polygon with each
+// inner edge shared by two quads, nothing inverted, no chamber quad below
+// the 0.5.
+TEST(QuadChambers, PseudoRandomPolarChambersKeepEveryFaceValid) {
+  const Surface plate = testing::sample("plate.msh"), hole = testing::sample("plate_hole.msh");
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int trials = std::getenv("BICAMERAL_CHAMBER_TRIALS") ? std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIALS")) : 24;
+  for (int trial = 0; trial < trials; ++trial) {
+    const bool on_hole = trial % 2 == 1;
+    const double w = on_hole ? 120 : 100, h = on_hole ? 80 : 100;
+    std::vector<LocalControl> controls;
+    for (int i = 0; i < 1 + trial % 3; ++i) {
+      const double radius = 4 + 10 * u(rng);
+      Vec3 at(u(rng) * w, u(rng) * h, 0);
+      if (on_hole && (at - Vec3(60, 40, 0)).norm() < 16) at = Vec3(60 + 17, 40, 0);
+      at = Vec3(std::clamp(at.x(), 1.0, w - 1.0), std::clamp(at.y(), 1.0, h - 1.0), 0);
+      // Two face points at one place are refused (resolve_sources).
+      for (const LocalControl& o : controls)
+        if ((o.location - at).norm() < 1) at.y() += at.y() < h / 2 ? 3 : -3;
+      LocalControl c = control(SourceKind::kFacePoint, at, 0.5, radius);
+      if (u(rng) < 0.7) {
+        c.layer_function = LayerFunction::kFibonacci;
+        c.layer_count = 4 + static_cast<int>(4 * u(rng));
+      } else {
+        c.layer_function = LayerFunction::kExplicit;  // Fibonacci-like, ratios 1.6 to 2
+        double r = radius;
+        for (int k = 0; k < 5; ++k) c.layer_radii.insert(c.layer_radii.begin(), r), r /= 1.6 + 0.4 * u(rng);
+      }
+      controls.push_back(c);
+    }
+    const double global_size = 4 + 4 * u(rng);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    if (std::getenv("BICAMERAL_CHAMBER_TRIAL") && trial != std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIAL"))) continue;
+    if (std::getenv("BICAMERAL_CHAMBER_TRIAL"))
+      for (const auto& c : controls)
+      {
+        std::printf("at (%g, %g) radius %g, layers %d, count %d, s_g %g, radii", c.location.x(), c.location.y(),
+                    c.radius, static_cast<int>(c.layer_function), c.layer_count, global_size);
+        for (double r : c.layer_radii) std::printf(" %g", r);
+        std::printf("\n");
+      }
+    const Surface& surface = on_hole ? hole : plate;
+    auto m = testing::run(surface, global_size, controls, ElementType::kQuad);
+    ASSERT_EQ(m.faces.size(), 1u);
+    const FaceResult& r = m.faces[0];
+    EXPECT_EQ(r.quality.triangles, 0u);
+    EXPECT_EQ(r.quality.inverted, 0u);
+    const FaceMesh& f = r.mesh;
+    double area = 0;
+    std::map<std::pair<std::int64_t, std::int64_t>, int> uses;
+    for (std::size_t e = 0; e < f.element_count(); ++e) {
+      const Vec3* p[4];
+      for (int k = 0; k < 4; ++k) p[k] = &f.nodes[f.elements[4 * e + k]];
+      area += 0.5 * ((*p[2] - *p[0]).cross(*p[3] - *p[1])).norm();
+      for (int k = 0; k < 4; ++k) {
+        const std::int64_t a = f.node_ids[f.elements[4 * e + k]], b = f.node_ids[f.elements[4 * e + (k + 1) % 4]];
+        ++uses[{std::min(a, b), std::max(a, b)}];
+      }
+    }
+    int once = 0, more = 0;
+    for (const auto& [edge, n] : uses) once += n == 1, more += n > 2;
+    EXPECT_EQ(more, 0);
+    const double polygon = testing::boundary_polygon(*m.prepared, f.face_id);
+    EXPECT_NEAR(area, polygon, 1e-9 * polygon);
+    EXPECT_GT(once, 0);
+    const QuadChamberStats s = quad_chamber_stats(f, 1.0);
+    EXPECT_GE(s.min_sj, 0.5);
+    if (std::getenv("BICAMERAL_CHAMBER_TRIAL"))
+      for (std::size_t e = 0; e < f.element_count(); ++e) {
+        if (f.zones[e] != Zone::kChamber) continue;
+        std::printf("chamber quad");
+        for (int k = 0; k < 4; ++k) std::printf(" %.4f %.4f", f.nodes[f.elements[4 * e + k]].x(), f.nodes[f.elements[4 * e + k]].y());
+        std::printf("\n");
+      }
+  }
 }
 
 TEST(QuadChambers, GradedLayersPolarRingsDoNotFitAreUnimplementedNamingTheField) {
