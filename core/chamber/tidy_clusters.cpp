@@ -66,6 +66,7 @@ bool fill_notches(ClusterState& s) {
 struct Fan {
   std::vector<std::array<int, 2>> triangles;  // (chamber, triangle)
   int last_layer = 0;
+  bool outside = false;  // holds the outside of the face (a boundary node's wedge)
 };
 
 // Splits the kept triangles around node v into fans; with the outside of the
@@ -95,6 +96,8 @@ std::vector<Fan> fans_at(const ClusterState& s, std::int64_t v, const std::vecto
         const auto& tr = around[it->second.second];
         fan.triangles.push_back(tr);
         fan.last_layer = std::max(fan.last_layer, s.templates[tr[0]].triangles[tr[1]].layer);
+      } else {
+        fan.outside = true;
       }
       a = it->second.first;
     }
@@ -119,12 +122,15 @@ bool remove_pinches(ClusterState& s) {
   for (const auto& [v, tris] : around) {
     std::vector<Fan> fans = fans_at(s, v, tris);
     if (fans.size() < 2) continue;
-    // Keep the fan with the most triangles (earliest layers first on ties);
-    // the outside wedge alone is never removed.
+    // At a boundary node the fan holding the outside of the face stays (a
+    // chamber that touches the boundary only at this node would pinch the
+    // residual there); elsewhere the fan with the most triangles (earliest
+    // layers first on ties).
     std::size_t keep = 0;
     for (std::size_t f = 1; f < fans.size(); ++f)
-      if (fans[f].triangles.size() > fans[keep].triangles.size() ||
-          (fans[f].triangles.size() == fans[keep].triangles.size() && fans[f].last_layer < fans[keep].last_layer))
+      if (!fans[keep].outside &&
+          (fans[f].outside || fans[f].triangles.size() > fans[keep].triangles.size() ||
+           (fans[f].triangles.size() == fans[keep].triangles.size() && fans[f].last_layer < fans[keep].last_layer)))
         keep = f;
     for (std::size_t f = 0; f < fans.size(); ++f)
       if (f != keep)
