@@ -148,4 +148,58 @@ PolarQuadFit polar_quad_fit(const ChamberLayers& layers) {
   return fit;
 }
 
+namespace {
+
+// The smallest angle of an isosceles triangle of base b and height h.
+double isosceles_min_angle(double b, double h) {
+  if (!(h > 0)) return 0;
+  return std::min(2 * std::atan(0.5 * b / h), std::atan(2 * h / b)) * 180 / M_PI;
+}
+
+// The smallest angle between two staggered circles of n nodes, radius ratio q.
+double staggered_min_angle(int n, double q) {
+  const double s = std::sin(M_PI / n), c = std::cos(M_PI / n);
+  return std::min(isosceles_min_angle(2 * s, q - c), isosceles_min_angle(2 * q * s, q * c - 1));
+}
+
+}  // namespace
+
+std::optional<PolarRowsPlan> polar_rows_plan(const ChamberLayers& layers) {
+  const auto& r = layers.radii;
+  if (r.size() < 3) return std::nullopt;
+  int thick = 0;
+  for (std::size_t k = 1; k < r.size(); ++k) thick += r[k] / r[k - 1] > kMaxRowRatio;
+  if (2 * thick < static_cast<int>(r.size()) - 1) return std::nullopt;
+  PolarRowsPlan plan;
+  std::vector<double> ratios;
+  for (std::size_t k = 1; k < r.size(); ++k) {
+    const double q = r[k] / r[k - 1];
+    const int j = std::max(1, static_cast<int>(std::ceil(std::log(q) / std::log(kMaxRowRatio) - 1e-9)));
+    for (int i = 1; i <= j; ++i) {
+      plan.rows.push_back(i == j ? r[k] : r[k - 1] * std::pow(q, static_cast<double>(i) / j));
+      plan.layer.push_back(static_cast<int>(k) + 1);
+      ratios.push_back(std::pow(q, 1.0 / j));
+    }
+  }
+  // n: the most rows at 50°, then the best worst row.
+  double best_worst = -1;
+  int best_good = -1;
+  for (int n = 6; n <= 256; ++n) {
+    int good = 0;
+    double worst = 90;
+    for (double q : ratios) {
+      const double a = staggered_min_angle(n, q);
+      good += a >= 50, worst = std::min(worst, a);
+    }
+    if (good > best_good || (good == best_good && worst > best_worst)) best_good = good, best_worst = worst, plan.nodes = n;
+  }
+  plan.core_rings = std::max(1, static_cast<int>(std::lround(plan.nodes / 6.0)));
+  return plan;
+}
+
+double polar_rows_spacing(const PolarRowsPlan& plan, const ChamberLayers& layers, double d) {
+  const double core = layers.radii[0] / plan.core_rings;
+  return d <= layers.radii[0] ? core : std::max(core, 2 * M_PI * d / plan.nodes);
+}
+
 }  // namespace bicameral

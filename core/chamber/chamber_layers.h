@@ -27,6 +27,7 @@
 // that the spacing along each front is g.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -65,5 +66,31 @@ struct PolarQuadFit {
   double aspect = 1;  // tangential / radial side of that layer's quads
 };
 PolarQuadFit polar_quad_fit(const ChamberLayers& layers);
+
+// Triangle chambers whose layers thicken about as fast as their radius
+// (Fibonacci: radius ratios 2, 2, 1.75, 1.71, 1.67 per layer) cannot be one
+// row of fair triangles per layer: between two staggered circles of n nodes
+// the smallest angle stays under 50° for ratios above about 1.35. Such
+// layers are laid as rows: each layer k >= 2 split into rows of ratio at
+// most kMaxRowRatio, every row a circle of the same n nodes (staggered
+// rows of one count are similar triangles; a change of count is a seam),
+// inside layer 1 a hexagonal lattice of core_rings rings.
+inline constexpr double kMaxRowRatio = 1.35;
+
+struct PolarRowsPlan {
+  std::vector<double> rows;  // radii of the rows beyond layer 1, increasing, ending at r_N
+  std::vector<int> layer;    // #rows: the layer (2..N) each row closes
+  int nodes = 0;             // n, per row
+  int core_rings = 0;        // hexagonal rings inside r_1 (6·k nodes on ring k)
+};
+
+// @return the plan when at least half of the layers beyond the first are
+//         thicker than kMaxRowRatio allows (else the one-row-per-layer
+//         fronts of `sizes` stand), or nullopt.
+std::optional<PolarRowsPlan> polar_rows_plan(const ChamberLayers& layers);
+
+// The node spacing of a polar-rows chamber at distance d from its source:
+// the core lattice's r_1 / core_rings inside r_1, 2π·d / n beyond.
+double polar_rows_spacing(const PolarRowsPlan& plan, const ChamberLayers& layers, double d);
 
 }  // namespace bicameral

@@ -45,10 +45,13 @@ absl::StatusOr<std::unique_ptr<ChamberSizeField>> ChamberSizeField::create(const
       for (std::size_t k = 0; k < layers->sizes.size(); ++k)
         layers->sizes[k] = layers->radii[k] - (k > 0 ? layers->radii[k - 1] : 0.0);
     }
+    std::optional<PolarRowsPlan> rows = quads ? std::nullopt : polar_rows_plan(*layers);
     EdgeSizeLawParams p = vg.laws[i].params();
     // Outside R the law continues from the outermost front's spacing (for
     // polar rings, the rim's half chords).
-    p.local_size = polar ? M_PI * layers->radii.back() / kPolarQuadSectors : layers->sizes.back();
+    p.local_size = polar  ? M_PI * layers->radii.back() / kPolarQuadSectors
+                   : rows ? polar_rows_spacing(*rows, *layers, layers->radii.back())
+                          : layers->sizes.back();
     p.chamber_end_size.reset();
     auto law = EdgeSizeLaw::create(p);
     if (!law.ok()) return law.status();
@@ -56,6 +59,7 @@ absl::StatusOr<std::unique_ptr<ChamberSizeField>> ChamberSizeField::create(const
     layered->source = vg.sources[i].position;
     layered->radius = layers->radii.back();
     layered->polar = polar;
+    layered->rows = std::move(rows);
     layered->layers = *std::move(layers);
     f->laws_.push_back(*law);
     f->reach_.push_back(law->reaches_global_at());
@@ -75,6 +79,10 @@ double ChamberSizeField::size_at(const Vec3& p) const {
       const auto& r = l->layers.radii;
       const auto& s = l->layers.sizes;
       const std::size_t j = std::lower_bound(r.begin(), r.end(), d) - r.begin();
+      if (l->rows) {
+        combiner.add(polar_rows_spacing(*l->rows, l->layers, d));
+        continue;
+      }
       if (l->polar) {
         // Two rows of quads per layer, 2·sectors around: the geometric mean
         // of the radial and the tangential side (the core: r_1 / 2).

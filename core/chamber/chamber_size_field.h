@@ -7,13 +7,15 @@
 // spacing of its outermost front instead of from s_l, so the residual
 // grades away from the chamber's real edge length. Every other control
 // keeps its law; the controls combine as in SourceSizeField (finest wins).
-// In a quad face the sizes are the quads': R / N for even layers, and for
+// A triangle chamber laid as polar rows (chamber_layers.h) has their
+// spacing. In a quad face the sizes are the quads': R / N for even layers, and for
 // graded layers (polar rings, chamber_layers.h) the geometric mean of a
 // ring quad's radial and tangential side.
 // Used for the residual mesher and as the quality stage's target.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -39,6 +41,7 @@ class ChamberSizeField {
     double radius = 0;
     ChamberLayers layers;  // sizes: the front spacing (triangles), the quad side (even quad layers)
     bool polar = false;    // a quad face's graded chamber: polar rings of kPolarQuadSectors cells
+    std::optional<PolarRowsPlan> rows;  // a triangle chamber laid as polar rows
   };
   ChamberSizeField() = default;
 

@@ -154,6 +154,7 @@ absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
   }
   auto layers = chamber_layers(c);
   if (!layers.ok()) return layers.status();
+  if (const auto plan = polar_rows_plan(*layers)) return polar_rows_pattern(c, *layers, *plan);
   const int fronts = static_cast<int>(layers->radii.size());
   const ChamberRays rays(c, 6, layers->radii);
   return rows_pattern(rays, layers->sizes, fronts);

@@ -225,4 +225,102 @@ absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std:
   return out;
 }
 
+namespace {
+
+// Appends the nodes of `front` and the strip that zips it to `lower`;
+// @return the new front's node ids.
+std::vector<int> add_strip(ChamberTemplate& out, const std::vector<int>& lower, const std::vector<Vec2>& front,
+                           const Strip& strip, int layer) {
+  std::vector<int> upper;
+  for (const Vec2& p : front) {
+    TemplateNode n;
+    n.point = p;
+    out.nodes.push_back(n);
+    upper.push_back(static_cast<int>(out.nodes.size()) - 1);
+  }
+  const int p = static_cast<int>(lower.size());
+  for (const auto& t : strip.triangles) {
+    TemplateTriangle tt;
+    for (int v = 0; v < 3; ++v) tt.nodes[v] = t[v] < p ? lower[t[v]] : upper[t[v] - p];
+    tt.layer = layer;
+    out.triangles.push_back(tt);
+  }
+  return upper;
+}
+
+// The zip of lower (its points) and front, the front starting at its node
+// nearest in angle to lower's first.
+Strip zip_fronts(const std::vector<Vec2>& lower, const std::vector<Vec2>& front, const Vec2& S) {
+  std::vector<Vec2> pts = lower;
+  pts.insert(pts.end(), front.begin(), front.end());
+  const int p = static_cast<int>(lower.size()), q = static_cast<int>(front.size());
+  int upper_start = 0;
+  if (p > 1) {
+    const Vec2 d0 = lower[0] - S;
+    double best_cos = -2;
+    for (int j = 0; j < q; ++j) {
+      const Vec2 dj = front[j] - S;
+      const double cs = d0.dot(dj) / std::max(1e-300, d0.norm() * dj.norm());
+      if (cs > best_cos) best_cos = cs, upper_start = j;
+    }
+  }
+  return zip(pts, p, q, true, upper_start, S);
+}
+
+}  // namespace
+
+absl::StatusOr<ChamberTemplate> polar_rows_pattern(const LocalChamber& chamber, const ChamberLayers& layers,
+                                                   const PolarRowsPlan& plan) {
+  const std::size_t budget = 6 * static_cast<std::size_t>(plan.core_rings) * plan.core_rings +
+                             2 * static_cast<std::size_t>(plan.nodes) * plan.rows.size();
+  if (budget > kMaxTemplateTriangles)
+    return absl::ResourceExhaustedError(
+        absl::StrFormat("a chamber template would have more than %d triangles", kMaxTemplateTriangles));
+  const Vec2 S = chamber.source;
+  const double theta0 = std::atan2(chamber.direction.y(), chamber.direction.x());
+  ChamberTemplate out;
+  TemplateNode center;
+  center.point = S;
+  out.nodes.push_back(center);
+  out.center = 0;
+  std::vector<int> lower_ids{0};
+  std::vector<Vec2> lower{S};
+  auto append = [&](const std::vector<Vec2>& front, const Strip& strip, int layer) {
+    lower_ids = add_strip(out, lower_ids, front, strip, layer);
+    lower = front;
+  };
+  // Layer 1: the hexagonal lattice, ring k with 6k nodes on the hexagon of
+  // radius k·a (every triangle equilateral).
+  const double a = layers.radii[0] / plan.core_rings;
+  for (int k = 1; k <= plan.core_rings; ++k) {
+    std::vector<Vec2> ring;
+    for (int side = 0; side < 6; ++side) {
+      const double t0 = theta0 + side * M_PI / 3, t1 = t0 + M_PI / 3;
+      const Vec2 c0 = S + k * a * Vec2(std::cos(t0), std::sin(t0)), c1 = S + k * a * Vec2(std::cos(t1), std::sin(t1));
+      for (int i = 0; i < k; ++i) ring.push_back(c0 + (static_cast<double>(i) / k) * (c1 - c0));
+    }
+    const Strip strip = zip_fronts(lower, ring, S);
+    if (strip.score < 0) return absl::InternalError("polar rows: the hexagonal core did not zip");
+    append(ring, strip, 1);
+  }
+  // Rows: circles of n nodes, each at the phase whose strip scores best.
+  for (std::size_t i = 0; i < plan.rows.size(); ++i) {
+    std::vector<Vec2> best_front;
+    Strip best;
+    for (int ph = 0; ph < 8; ++ph) {
+      std::vector<Vec2> front;
+      for (int j = 0; j < plan.nodes; ++j) {
+        const double t = theta0 + 2 * M_PI * (j + ph / 8.0) / plan.nodes;
+        front.push_back(S + plan.rows[i] * Vec2(std::cos(t), std::sin(t)));
+      }
+      Strip strip = zip_fronts(lower, front, S);
+      if (strip.score > best.score) best = std::move(strip), best_front = std::move(front);
+    }
+    if (best.score < 0) break;  // cannot zip further: the template ends here
+    append(best_front, best, plan.layer[i]);
+  }
+  out.layers = out.triangles.empty() ? 0 : out.triangles.back().layer;
+  return out;
+}
+
 }  // namespace bicameral

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/chamber/chamber_layers.h"
 #include "core/chamber/local_chamber.h"
 #include "core/geom/min_angle.h"
 
@@ -79,6 +80,10 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
 // sizes[k - 1]: node spacing along front k.
 absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std::vector<double>& sizes, int fronts);
 
+// Layers too thick for one row each (chamber_layers.h): a hexagonal core
+// in layer 1, then the plan's rows of one node count.
+absl::StatusOr<ChamberTemplate> polar_rows_pattern(const LocalChamber& chamber, const ChamberLayers& layers,
+                                                   const PolarRowsPlan& plan);
 // rays: closed, an even sector count (kPolarQuadSectors), the layer radii.
 absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int fronts);
 

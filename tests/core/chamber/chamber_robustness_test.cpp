@@ -38,6 +38,15 @@ TEST(ChamberRobustness, PseudoRandomSourcesKeepEveryFaceValid) {
         c.location = Vec3(0.1 * w + 0.8 * w * u(rng), u(rng) < 0.5 ? 0 : h, 0);
       }
       if (u(rng) < 0.2) c.chamber_end_size = size * (0.5 + 2 * u(rng));
+      if (kind == 0 && u(rng) < 0.25) {  // layers as polar rows (chamber_layers.h)
+        c.chamber_end_size = 0;
+        c.layer_function = LayerFunction::kFibonacci;
+        c.layer_count = 4 + static_cast<int>(4 * u(rng));
+      }
+      // Two face points at one place are refused (resolve_sources).
+      for (const LocalControl& o : controls)
+        if (o.kind == SourceKind::kFacePoint && c.kind == SourceKind::kFacePoint && (o.location - c.location).norm() < 2)
+          c.location.y() += c.location.y() < h / 2 ? 3 : -3;
       controls.push_back(c);
     }
     const double global_size = 4 + 4 * u(rng);

@@ -201,21 +201,30 @@ TEST(LocalChambers, FibonacciLayersEndAtR) {
   LocalChamber lc;
   lc.radius = 10, lc.size = 0.5, lc.layer_function = LayerFunction::kFibonacci, lc.layer_count = 6;
   const ChamberLayers layers = *chamber_layers(lc);
-  // Target: the spacing of the fronts around the edge's radius.
-  auto target = [&](const Vec3& p) {
-    const double d = (p - Vec3(50, 50, 0)).norm();
-    std::size_t k = 0;
-    while (k + 1 < layers.radii.size() && layers.radii[k] < d) ++k;
-    return layers.sizes[k];
-  };
+  // Laid as rows (chamber_layers.h): layers 2..6 in 2, 3, 2, 2, 2 rows of
+  // ratio at most 1.35, 20 nodes each, inside r_1 a hexagonal core.
+  const auto plan = polar_rows_plan(layers);
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(plan->nodes, 20);
+  EXPECT_EQ(plan->core_rings, 3);
+  EXPECT_EQ(plan->rows.size(), 12u);
+  // Target: the rows' spacing at the edge's radius.
+  auto target = [&](const Vec3& p) { return polar_rows_spacing(*plan, layers, (p - Vec3(50, 50, 0)).norm()); };
   const ChamberStats s = chamber_stats(m.faces[0].mesh, {50, 50, 0}, target);
   std::printf("[chamber] fibonacci  %s\n", describe(s).c_str());
   testing::maybe_write_svg(m.faces[0].mesh, "fibonacci", {38, 38}, {62, 62});
+  // The targets. One row per layer (Fibonacci layers are ~1.7 times
+  // thicker each) had 65% at 50°.
   EXPECT_GE(s.min_angle, 30.0);
-  // Below the 0.95: consecutive Fibonacci layers are ~1.7 times
-  // thicker, and one row of triangles per layer cannot keep all angles >= 50°
-  // across that jump (see the report). Measured 0.65.
-  EXPECT_GE(s.share_50, 0.55);
+  EXPECT_GE(s.share_50, 0.95);
+  EXPECT_GE(s.share_length, 0.95);
+  // Every layer radius is a front: some chamber node on each.
+  const FaceMesh& f = m.faces[0].mesh;
+  for (double r : layers.radii) {
+    bool on = false;
+    for (std::size_t i = 0; i < f.nodes.size() && !on; ++i) on = std::abs((f.nodes[i] - Vec3(50, 50, 0)).norm() - r) < 1e-6;
+    EXPECT_TRUE(on) << "no node on the front of radius " << r;
+  }
   // The outermost front is the last layer radius, within its thickness (4).
   EXPECT_GE(s.outer_min, 10 - 4);
   EXPECT_LE(s.outer_max, 10 + 4);
