@@ -15,20 +15,17 @@ TEST(ChamberRobustness, PseudoRandomSourcesKeepEveryFaceValid) {
   const Surface plate = testing::sample("plate.msh"), hole = testing::sample("plate_hole.msh");
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> u(0, 1);
-  const int trials = std::getenv("BICAMERAL_CHAMBER_TRIALS") ? std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIALS")) : 40;
-  for (int trial = 0; trial < trials; ++trial) {
-    const bool on_hole = trial % 2 == 1;
-    const Surface& s = on_hole ? hole : plate;
-    const double w = on_hole ? 120 : 100, h = on_hole ? 80 : 100;
+  for (int trial = 0; trial < testing::trial_count(40); ++trial) {
+    const testing::TrialPart part = testing::trial_part(trial);
+    const Surface& s = part.on_hole ? hole : plate;
+    const double w = part.width, h = part.height;
     std::vector<LocalControl> controls;
     const int n = 1 + trial % 4;
     for (int i = 0; i < n; ++i) {
       const double size = 0.3 + 1.2 * u(rng), radius = size * (4 + 12 * u(rng));
       const int kind = static_cast<int>(u(rng) * 3);
-      Vec3 at(u(rng) * w, u(rng) * h, 0);
-      if (on_hole && (at - Vec3(60, 40, 0)).norm() < 16) at = Vec3(60 + 17, 40, 0);
       // A face point within half its size of the boundary is refused (resolve_sources).
-      at = Vec3(std::clamp(at.x(), size, w - size), std::clamp(at.y(), size, h - size), 0);
+      const Vec3 at = testing::random_face_point([&] { return u(rng); }, part, size);
       LocalControl c = testing::control(SourceKind::kFacePoint, at, size, radius);
       if (kind == 1) {  // a corner
         c.kind = SourceKind::kFaceVertex;
@@ -51,8 +48,8 @@ TEST(ChamberRobustness, PseudoRandomSourcesKeepEveryFaceValid) {
     }
     const double global_size = 4 + 4 * u(rng);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    if (std::getenv("BICAMERAL_CHAMBER_TRIAL") && trial != std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIAL"))) continue;
-    if (std::getenv("BICAMERAL_CHAMBER_TRIAL"))
+    if (testing::skip_trial(trial)) continue;
+    if (testing::one_trial())
       for (const auto& c : controls)
         std::printf("kind %d at (%g, %g) size %g radius %g end %g, s_g %g\n", static_cast<int>(c.kind), c.location.x(),
                     c.location.y(), c.local_size, c.radius, c.chamber_end_size, global_size);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -162,6 +163,37 @@ inline std::string describe(const ChamberStats& s) {
                 "[%.3f, %.3f], reach %.3f",
                 s.elements, s.min_angle, s.share_50, s.edges, s.share_length, s.outer_min, s.outer_max, s.reach);
   return buf;
+}
+
+// Pseudo-random chamber trials (chamber_robustness_test, quad_chambers_test).
+// BICAMERAL_CHAMBER_TRIALS sets how many; BICAMERAL_CHAMBER_TRIAL=K runs
+// only trial K (the others are still drawn, so K is the same case) and
+// prints its controls. Odd trials use the holed plate (120 x 80, hole of
+// radius 15 at (60, 40)), even ones the plate (100 x 100).
+struct TrialPart {
+  bool on_hole = false;
+  double width = 100, height = 100;
+};
+inline TrialPart trial_part(int trial) {
+  TrialPart p;
+  p.on_hole = trial % 2 == 1;
+  if (p.on_hole) p.width = 120, p.height = 80;
+  return p;
+}
+inline int trial_count(int fallback) {
+  const char* n = std::getenv("BICAMERAL_CHAMBER_TRIALS");
+  return n ? std::atoi(n) : fallback;
+}
+inline bool one_trial() { return std::getenv("BICAMERAL_CHAMBER_TRIAL") != nullptr; }
+inline bool skip_trial(int trial) { return one_trial() && trial != std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIAL")); }
+// A point drawn over the part (two draws of u), moved out of the hole and at
+// least `margin` inside the boundary.
+template <class Draw>
+Vec3 random_face_point(Draw&& u, const TrialPart& part, double margin) {
+  const double x = u(), y = u();
+  Vec3 at(x * part.width, y * part.height, 0);
+  if (part.on_hole && (at - Vec3(60, 40, 0)).norm() < 16) at = Vec3(60 + 17, 40, 0);
+  return Vec3(std::clamp(at.x(), margin, part.width - margin), std::clamp(at.y(), margin, part.height - margin), 0);
 }
 
 // The area enclosed by a face's discretized boundary loops (holes

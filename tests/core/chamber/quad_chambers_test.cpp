@@ -225,19 +225,15 @@ TEST(QuadChambers, PseudoRandomPolarChambersKeepEveryFaceValid) {
   const Surface plate = testing::sample("plate.msh"), hole = testing::sample("plate_hole.msh");
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> u(0, 1);
-  const int trials = std::getenv("BICAMERAL_CHAMBER_TRIALS") ? std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIALS")) : 24;
-  for (int trial = 0; trial < trials; ++trial) {
-    const bool on_hole = trial % 2 == 1;
-    const double w = on_hole ? 120 : 100, h = on_hole ? 80 : 100;
+  for (int trial = 0; trial < testing::trial_count(24); ++trial) {
+    const testing::TrialPart part = testing::trial_part(trial);
     std::vector<LocalControl> controls;
     for (int i = 0; i < 1 + trial % 3; ++i) {
       const double radius = 4 + 10 * u(rng);
-      Vec3 at(u(rng) * w, u(rng) * h, 0);
-      if (on_hole && (at - Vec3(60, 40, 0)).norm() < 16) at = Vec3(60 + 17, 40, 0);
-      at = Vec3(std::clamp(at.x(), 1.0, w - 1.0), std::clamp(at.y(), 1.0, h - 1.0), 0);
+      Vec3 at = testing::random_face_point([&] { return u(rng); }, part, 1.0);
       // Two face points at one place are refused (resolve_sources).
       for (const LocalControl& o : controls)
-        if ((o.location - at).norm() < 1) at.y() += at.y() < h / 2 ? 3 : -3;
+        if ((o.location - at).norm() < 1) at.y() += at.y() < part.height / 2 ? 3 : -3;
       LocalControl c = control(SourceKind::kFacePoint, at, 0.5, radius);
       if (u(rng) < 0.7) {
         c.layer_function = LayerFunction::kFibonacci;
@@ -251,16 +247,15 @@ TEST(QuadChambers, PseudoRandomPolarChambersKeepEveryFaceValid) {
     }
     const double global_size = 4 + 4 * u(rng);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    if (std::getenv("BICAMERAL_CHAMBER_TRIAL") && trial != std::atoi(std::getenv("BICAMERAL_CHAMBER_TRIAL"))) continue;
-    if (std::getenv("BICAMERAL_CHAMBER_TRIAL"))
-      for (const auto& c : controls)
-      {
+    if (testing::skip_trial(trial)) continue;
+    if (testing::one_trial())
+      for (const auto& c : controls) {
         std::printf("at (%g, %g) radius %g, layers %d, count %d, s_g %g, radii", c.location.x(), c.location.y(),
                     c.radius, static_cast<int>(c.layer_function), c.layer_count, global_size);
         for (double r : c.layer_radii) std::printf(" %g", r);
         std::printf("\n");
       }
-    const Surface& surface = on_hole ? hole : plate;
+    const Surface& surface = part.on_hole ? hole : plate;
     auto m = testing::run(surface, global_size, controls, ElementType::kQuad);
     ASSERT_EQ(m.faces.size(), 1u);
     const FaceResult& r = m.faces[0];
@@ -286,7 +281,7 @@ TEST(QuadChambers, PseudoRandomPolarChambersKeepEveryFaceValid) {
     EXPECT_GT(once, 0);
     const QuadChamberStats s = quad_chamber_stats(f, 1.0);
     EXPECT_GE(s.min_sj, 0.5);
-    if (std::getenv("BICAMERAL_CHAMBER_TRIAL"))
+    if (testing::one_trial())
       for (std::size_t e = 0; e < f.element_count(); ++e) {
         if (f.zones[e] != Zone::kChamber) continue;
         std::printf("chamber quad");
