@@ -140,10 +140,13 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber) {
 PolarQuadFit polar_quad_fit(const ChamberLayers& layers) {
   PolarQuadFit fit;
   for (std::size_t k = 1; k < layers.radii.size(); ++k) {
-    const double t = layers.radii[k] - layers.radii[k - 1], mid = 0.5 * (layers.radii[k] + layers.radii[k - 1]);
-    const double aspect = (2 * M_PI * mid / (2 * kPolarQuadSectors)) / (0.5 * t);
-    if (fit.layer == 0 || std::abs(std::log(aspect)) > std::abs(std::log(fit.aspect)))
-      fit = {static_cast<int>(k) + 1, aspect};
+    const double t = layers.radii[k] - layers.radii[k - 1];
+    // The ring's quads at its inner and at its outer front.
+    for (double r : {layers.radii[k - 1], layers.radii[k]}) {
+      const double aspect = (2 * M_PI * r / (2 * kPolarQuadSectors)) / (0.5 * t);
+      if (fit.layer == 0 || std::abs(std::log(aspect)) > std::abs(std::log(fit.aspect)))
+        fit = {static_cast<int>(k) + 1, aspect};
+    }
   }
   return fit;
 }

@@ -54,16 +54,19 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber);
 
 // Graded quad chambers lay their layers as polar rings of kPolarQuadSectors
 // cells (template_patterns.h), each cell split into 2 x 2 quads: the quads
-// of layer k >= 2 have a tangential side 2π·r_mid / (2·sectors) and a radial
-// side t_k / 2. That fits layers that thicken about as fast as they widen
-// (Fibonacci: aspect 1.18 to 1.57), not a ramp out to a large R, whose outer
-// quads would be several times wider than thick.
+// of layer k >= 2 have a tangential side 2π·r / (2·sectors) at its fronts
+// r = r_{k-1}, r_k and a radial side t_k / 2. That fits layers that thicken
+// about as fast as they widen (Fibonacci: aspect 0.79 to 1.96), not a ramp
+// out to a large R, whose outer quads would be several times wider than
+// thick, nor one layer spanning a radius ratio of 4.
 inline constexpr int kPolarQuadSectors = 8;
-inline constexpr double kPolarQuadMaxAspect = 2.0;
+// Bound on aspect and 1 / aspect: 2.1 takes Fibonacci of any length (the
+// outer front tends to 2π / (16·(1 - 1/φ)/2) = 2.06).
+inline constexpr double kPolarQuadMaxAspect = 2.1;
 
 struct PolarQuadFit {
   int layer = 0;      // 1-based layer whose quads are farthest from square (0: none beyond the core)
-  double aspect = 1;  // tangential / radial side of that layer's quads
+  double aspect = 1;  // tangential / radial side of that layer's quads at one of its fronts
 };
 PolarQuadFit polar_quad_fit(const ChamberLayers& layers);
 

@@ -66,9 +66,9 @@ absl::Status check_implemented(const SizingRequest& sizing) {
       if (std::abs(std::log(fit.aspect)) > std::log(kPolarQuadMaxAspect))
         return absl::UnimplementedError(absl::StrFormat(
             "%s.layers / size_function: a graded quad chamber is laid as polar rings of %d cells, and layer %d "
-            "would give quads %.2f times as wide as thick (at most %g is built); layers that thicken about as "
+            "would give quads %.2f times as wide as thick (%.2f to %g are built); layers that thicken about as "
             "fast as their radius fit (Fibonacci), or use layers.count for square layers",
-            path, kPolarQuadSectors, fit.layer, fit.aspect, kPolarQuadMaxAspect));
+            path, kPolarQuadSectors, fit.layer, fit.aspect, 1 / kPolarQuadMaxAspect, kPolarQuadMaxAspect));
       continue;  // graded: its layer count is the layer function's, not the even count below
     }
     if (sizing.element_type == ElementType::kQuad && c.layer_count % 2 != 0)

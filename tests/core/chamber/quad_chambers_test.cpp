@@ -216,6 +216,22 @@ TEST(QuadChambers, FibonacciLayersArePolarRings) {
         << "no node on the front of radius " << r;
 }
 
+// Any Fibonacci count fits the rings (the outer front tends to aspect 2.06).
+TEST(QuadChambers, FibonacciOfAnyLayerCountMeetsTheTargets) {
+  for (int n : {4, 8, 12}) {
+    LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
+    c.layer_function = LayerFunction::kFibonacci;
+    c.layer_count = n;
+    auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+    ASSERT_EQ(m.faces.size(), 1u) << n << " layers";
+    const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+    EXPECT_EQ(s.quads, 16u + 32u * (n - 1)) << n << " layers";  // every ring kept
+    EXPECT_GE(s.share_09, 0.95) << n << " layers";
+    EXPECT_GE(s.min_sj, 0.5) << n << " layers";
+    EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75) << n << " layers";
+  }
+}
+
 // Fibonacci and explicit-radius quad chambers anywhere on the plate and the
 // holed plate, alone or several at once, truncated by the boundary, the
 // hole and each other: every face is all quads, tiles its polygon with each
@@ -300,6 +316,13 @@ TEST(QuadChambers, GradedLayersPolarRingsDoNotFitAreUnimplementedNamingTheField)
   EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers"), std::string::npos) << st;
   EXPECT_NE(st.message().find("wide as thick"), std::string::npos) << st;
+  // A size function from 0.5 to 2 over R = 5: the layers stay thinner than
+  // the rings are wide apart (its second layer's quads 0.47 as wide as thick).
+  LocalControl g = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
+  g.chamber_end_size = 2;
+  st = prepare_plate(g, ElementType::kQuad);
+  EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
+  EXPECT_NE(st.message().find("sizing.local_controls[0].layers / size_function"), std::string::npos) << st;
   // Fibonacci in a square zone, and at an edge source (size function).
   c.layer_function = LayerFunction::kFibonacci;
   c.layer_count = 6;
