@@ -103,6 +103,25 @@ Strip zip(const std::vector<Vec2>& pts, int p, int q, bool closed, int upper_sta
   return out;
 }
 
+// The zip of lower (its points) and front, the front starting at its node
+// nearest in angle to lower's first.
+Strip zip_fronts(const std::vector<Vec2>& lower, const std::vector<Vec2>& front, const Vec2& S) {
+  std::vector<Vec2> pts = lower;
+  pts.insert(pts.end(), front.begin(), front.end());
+  const int p = static_cast<int>(lower.size()), q = static_cast<int>(front.size());
+  int upper_start = 0;
+  if (p > 1) {
+    const Vec2 d0 = lower[0] - S;
+    double best_cos = -2;
+    for (int j = 0; j < q; ++j) {
+      const Vec2 dj = front[j] - S;
+      const double cs = d0.dot(dj) / std::max(1e-300, d0.norm() * dj.norm());
+      if (cs > best_cos) best_cos = cs, upper_start = j;
+    }
+  }
+  return zip(pts, p, q, true, upper_start, S);
+}
+
 // Points of an open front: n segments spread by arc length over the ray polygon.
 std::vector<Vec2> open_front(const ChamberRays& rays, int k, int n) {
   std::vector<Vec2> poly;
@@ -137,7 +156,6 @@ std::vector<Vec2> closed_front(const ChamberRays& rays, int k, int n, double pha
 struct Candidate {
   std::vector<Vec2> front;
   Strip strip;
-  int upper_start = 0;
 };
 
 // The best next front over the candidate counts (and phases when closed).
@@ -158,20 +176,13 @@ Candidate best_front(const ChamberRays& rays, int k, double size, const std::vec
     for (int ph = 0; ph < (closed && !first ? 4 : 1); ++ph) {
       Candidate c;
       c.front = closed ? closed_front(rays, k, first ? 6 : n, 0.25 * ph) : open_front(rays, k, n);
-      std::vector<Vec2> pts = lower;
-      pts.insert(pts.end(), c.front.begin(), c.front.end());
-      const int p = static_cast<int>(lower.size()), q = static_cast<int>(c.front.size());
       if (closed) {
-        // Start the upper ring at its node nearest in angle to lower node 0.
-        const Vec2 d0 = lower[0] - S;
-        double best_cos = -2;
-        for (int j = 0; j < q; ++j) {
-          const Vec2 dj = c.front[j] - S;
-          const double cs = d0.dot(dj) / std::max(1e-300, d0.norm() * dj.norm());
-          if (p > 1 && cs > best_cos) best_cos = cs, c.upper_start = j;
-        }
+        c.strip = zip_fronts(lower, c.front, S);
+      } else {
+        std::vector<Vec2> pts = lower;
+        pts.insert(pts.end(), c.front.begin(), c.front.end());
+        c.strip = zip(pts, static_cast<int>(lower.size()), static_cast<int>(c.front.size()), false, 0, S);
       }
-      c.strip = zip(pts, p, q, closed, c.upper_start, S);
       if (c.strip.score > best.strip.score) best = std::move(c);
       if (first) break;
     }
@@ -246,25 +257,6 @@ std::vector<int> add_strip(ChamberTemplate& out, const std::vector<int>& lower, 
     out.triangles.push_back(tt);
   }
   return upper;
-}
-
-// The zip of lower (its points) and front, the front starting at its node
-// nearest in angle to lower's first.
-Strip zip_fronts(const std::vector<Vec2>& lower, const std::vector<Vec2>& front, const Vec2& S) {
-  std::vector<Vec2> pts = lower;
-  pts.insert(pts.end(), front.begin(), front.end());
-  const int p = static_cast<int>(lower.size()), q = static_cast<int>(front.size());
-  int upper_start = 0;
-  if (p > 1) {
-    const Vec2 d0 = lower[0] - S;
-    double best_cos = -2;
-    for (int j = 0; j < q; ++j) {
-      const Vec2 dj = front[j] - S;
-      const double cs = d0.dot(dj) / std::max(1e-300, d0.norm() * dj.norm());
-      if (cs > best_cos) best_cos = cs, upper_start = j;
-    }
-  }
-  return zip(pts, p, q, true, upper_start, S);
 }
 
 }  // namespace
