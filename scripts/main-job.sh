@@ -35,4 +35,22 @@ for c in "${cases[@]}"; do
     --global-size "$size" --element tri \
     -o "$out/$part.msh" --vtk "$out/$part.vtk" --report "$out/$part.report.json" --request-id "main-$part"
 done
-echo "meshes (MSH 4.1, VTK) and reports (JSON) are in $out"
+# Local chambers: cases of tests/data/README.md, each with a picture.
+#   name  element  global size  controls
+chambers=(
+  "plate_fig19 tri 8 vertex@100,0,0:size=0.5,radius=5"
+  "plate_colliding quad 8 face@40,50,0:size=0.5,radius=5 face@52,50,0:size=0.5,radius=5"
+  "plate_fibonacci quad 8 face@50,50,0:size=0.5,radius=10,layers=fibonacci:6"
+)
+for c in "${chambers[@]}"; do
+  set -- $c
+  name=$1 element=$2 size=$3
+  shift 3
+  locals=()
+  for spec in "$@"; do locals+=(--local "$spec"); done
+  "$build/client/bicameral" mesh "$root/tests/data/plate.msh" --server "127.0.0.1:$port" \
+    --global-size "$size" --element "$element" "${locals[@]}" \
+    -o "$out/$name.msh" --report "$out/$name.report.json" --png "$out/$name.png" --view 0,0,1 \
+    --request-id "main-$name"
+done
+echo "meshes (MSH 4.1, VTK), reports (JSON) and chamber pictures (PNG) are in $out"
