@@ -137,18 +137,36 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber) {
   return out;
 }
 
-PolarQuadFit polar_quad_fit(const ChamberLayers& layers) {
-  PolarQuadFit fit;
+absl::Status check_polar_quad_fit(const ChamberLayers& layers) {
+  int worst_layer = 0;
+  double worst = 1;  // tangential / radial side
   for (std::size_t k = 1; k < layers.radii.size(); ++k) {
     const double t = layers.radii[k] - layers.radii[k - 1];
     // The ring's quads at its inner and at its outer front.
     for (double r : {layers.radii[k - 1], layers.radii[k]}) {
       const double aspect = (2 * M_PI * r / (2 * kPolarQuadSectors)) / (0.5 * t);
-      if (fit.layer == 0 || std::abs(std::log(aspect)) > std::abs(std::log(fit.aspect)))
-        fit = {static_cast<int>(k) + 1, aspect};
+      if (worst_layer == 0 || std::abs(std::log(aspect)) > std::abs(std::log(worst)))
+        worst_layer = static_cast<int>(k) + 1, worst = aspect;
     }
   }
-  return fit;
+  if (std::abs(std::log(worst)) <= std::log(kPolarQuadMaxAspect)) return absl::OkStatus();
+  return absl::UnimplementedError(absl::StrFormat(
+      "a graded quad chamber is laid as polar rings of %d cells, and layer %d would give quads %.2f times as "
+      "wide as thick (%.2f to %g are built); layers that thicken about as fast as their radius fit (Fibonacci), "
+      "or use layers.count for square layers",
+      kPolarQuadSectors, worst_layer, worst, 1 / kPolarQuadMaxAspect, kPolarQuadMaxAspect));
+}
+
+absl::StatusOr<ChamberLayers> control_layers(const LocalControl& control, ElementType element) {
+  const double scale = element == ElementType::kQuad ? 2.0 : 1.0;
+  LocalChamber c;
+  c.radius = control.radius;
+  c.size = scale * control.local_size;
+  c.end_size = scale * control.chamber_end_size;
+  c.layer_function = control.layer_function;
+  c.layer_count = control.layer_count;
+  c.layer_radii = control.layer_radii;
+  return chamber_layers(c);
 }
 
 namespace {

@@ -52,6 +52,17 @@ inline constexpr int kMaxChamberLayers = 100000;
 //         would be needed.
 absl::StatusOr<ChamberLayers> chamber_layers(const LocalChamber& chamber);
 
+// Layers graded by a layer function or a chamber size function g(r), as
+// opposed to the even lattice of s_l (or R / N).
+inline bool graded_layers(LayerFunction function, double end_size) {
+  return function != LayerFunction::kConstant || end_size > 0;
+}
+
+// The layers a face lays for a face-point control, in model units: a quad
+// face lays its chambers at twice the size (each cell splits into 2 x 2
+// quads), so its s_l and g(R) are doubled, as mesh_face does.
+absl::StatusOr<ChamberLayers> control_layers(const LocalControl& control, ElementType element);
+
 // Graded quad chambers lay their layers as polar rings of kPolarQuadSectors
 // cells (template_patterns.h), each cell split into 2 x 2 quads: the quads
 // of layer k >= 2 have a tangential side 2π·r / (2·sectors) at its fronts
@@ -64,11 +75,10 @@ inline constexpr int kPolarQuadSectors = 8;
 // outer front tends to 2π / (16·(1 - 1/φ)/2) = 2.06).
 inline constexpr double kPolarQuadMaxAspect = 2.1;
 
-struct PolarQuadFit {
-  int layer = 0;      // 1-based layer whose quads are farthest from square (0: none beyond the core)
-  double aspect = 1;  // tangential / radial side of that layer's quads at one of its fronts
-};
-PolarQuadFit polar_quad_fit(const ChamberLayers& layers);
+// OK when every ring's quads, at both of its fronts, are within
+// kPolarQuadMaxAspect of square; else Unimplemented naming the layer and
+// the aspect it would have.
+absl::Status check_polar_quad_fit(const ChamberLayers& layers);
 
 // Triangle chambers whose layers thicken about as fast as their radius
 // (Fibonacci: radius ratios 2, 2, 1.75, 1.71, 1.67 per layer) cannot be one

@@ -28,18 +28,11 @@ absl::StatusOr<std::unique_ptr<ChamberSizeField>> ChamberSizeField::create(const
       f->reach_.push_back(vg.laws[i].reaches_global_at());
       continue;
     }
-    // A quad face lays its chambers at twice the size (mesh_face.cpp): even
-    // layers as squares of side R / N, graded ones as polar rings.
+    // A quad face lays even layers as squares of side R / N, graded ones as
+    // polar rings.
     const bool quads = sizing.element_type == ElementType::kQuad;
-    const bool polar = quads && (c.layer_function != LayerFunction::kConstant || c.chamber_end_size > 0);
-    LocalChamber lc;
-    lc.radius = c.radius;
-    lc.size = polar ? 2 * c.local_size : c.local_size;
-    lc.end_size = polar ? 2 * c.chamber_end_size : c.chamber_end_size;
-    lc.layer_function = c.layer_function;
-    lc.layer_count = c.layer_count;
-    lc.layer_radii = c.layer_radii;
-    auto layers = chamber_layers(lc);
+    const bool polar = quads && graded_layers(c.layer_function, c.chamber_end_size);
+    auto layers = control_layers(c, sizing.element_type);
     if (!layers.ok()) return layers.status();
     if (quads && !polar) {
       for (std::size_t k = 0; k < layers->sizes.size(); ++k)

@@ -123,17 +123,14 @@ int add_ray_node(const ChamberRays& rays, int r, int k, ChamberTemplate& out) {
 namespace {
 
 absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
-  const bool lattice = c.layer_function == LayerFunction::kConstant && c.end_size <= 0;
+  const bool lattice = !graded_layers(c.layer_function, c.end_size);
   if (laid_as_polar_rings(c)) {
     // Graded quad chamber: polar rings on the layer radii (prepare_surface
     // refused graded right-triangle chambers in triangle faces, and layers
     // that polar rings do not fit).
     auto layers = chamber_layers(c);
     if (!layers.ok()) return layers.status();
-    const PolarQuadFit fit = polar_quad_fit(*layers);
-    if (std::abs(std::log(fit.aspect)) > std::log(kPolarQuadMaxAspect))
-      return absl::UnimplementedError(absl::StrFormat(
-          "graded quad chamber: layer %d would be laid as quads of aspect %.2f", fit.layer, fit.aspect));
+    if (absl::Status fit = check_polar_quad_fit(*layers); !fit.ok()) return fit;
     const ChamberRays rays(c, kPolarQuadSectors, layers->radii);
     return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
   }
@@ -218,8 +215,8 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
 }  // namespace
 
 bool laid_as_polar_rings(const LocalChamber& c) {
-  const bool graded = c.layer_function != LayerFunction::kConstant || c.end_size > 0;
-  return graded && c.triangle_shape == TriangleShape::kRight && c.kind == SourceKind::kFacePoint;
+  return graded_layers(c.layer_function, c.end_size) && c.triangle_shape == TriangleShape::kRight &&
+         c.kind == SourceKind::kFacePoint;
 }
 
 absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,

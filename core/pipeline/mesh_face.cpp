@@ -476,9 +476,8 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   // do not fit).
   for (LocalChamber& c : chambers) {
     c.size *= factor, c.end_size *= factor;
-    const bool graded = c.layer_function != LayerFunction::kConstant || c.end_size > 0;
     if (quads) c.triangle_shape = TriangleShape::kRight;
-    if (quads && !graded) c.layer_count /= 2;  // even: prepare_surface checked
+    if (quads && !graded_layers(c.layer_function, c.end_size)) c.layer_count /= 2;  // even: prepare_surface checked
   }
   // Layered chambers bring their own spacing (nullptr when there are none).
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<ChamberSizeField> layered,

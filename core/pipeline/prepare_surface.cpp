@@ -42,7 +42,7 @@ absl::Status check_implemented(const SizingRequest& sizing) {
           absl::StrFormat("%s.transition_layers is not implemented yet (quad transition rows beyond R)", path));
     // Right-triangle lattices (every quad chamber, and triangle chambers on
     // request) are evenly spaced: R / layer_count, or s_l.
-    const bool graded = c.layer_function != LayerFunction::kConstant || c.chamber_end_size > 0;
+    const bool graded = graded_layers(c.layer_function, c.chamber_end_size);
     const bool quads = sizing.element_type == ElementType::kQuad;
     if (graded && !quads && c.triangle_shape == TriangleShape::kRight)
       return absl::UnimplementedError(absl::StrFormat(
@@ -55,20 +55,11 @@ absl::Status check_implemented(const SizingRequest& sizing) {
             "%s.layers / size_function: graded quad chambers are built about face points in a circle zone only "
             "(polar rings), not yet at vertex or edge sources or in a square zone",
             path));
-      // The quad face lays its chambers at twice the size (mesh_face.cpp).
-      LocalChamber probe;
-      probe.radius = c.radius, probe.size = 2 * c.local_size, probe.end_size = 2 * c.chamber_end_size;
-      probe.layer_function = c.layer_function, probe.layer_count = c.layer_count, probe.layer_radii = c.layer_radii;
-      auto layers = chamber_layers(probe);
+      auto layers = control_layers(c, sizing.element_type);
       if (!layers.ok())
         return absl::Status(layers.status().code(), absl::StrFormat("%s.layers: %s", path, layers.status().message()));
-      const PolarQuadFit fit = polar_quad_fit(*layers);
-      if (std::abs(std::log(fit.aspect)) > std::log(kPolarQuadMaxAspect))
-        return absl::UnimplementedError(absl::StrFormat(
-            "%s.layers / size_function: a graded quad chamber is laid as polar rings of %d cells, and layer %d "
-            "would give quads %.2f times as wide as thick (%.2f to %g are built); layers that thicken about as "
-            "fast as their radius fit (Fibonacci), or use layers.count for square layers",
-            path, kPolarQuadSectors, fit.layer, fit.aspect, 1 / kPolarQuadMaxAspect, kPolarQuadMaxAspect));
+      if (absl::Status fit = check_polar_quad_fit(*layers); !fit.ok())
+        return absl::UnimplementedError(absl::StrFormat("%s.layers / size_function: %s", path, fit.message()));
       continue;  // graded: its layer count is the layer function's, not the even count below
     }
     if (sizing.element_type == ElementType::kQuad && c.layer_count % 2 != 0)
