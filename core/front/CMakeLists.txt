@@ -4,6 +4,7 @@
 # tri_mesh2.h and size_field.h).
 add_library(bicameral_front STATIC
   constrained_delaunay.cpp
+  cross_field.cpp
   frontal_insertion.cpp
   mesh_planar_domain.cpp
   refine_shapes.cpp

@@ -49,6 +49,7 @@ class FrontalRefiner {
   void push_if_active(int t);
   void accept(int t);  // abandon: accept without a point, activate neighbours
   bool new_point(int t, Vec2* p) const;
+  void right_angled_point(const Vec2& pa, const Vec2& pb, const Vec2& nrm, double h, const Vec2& cc, Vec2* p) const;
   absl::Status step(const HeapEntry& e);
 
   Triangulation& tri_;
@@ -148,8 +149,32 @@ bool FrontalRefiner::new_point(int t, Vec2* p) const {
     if (h2 > 0.0 && std::isfinite(h2)) h = 0.5 * (h + h2);
     const double d = std::min(kSqrt3Half * h, q);
     *p = mid + d * nrm;
+    if (opt_.cross != nullptr) right_angled_point(pa, pb, nrm, h, cc, p);
   }
   return best_q > 0.0;
+}
+
+// The right-angled point on front edge (pa, pb), nrm pointing into the
+// triangle whose circumcentre is cc: the edge runs mostly along one axis of
+// the cross at its midpoint, the new leg rises along the other axis (into
+// the triangle) from the endpoint lower along it, h long, so that the
+// triangle is right isosceles when the edge is on size and aligned, and
+// completes the square's corner when the edge is a diagonal. The leg is
+// shortened to stay inside the circumcircle (so the triangle is in the
+// point's cavity); where that leaves under half of h, *p keeps the
+// equilateral point.
+void FrontalRefiner::right_angled_point(const Vec2& pa, const Vec2& pb, const Vec2& nrm, double h, const Vec2& cc,
+                                        Vec2* p) const {
+  const Vec2 u = opt_.cross->axis_at(0.5 * (pa + pb));
+  const Vec2 v(-u.y(), u.x());
+  const Vec2 ab = pb - pa;
+  Vec2 leg = std::fabs(ab.dot(u)) >= std::fabs(ab.dot(v)) ? v : u;
+  if (leg.dot(nrm) < 0) leg = -leg;
+  const Vec2& foot = pa.dot(leg) <= pb.dot(leg) ? pa : pb;
+  // The ray foot + t leg leaves the circumcircle (through foot) at t = 2 (cc - foot) . leg.
+  const double exit = 2.0 * (cc - foot).dot(leg);
+  const double d = std::min(h, 0.9 * exit);
+  if (d >= 0.5 * h) *p = foot + d * leg;
 }
 
 absl::Status FrontalRefiner::step(const HeapEntry& e) {

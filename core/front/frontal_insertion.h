@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "core/front/cross_field.h"
 #include "core/front/size_field.h"
 #include "core/front/triangulation.h"
 #include "core/mesh/cancel.h"
@@ -27,6 +28,11 @@ struct FrontalOptions {
   // A triangle is accepted when circumradius / local size is below this
   // (an equilateral triangle of the local size has 1/sqrt(3) = 0.577).
   double accept_ratio = 0.75;
+  // Right-angled: each new point completes a right isosceles triangle in
+  // this cross field (its legs the local size) instead of an equilateral
+  // one, so that triangle pairs make squares (all-quad faces). Null: the
+  // equilateral front.
+  const CrossField2* cross = nullptr;
 };
 
 struct FrontalStats {

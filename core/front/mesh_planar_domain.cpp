@@ -3,9 +3,11 @@
 #include "core/front/mesh_planar_domain.h"
 
 #include <cmath>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "core/front/constrained_delaunay.h"
+#include "core/front/cross_field.h"
 #include "core/front/frontal_insertion.h"
 #include "core/front/refine_shapes.h"
 #include "core/front/triangulation.h"
@@ -41,6 +43,11 @@ absl::Status export_mesh(const Triangulation& tri, int domain_points, const Canc
   }
   return absl::OkStatus();
 }
+
+// The equilateral front's accept ratio (0.75, 1.3 times an equilateral
+// triangle's 1/sqrt(3)) in proportion for a right isosceles triangle
+// (1/sqrt(2)): 0.88-0.96 differed by 0.002 in mean SJ on the quad samples.
+constexpr double kRightAngledAcceptRatio = 0.92;
 
 // A valence flip may leave a pair's smallest angle at this, if it was larger.
 constexpr double kValenceFlipFloorDeg = 35.0;
@@ -101,13 +108,18 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   }
   FrontalOptions fopt;
   fopt.max_vertices = options.max_points + 4;  // the box corners count in tri
+  std::optional<CrossField2> cross;
+  if (options.right_angled) {
+    fopt.cross = &cross.emplace(domain);
+    fopt.accept_ratio = kRightAngledAcceptRatio;
+  }
   BICAMERAL_RETURN_IF_ERROR(refine_frontal(&tri, &vsize, size, fopt, cancel));
   ShapeOptions sopt;
   sopt.max_vertices = fopt.max_vertices;
   BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
   TriMesh2 mesh;
   BICAMERAL_RETURN_IF_ERROR(export_mesh(tri, np, cancel, &mesh));
-  if (options.smoothing_passes > 0)
+  if (options.smoothing_passes > 0 && !options.right_angled)
     BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes,
                                               options.optimal_delaunay_smoothing, cancel, &mesh));
   return mesh;

@@ -303,10 +303,12 @@ FaceMesh to_face_mesh_zoned(const TopoFace& face, int face_index, const FaceLoop
 // loop's even nodes include its vertices and virtual vertices, and each odd
 // node is the midpoint the split needs on a coarse boundary segment: the quad
 // face uses every shared boundary node and conforms with its neighbours.
-// Interior triangle size / quad size: a pair's 4 quads have sides a/2, a
-// leftover's 3 kites a/2 and a/(2√3); 2.3 gave the best size conformity on
-// the samples (of 2.0-2.5). The coarse boundary itself stays at 2 h.
-constexpr double kQuadInteriorFactor = 2.3;
+// Interior triangle size / quad size. The triangles are right-angled along
+// the cross of the nearest loop (FrontOptions::right_angled), legs 2 h like
+// the coarse boundary segments: a pair is a square of 2 h and splits into 4
+// squares of h. (The equilateral front took 2.3 h: a pair of equilateral
+// triangles split into 60/120 rhombi of SJ 0.87, mean SJ 0.89-0.94.)
+constexpr double kQuadInteriorFactor = 2.0;
 // Least scaled Jacobian of a triangle pair worth merging (0.4-0.7 differ little).
 constexpr double kQuadPairMinSj = 0.5;
 // Sweeps of settle_chamber_split_nodes (a kite core settles in about 3).
@@ -467,6 +469,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? 6 : 0;
   front.optimal_delaunay_smoothing = !quads;
+  front.right_angled = quads;
   std::vector<LocalChamber> chambers = chambers_of_face(prepared, face_index, *chart, mesh_loops, loops);
   // In a quad face every chamber is laid at twice the size as cells of two
   // triangles that share a layer, pair into one quad and split into 2 x 2:

@@ -22,6 +22,7 @@ absl::StatusOr<QuadMesh2> mesh_planar_domain_quads(const PlanarDomain& domain, c
   const ScaledSizeField2 tri_size(size, options.triangle_size_factor);
   FrontOptions front = options.front;
   front.optimal_delaunay_smoothing = false;  // see FrontOptions: the triangles are paired into quads
+  front.right_angled = true;
   absl::StatusOr<TriMesh2> tri = mesh_planar_domain(domain, tri_size, front, cancel);
   if (!tri.ok()) return tri.status();
 
