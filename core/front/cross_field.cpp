@@ -1,103 +1,121 @@
 // File: cross_field.cpp
 #include "core/front/cross_field.h"
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace bicameral {
 namespace {
 
-// A direction folded into [0°, 90°): the crosses of d, -d and d turned by
-// 90° are one cross.
-Vec2 fold(const Vec2& d) {
-  double a = std::atan2(d.y(), d.x());
-  const double quarter = 0.5 * M_PI;
-  a = std::fmod(a, quarter);
-  if (a < 0) a += quarter;
+// The cross of direction d as (cos 4θ, sin 4θ): d, -d and d turned by 90°
+// give one value.
+Vec2 cross_vector(const Vec2& d) {
+  const double a = 4.0 * std::atan2(d.y(), d.x());
   return Vec2(std::cos(a), std::sin(a));
-}
-
-double distance_sq(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).squaredNorm();
 }
 
 }  // namespace
 
 CrossField2::CrossField2(const PlanarDomain& domain) {
-  double total = 0;
   Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-  for (const auto& loop : domain.loops) {
+  double total = 0;
+  int segments = 0;
+  for (const auto& loop : domain.loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Vec2& a = domain.points[loop[i]];
+      const Vec2& b = domain.points[loop[(i + 1) % loop.size()]];
+      lo = lo.cwiseMin(a), hi = hi.cwiseMax(a);
+      total += (b - a).norm(), ++segments;
+    }
+  if (segments == 0 || !(total > 0)) return;
+  // Grid nodes about one boundary segment apart, at most kMaxCells a side,
+  // one node of margin round the loops.
+  cell_ = std::max(total / segments, (hi - lo).maxCoeff() / (kMaxCells - 2));
+  lo_ = lo - Vec2(cell_, cell_);
+  nx_ = static_cast<int>(std::ceil((hi.x() - lo_.x()) / cell_)) + 2;
+  ny_ = static_cast<int>(std::ceil((hi.y() - lo_.y()) / cell_)) + 2;
+  const int n = nx_ * ny_;
+  // Dirichlet values: the grid node nearest each sample of a segment (every
+  // half cell along it) takes the mean cross of its samples.
+  std::vector<Vec2> fixed_sum(n, Vec2::Zero());
+  std::vector<char> fixed(n, 0);
+  for (const auto& loop : domain.loops)
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const Vec2& a = domain.points[loop[i]];
       const Vec2& b = domain.points[loop[(i + 1) % loop.size()]];
       if (!((b - a).squaredNorm() > 0)) continue;
-      segments_.push_back({a, b, fold(b - a)});
-      total += (b - a).norm();
-      lo = lo.cwiseMin(a.cwiseMin(b));
-      hi = hi.cwiseMax(a.cwiseMax(b));
+      const Vec2 c = cross_vector(b - a);
+      const int samples = 1 + static_cast<int>(std::ceil(2.0 * (b - a).norm() / cell_));
+      for (int k = 0; k <= samples; ++k) {
+        const Vec2 p = a + (b - a) * (static_cast<double>(k) / samples);
+        const int x = std::clamp(static_cast<int>(std::lround((p.x() - lo_.x()) / cell_)), 0, nx_ - 1);
+        const int y = std::clamp(static_cast<int>(std::lround((p.y() - lo_.y()) / cell_)), 0, ny_ - 1);
+        fixed_sum[y * nx_ + x] += c;
+        fixed[y * nx_ + x] = 1;
+      }
+    }
+  value_.assign(n, Vec2::Zero());
+  std::vector<int> unknown(n, -1);
+  int unknowns = 0;
+  for (int v = 0; v < n; ++v) {
+    if (fixed[v]) {
+      // Opposite crosses in one node (two loops a cell apart) cancel: keep the zero.
+      const double len = fixed_sum[v].norm();
+      value_[v] = len > 1e-9 ? Vec2(fixed_sum[v] / len) : Vec2::Zero();
+    } else {
+      unknown[v] = unknowns++;
     }
   }
-  if (segments_.empty()) return;
-  lo_ = lo;
-  // About one segment per cell along the boundary; at most 1024 cells a side.
-  cell_ = std::max({total / segments_.size(), (hi - lo).maxCoeff() / 1024, 1e-300});
-  nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_)) + 1);
-  ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_)) + 1);
-  // Each segment goes into the cells of its bounding box (segments are about
-  // one cell long, so this is a few cells each).
-  std::vector<std::pair<int, int>> entries;  // (cell, segment)
-  for (int s = 0; s < static_cast<int>(segments_.size()); ++s) {
-    const Segment& g = segments_[s];
-    const int x0 = cell_of(std::min(g.a.x(), g.b.x()), lo_.x(), nx_), x1 = cell_of(std::max(g.a.x(), g.b.x()), lo_.x(), nx_);
-    const int y0 = cell_of(std::min(g.a.y(), g.b.y()), lo_.y(), ny_), y1 = cell_of(std::max(g.a.y(), g.b.y()), lo_.y(), ny_);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) entries.push_back({y * nx_ + x, s});
-  }
-  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (const auto& e : entries) ++cell_start_[e.first + 1];
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_segments_.resize(entries.size());
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (const auto& e : entries) cell_segments_[fill[e.first]++] = e.second;
-}
-
-int CrossField2::cell_of(double x, double lo, int n) const {
-  const double c = std::floor((x - lo) / cell_);
-  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(n - 1)));
+  if (unknowns == 0) return;
+  // The 5-point Laplacian on the free nodes (a node off the grid's edge is
+  // left out: a zero normal derivative there).
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(5 * static_cast<std::size_t>(unknowns));
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const int v = y * nx_ + x;
+      if (unknown[v] < 0) continue;
+      double diagonal = 0;
+      const int nbrs[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& q : nbrs) {
+        if (q[0] < 0 || q[0] >= nx_ || q[1] < 0 || q[1] >= ny_) continue;
+        const int w = q[1] * nx_ + q[0];
+        diagonal += 1;
+        if (unknown[w] >= 0) {
+          entries.emplace_back(unknown[v], unknown[w], -1.0);
+        } else {
+          rhs.row(unknown[v]) += value_[w].transpose();
+        }
+      }
+      entries.emplace_back(unknown[v], unknown[v], diagonal);
+    }
+  Eigen::SparseMatrix<double> laplacian(unknowns, unknowns);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  // A free component touching no fixed node makes the matrix singular; its
+  // nodes keep the zero vector (any cross).
+  if (solver.info() != Eigen::Success) return;
+  const Eigen::MatrixXd solution = solver.solve(rhs);
+  for (int v = 0; v < n; ++v)
+    if (unknown[v] >= 0 && solution.row(unknown[v]).allFinite()) value_[v] = solution.row(unknown[v]).transpose();
 }
 
 Vec2 CrossField2::axis_at(const Vec2& p) const {
-  if (segments_.empty()) return Vec2(1, 0);
-  const int cx = cell_of(p.x(), lo_.x(), nx_), cy = cell_of(p.y(), lo_.y(), ny_);
-  double best = std::numeric_limits<double>::infinity();
-  int best_segment = 0;
-  // Rings of cells around p's cell, until the nearest segment found is
-  // nearer than any cell of the next ring can be; the grid bounds the rings.
-  const int rings = std::max(nx_, ny_);
-  for (int r = 0; r <= rings; ++r) {
-    for (int y = cy - r; y <= cy + r; ++y) {
-      if (y < 0 || y >= ny_) continue;
-      const bool edge_row = y == cy - r || y == cy + r;
-      for (int x = cx - r; x <= cx + r; x += (edge_row ? 1 : 2 * r)) {
-        if (x >= 0 && x < nx_) {
-          const int c = y * nx_ + x;
-          for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            const Segment& g = segments_[cell_segments_[k]];
-            const double d = distance_sq(p, g.a, g.b);
-            if (d < best) best = d, best_segment = cell_segments_[k];
-          }
-        }
-        if (r == 0) break;
-      }
-    }
-    // Every cell of ring r + 1 is at least r cells away from p.
-    if (best < INFINITY && std::sqrt(best) <= r * cell_) break;
-  }
-  return segments_[best_segment].axis;
+  if (value_.empty()) return Vec2(1, 0);
+  const double fx = std::clamp((p.x() - lo_.x()) / cell_, 0.0, nx_ - 1.0);
+  const double fy = std::clamp((p.y() - lo_.y()) / cell_, 0.0, ny_ - 1.0);
+  const int x = std::min(static_cast<int>(fx), nx_ - 2 < 0 ? 0 : nx_ - 2);
+  const int y = std::min(static_cast<int>(fy), ny_ - 2 < 0 ? 0 : ny_ - 2);
+  const double u = fx - x, w = fy - y;
+  auto at = [&](int i, int j) { return value_[std::min(j, ny_ - 1) * nx_ + std::min(i, nx_ - 1)]; };
+  const Vec2 c = (1 - u) * (1 - w) * at(x, y) + u * (1 - w) * at(x + 1, y) + (1 - u) * w * at(x, y + 1) +
+                 u * w * at(x + 1, y + 1);
+  if (!(c.squaredNorm() > 1e-24)) return Vec2(1, 0);
+  double a = 0.25 * std::atan2(c.y(), c.x());
+  if (a < 0) a += 0.5 * M_PI;
+  return Vec2(std::cos(a), std::sin(a));
 }
 
 }  // namespace bicameral

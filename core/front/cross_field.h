@@ -1,13 +1,16 @@
 // File: cross_field.h
 // The cross field a right-angled front follows (issue 5, item 3: a
 // right-angled frontal triangulation, recombined into quads). A cross is a
-// pair of perpendicular directions, an angle modulo 90°. Here it is the
-// direction of the domain's nearest loop segment, so that rows of quads run
-// along the boundary, the holes and the chamber loops; where two loops are
-// equally near (the medial axis) the cross jumps and the fronts meet there
-// with a seam. Gmsh's Frontal-Delaunay for quads (Remacle et al., "A
-// frontal Delaunay quad mesh generator using the L-infinity norm", 2013)
-// takes its cross from the closest boundary in the same way.
+// pair of perpendicular directions, an angle θ modulo 90°, carried as the
+// vector (cos 4θ, sin 4θ) so that crosses average. The loops give it on
+// their segments (each segment's own direction); elsewhere it is the
+// harmonic interpolation of those values, solved once on a grid over the
+// domain, so rows of quads run along the boundary, the holes and the
+// chamber loops and turn smoothly between them. Where two loops disagree
+// (around a hole in a square plate) the field has isolated zeros, and the
+// fronts meet there with irregular nodes. Gmsh's Frontal-Delaunay for
+// quads (Remacle et al., "A frontal Delaunay quad mesh generator using the
+// L-infinity norm", 2013) smooths its boundary cross in the same spirit.
 #pragma once
 
 #include <vector>
@@ -19,26 +22,23 @@ namespace bicameral {
 
 class CrossField2 {
  public:
-  // The loops' segments bucketed in a uniform grid of about one segment per
-  // cell. An empty domain gives the axis-aligned cross everywhere.
+  // Solves the field (a sparse Cholesky factorization of the grid's
+  // Laplacian, at most kMaxCells a side). An empty domain gives the
+  // axis-aligned cross everywhere.
   explicit CrossField2(const PlanarDomain& domain);
 
   // The cross at p as its first axis, a unit vector at an angle in
-  // [0°, 90°): the second axis is its left perpendicular.
+  // [0°, 90°): the second axis is its left perpendicular. Bilinear in the
+  // grid; points off the grid take its nearest cell.
   Vec2 axis_at(const Vec2& p) const;
 
- private:
-  struct Segment {
-    Vec2 a, b;
-    Vec2 axis;  // the segment's direction folded into [0°, 90°)
-  };
-  int cell_of(double x, double lo, int n) const;
+  static constexpr int kMaxCells = 128;
 
-  std::vector<Segment> segments_;
+ private:
   Vec2 lo_ = Vec2::Zero();
   double cell_ = 1.0;
   int nx_ = 0, ny_ = 0;
-  std::vector<int> cell_start_, cell_segments_;  // CSR: segments touching each cell
+  std::vector<Vec2> value_;  // (cos 4θ, sin 4θ), or a shorter vector between loops, at each node
 };
 
 }  // namespace bicameral

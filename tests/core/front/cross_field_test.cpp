@@ -1,7 +1,7 @@
 // File: cross_field_test.cpp
-// The cross field of a domain (nearest loop segment, folded into [0°, 90°))
-// against a brute-force search, and the right-angled front it steers:
-// aligned and rotated squares come out as right isosceles triangles.
+// The cross field of a domain (harmonic between the loops' own crosses)
+// against fields known in closed form, and the right-angled front it
+// steers: aligned and rotated squares come out as right isosceles triangles.
 #include "core/front/cross_field.h"
 
 #include <gtest/gtest.h>
@@ -18,25 +18,6 @@ namespace {
 using testing::kPi;
 
 double axis_angle_deg(const Vec2& axis) { return std::atan2(axis.y(), axis.x()) * 180 / kPi; }
-
-// The folded direction of the nearest segment, by looking at every segment.
-double brute_force_angle_deg(const PlanarDomain& d, const Vec2& p, double* distance) {
-  double best = INFINITY, angle = 0;
-  for (const auto& loop : d.loops) {
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vec2 a = d.points[loop[i]], b = d.points[loop[(i + 1) % loop.size()]];
-      const Vec2 ab = b - a;
-      const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const double dist = (p - (a + t * ab)).norm();
-      if (dist < best) {
-        best = dist;
-        angle = std::fmod(std::atan2(ab.y(), ab.x()) * 180 / kPi + 360.0, 90.0);
-      }
-    }
-  }
-  *distance = best;
-  return angle;
-}
 
 std::vector<Vec2> rotated_square(double side, double degrees, Vec2 centre) {
   const double c = std::cos(degrees * kPi / 180), s = std::sin(degrees * kPi / 180);
@@ -62,43 +43,55 @@ TEST(CrossField, RotatedSquareHasItsSidesCrossEverywhere) {
   }
 }
 
-// Holes and a star-shaped outer loop: the grid search finds the nearest
-// segment (or one as near: ties fold to either cross).
-TEST(CrossField, MatchesTheNearestSegmentOfABruteForceSearch) {
-  PlanarDomain d;
-  std::vector<Vec2> star;
-  for (int k = 0; k < 14; ++k) {
-    const double r = k % 2 == 0 ? 60 : 35, a = 2 * kPi * k / 14;
-    star.push_back(Vec2(r * std::cos(a), r * std::sin(a)));
+std::vector<Vec2> circle(Vec2 centre, double r, int n, bool clockwise) {
+  std::vector<Vec2> out;
+  for (int k = 0; k < n; ++k) {
+    const double a = (clockwise ? -1 : 1) * 2 * kPi * k / n;
+    out.push_back(centre + r * Vec2(std::cos(a), std::sin(a)));
   }
-  testing::add_polygon_loop(&d, star, UniformSizeField2(3));
-  std::vector<Vec2> hole;
-  for (int k = 0; k < 40; ++k) hole.push_back(Vec2(8 + 10 * std::cos(-2 * kPi * k / 40), 3 + 10 * std::sin(-2 * kPi * k / 40)));
-  testing::add_polygon_loop(&d, hole, UniformSizeField2(3));
+  return out;
+}
+
+// The angle between two crosses, in [0°, 45°].
+double cross_gap_deg(const Vec2& axis, double degrees) {
+  const double g = std::fmod(std::fabs(axis_angle_deg(axis) - degrees), 90.0);
+  return std::min(g, 90 - g);
+}
+
+// Between two concentric circles the harmonic cross is exactly the
+// tangent one (its (cos 4θ, sin 4θ) is (A r^4 + B r^-4) times the tangent's),
+// so the grid's field must follow the tangent everywhere between them.
+TEST(CrossField, AnnulusFollowsTheTangentCross) {
+  PlanarDomain d;
+  testing::add_polygon_loop(&d, circle(Vec2(5, -3), 50, 160, false), UniformSizeField2(2));
+  testing::add_polygon_loop(&d, circle(Vec2(5, -3), 20, 64, true), UniformSizeField2(2));
   const CrossField2 cross(d);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-70, 70);
+  std::uniform_real_distribution<double> radius(21, 49), angle(0, 2 * kPi);
+  double worst = 0;
   for (int i = 0; i < 2000; ++i) {
-    const Vec2 p(u(rng), u(rng));
-    double nearest;
-    const double expected = brute_force_angle_deg(d, p, &nearest);
-    const double got = axis_angle_deg(cross.axis_at(p));
-    double gap = std::fabs(got - expected);
-    gap = std::min(gap, 90 - gap);
-    if (gap > 1e-9) {
-      // A tie: another segment at the same distance has that cross.
-      double tied = INFINITY;
-      for (const auto& loop : d.loops)
-        for (std::size_t k = 0; k < loop.size(); ++k) {
-          const Vec2 a = d.points[loop[k]], b = d.points[loop[(k + 1) % loop.size()]];
-          const double ang = std::fmod(std::atan2((b - a).y(), (b - a).x()) * 180 / kPi + 360.0, 90.0);
-          double g = std::fabs(ang - got);
-          if (std::min(g, 90 - g) > 1e-9) continue;
-          const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-          tied = std::min(tied, (p - (a + t * (b - a))).norm());
-        }
-      EXPECT_NEAR(tied, nearest, 1e-9) << "at " << p.transpose() << ": " << got << " vs " << expected;
-    }
+    const double r = radius(rng), a = angle(rng);
+    const Vec2 p = Vec2(5, -3) + r * Vec2(std::cos(a), std::sin(a));
+    worst = std::max(worst, cross_gap_deg(cross.axis_at(p), a * 180 / kPi + 90));
+  }
+  std::printf("[cross field] annulus: worst gap to the tangent cross %.2f deg\n", worst);
+  EXPECT_LT(worst, 3.0);
+}
+
+// A square plate with a round hole: the plate's cross along its sides, the
+// hole's tangent cross along the hole.
+TEST(CrossField, PlateWithAHoleFollowsBothLoops) {
+  PlanarDomain d;
+  testing::add_polygon_loop(&d, rotated_square(100, 0, Vec2(0, 0)), UniformSizeField2(2));
+  testing::add_polygon_loop(&d, circle(Vec2(0, 0), 15, 48, true), UniformSizeField2(2));
+  const CrossField2 cross(d);
+  for (double t = -45; t <= 45; t += 5) {
+    EXPECT_LT(cross_gap_deg(cross.axis_at(Vec2(t, -49)), 0), 1.0) << t;
+    EXPECT_LT(cross_gap_deg(cross.axis_at(Vec2(49, t)), 0), 1.0) << t;
+  }
+  for (int k = 0; k < 36; ++k) {
+    const double a = 2 * kPi * k / 36;
+    EXPECT_LT(cross_gap_deg(cross.axis_at(16 * Vec2(std::cos(a), std::sin(a))), a * 180 / kPi + 90), 3.0) << k;
   }
 }
 

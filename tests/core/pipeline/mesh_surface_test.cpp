@@ -181,6 +181,32 @@ TEST(MeshSurface, QuadLBracketMeetsTheQuadTargets) {
   expect_valid_quads(mesh_sample("l_bracket.msh", 2.5, {}, ElementType::kQuad));
 }
 
+// The right-angled front (core/front/cross_field.h): triangle pairs are
+// squares, so the quads are mostly squares of the target size. Gmsh 4.8's
+// Blossom gives a mean SJ of 0.945-0.969 on the plate cases, ours was
+// 0.89-0.94 with an equilateral front.
+TEST(MeshSurface, QuadSamplesAreMostlySquaresOnSize) {
+  const std::vector<LocalControl> fig19 = {testing::control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5)};
+  const std::vector<LocalControl> colliding = {testing::control(SourceKind::kFacePoint, {40, 50, 0}, 0.5, 5),
+                                               testing::control(SourceKind::kFacePoint, {52, 50, 0}, 0.5, 5)};
+  struct Case {
+    const char* file;
+    double size;
+    std::vector<LocalControl> controls;
+    double far_field;  // least far-field conformity
+  };
+  for (const Case& c : {Case{"plate.msh", 4.0, {}, 0.93}, Case{"plate_hole.msh", 3.0, {}, 0.92},
+                        Case{"l_bracket.msh", 2.5, {}, 0.97}, Case{"curved_plate.msh", 4.0, {}, 0.94},
+                        Case{"plate.msh", 8.0, fig19, 0.8}, Case{"plate.msh", 8.0, colliding, 0.75}}) {
+    SCOPED_TRACE(std::string(c.file) + (c.controls.empty() ? "" : " with chambers"));
+    const Meshed m = mesh_sample(c.file, c.size, {}, ElementType::kQuad, c.controls);
+    for (const auto& f : m.faces) {
+      EXPECT_GE(f.quality.quad.scaled_jacobian.mean, 0.94) << "face " << f.mesh.face_id;
+      EXPECT_GE(f.quality.far_field.share(), c.far_field) << "face " << f.mesh.face_id;
+    }
+  }
+}
+
 TEST(MeshSurface, QuadBoxConformsAcrossEverySharedEdge) {
   Meshed m = mesh_sample("box.msh", 3.0, {}, ElementType::kQuad);
   expect_valid_quads(m);
