@@ -353,6 +353,72 @@ double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
   return w;
 }
 
+namespace {
+
+// Alternating paths from each triangle the greedy pass left alone: lone s,
+// a candidate pair (s, t1) with t1 paired to p1, a pair (p1, t2) ... up to
+// a lone t_k. Re-pairing along the path pairs both ends and keeps every
+// other triangle paired: two leftovers fewer (each would split into 3 kites
+// with short sides). Only pairs whose quad reaches min_sj are used; the
+// depth is bounded (kMaxAugmentingPairs), so the search is linear in the
+// number of leftovers.
+constexpr int kMaxAugmentingPairs = 4;
+// The least quad an augmenting path may pair: 0.5 (the greedy pass's own
+// bound) paired a few more but lifted plate_hole's neighbour size ratio
+// from 1.7 to 2.6; 12 pairs deep instead of 4 found almost none more.
+constexpr double kAugmentingMinSj = 0.7;
+
+struct Arc {
+  int to;
+  double sj;
+};
+
+bool find_augmenting(const std::vector<std::vector<Arc>>& arcs, const std::vector<int>& partner, int t, int depth,
+                     double min_sj, std::vector<char>& on_path, std::vector<int>& path) {
+  for (const Arc& a : arcs[t]) {
+    if (a.sj < min_sj || on_path[a.to]) continue;
+    if (partner[a.to] < 0) {
+      path.push_back(a.to);
+      return true;
+    }
+    if (depth == 0) continue;
+    const int mate = partner[a.to];
+    if (on_path[mate]) continue;
+    on_path[a.to] = on_path[mate] = 1;
+    path.push_back(a.to);
+    path.push_back(mate);
+    if (find_augmenting(arcs, partner, mate, depth - 1, min_sj, on_path, path)) return true;
+    path.pop_back();
+    path.pop_back();
+    on_path[a.to] = on_path[mate] = 0;
+  }
+  return false;
+}
+
+template <typename Candidates>
+void augment_pairs(const Candidates& candidates, double min_sj, std::vector<int>* partner_out) {
+  std::vector<int>& partner = *partner_out;
+  const int nt = static_cast<int>(partner.size());
+  std::vector<std::vector<Arc>> arcs(nt);
+  for (const auto& c : candidates) {
+    arcs[c.t1].push_back({c.t2, c.sj});
+    arcs[c.t2].push_back({c.t1, c.sj});
+  }
+  std::vector<char> on_path(nt, 0);
+  std::vector<int> path;
+  for (int s = 0; s < nt; ++s) {
+    if (partner[s] >= 0 || arcs[s].empty()) continue;
+    path.assign(1, s);
+    on_path[s] = 1;
+    if (find_augmenting(arcs, partner, s, kMaxAugmentingPairs - 1, min_sj, on_path, path)) {
+      for (std::size_t i = 0; i + 1 < path.size(); i += 2) partner[path[i]] = path[i + 1], partner[path[i + 1]] = path[i];
+    }
+    for (int t : path) on_path[t] = 0;
+  }
+}
+
+}  // namespace
+
 std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& group, double min_sj) {
   const int nt = static_cast<int>(tri.triangles.size());
   std::vector<int> partner(nt, -1);
@@ -382,13 +448,15 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& gro
       if (sj >= min_sj) candidates.push_back({sj, t1, t});
     }
   }
-  // Greedy, best quads first (deterministic: ties by triangle index). Any
-  // triangle left over is split into 3 quads, so no perfect matching is needed.
+  // Greedy, best quads first (deterministic: ties by triangle index), then
+  // short augmenting paths from the leftovers. Any triangle still left over
+  // is split into 3 quads, so no perfect matching is needed.
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
     return x.sj != y.sj ? x.sj > y.sj : (x.t1 != y.t1 ? x.t1 < y.t1 : x.t2 < y.t2);
   });
   for (const Candidate& c : candidates)
     if (partner[c.t1] < 0 && partner[c.t2] < 0) partner[c.t1] = c.t2, partner[c.t2] = c.t1;
+  augment_pairs(candidates, std::max(min_sj, kAugmentingMinSj), &partner);
   return partner;
 }
 
