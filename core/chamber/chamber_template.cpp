@@ -144,7 +144,7 @@ absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
     for (int k = 1; k <= n; ++k) radii.push_back(k * h);
     if (c.triangle_shape == TriangleShape::kRight) {
       const ChamberRays rays(c, 4, std::move(radii));
-      return square_grid_pattern(rays, std::min(n, static_cast<int>(std::ceil(span)) + 2));
+      return square_grid_pattern(rays, std::min(n, static_cast<int>(std::ceil(span)) + 2), false, c.quad_cells);
     }
     const ChamberRays rays(c, 6, std::move(radii));
     return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
@@ -180,7 +180,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
         plan = {affine_grid_sectors(alpha), false, 1.0};
     }
     const ChamberRays rays(c, points, plan.sectors);
-    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar);
+    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar, c.quad_cells);
   }
   int best = 1;
   for (int m = 2; m <= 8; ++m)

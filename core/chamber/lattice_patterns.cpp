@@ -109,7 +109,7 @@ Vec2 polar_grid_point(const ChamberRays& rays, int s, int i, int j) {
 
 }  // namespace
 
-absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar) {
+absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar, bool paired) {
   const int m = rays.sectors();
   if (auto st = check_budget(2 * static_cast<std::size_t>(m) * fronts * fronts); !st.ok()) return st;
   ChamberTemplate out;
@@ -130,8 +130,9 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
       for (int j = 0; j < fronts; ++j) {
         // The diagonal that points away from the source: eight triangles meet at an interior S.
         const int layer = std::max(i, j) + 1;
-        out.triangles.push_back({{grid[i][j], grid[i + 1][j], grid[i + 1][j + 1]}, layer});
-        out.triangles.push_back({{grid[i][j], grid[i + 1][j + 1], grid[i][j + 1]}, layer});
+        const int first = static_cast<int>(out.triangles.size());
+        out.triangles.push_back({{grid[i][j], grid[i + 1][j], grid[i + 1][j + 1]}, layer, paired ? first + 1 : -1});
+        out.triangles.push_back({{grid[i][j], grid[i + 1][j + 1], grid[i][j + 1]}, layer, paired ? first : -1});
       }
   }
   out.layers = fronts;

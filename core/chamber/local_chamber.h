@@ -37,6 +37,9 @@ struct LocalChamber {
   ChamberShape shape = ChamberShape::kCircle;
   Vec2 direction = Vec2::UnitX();  // unit; orients the lattice of interior chambers
   TriangleShape triangle_shape = TriangleShape::kEquilateral;
+  // The chamber's triangles pair into quads (a quad face): a square cell's
+  // two halves are kept together or not at all.
+  bool quad_cells = false;
   LayerFunction layer_function = LayerFunction::kConstant;
   int layer_count = 0;              // 0 = as many as fit
   std::vector<double> layer_radii;  // kExplicit, chart units
@@ -54,7 +57,8 @@ struct TemplateNode {
 struct TemplateTriangle {
   std::array<int, 3> nodes{};  // indices into ChamberTemplate::nodes, counter-clockwise
   int layer = 1;               // 1 = the first front advance
-  // The other half of this triangle's quad cell (polar rings), or -1: the
+  // The other half of this triangle's quad cell (polar rings, square cells
+  // of a chamber in a quad face), or -1: the
   // advance keeps both halves or neither, since a lone half would be split
   // into three poor quads.
   int partner = -1;

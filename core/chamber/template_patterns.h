@@ -75,8 +75,10 @@ int add_ray_node(const ChamberRays& rays, int r, int k, ChamberTemplate& out);
 
 absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays, int fronts);
 // polar: the quadrant's grid mapped in polar coordinates (quad_corner.h),
-// else the affine grid of the sides.
-absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar = false);
+// else the affine grid of the sides. paired: each cell's two triangles are
+// partners (TemplateTriangle::partner), for chambers that become quads.
+absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar = false,
+                                                    bool paired = false);
 // sizes[k - 1]: node spacing along front k.
 absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std::vector<double>& sizes, int fronts);
 

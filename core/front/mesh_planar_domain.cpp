@@ -116,7 +116,12 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   BICAMERAL_RETURN_IF_ERROR(refine_frontal(&tri, &vsize, size, fopt, cancel));
   ShapeOptions sopt;
   sopt.max_vertices = fopt.max_vertices;
-  BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
+  // The shape clean-up inserts circumcentres: a right-angled front's squares
+  // are cocircular, and a circumcentre inside a domain corner's square split
+  // the corner into two 45° quads (all three such corners in a batch of
+  // random quad cases; colliding chambers' far-field conformity 0.797
+  // without the skip, 0.845 with it). Its slivers pair into quads instead.
+  if (!options.right_angled) BICAMERAL_RETURN_IF_ERROR(refine_shapes(&tri, &vsize, size, sopt, cancel));
   TriMesh2 mesh;
   BICAMERAL_RETURN_IF_ERROR(export_mesh(tri, np, cancel, &mesh));
   if (options.smoothing_passes > 0 && !options.right_angled)

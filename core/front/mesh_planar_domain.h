@@ -24,9 +24,9 @@ struct FrontOptions {
   // Off for the triangles of a quad face: with it, the L-shaped plate's 90°
   // corners came out with two quads of 45° each (scaled Jacobian 0.707).
   bool optimal_delaunay_smoothing = true;
-  // Right isosceles triangles along the cross of the nearest loop segment
-  // (cross_field.h) for faces recombined into quads; the equilateral
-  // smoothing and flips are skipped, as they would undo the right angles.
+  // Right isosceles triangles along the loops' cross field (cross_field.h)
+  // for faces recombined into quads; the shape clean-up, the equilateral
+  // smoothing and the flips are skipped, as they would undo the right angles.
   bool right_angled = false;
 };
 

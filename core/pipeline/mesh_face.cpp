@@ -479,7 +479,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   // do not fit).
   for (LocalChamber& c : chambers) {
     c.size *= factor, c.end_size *= factor;
-    if (quads) c.triangle_shape = TriangleShape::kRight;
+    if (quads) c.triangle_shape = TriangleShape::kRight, c.quad_cells = true;
     if (quads && !graded_layers(c.layer_function, c.end_size)) c.layer_count /= 2;  // even: prepare_surface checked
   }
   // Layered chambers bring their own spacing (nullptr when there are none).

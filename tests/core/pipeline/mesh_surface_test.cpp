@@ -207,6 +207,23 @@ TEST(MeshSurface, QuadSamplesAreMostlySquaresOnSize) {
   }
 }
 
+// Found by random quad requests, both on the quad targets now:
+// * an edge chamber of R = 2 s_l is one lattice cell cut by its zone; a lone
+//   half of a cell became 3 kites of SJ 0.60 (cells are now kept whole);
+// * a chamber 15 from the plate's corner (100, 0): the right-angled front's
+//   shape clean-up put a circumcentre in the corner's square, and the
+//   corner got two quads of 45° (SJ 0.707).
+TEST(MeshSurface, RandomQuadRequestsThatFailedMeetTheQuadTargets) {
+  expect_valid_quads(mesh_sample("plate.msh", 2.0, {}, ElementType::kQuad,
+                                 {testing::control(SourceKind::kEdgePoint, {49.39, 0, 0}, 1.0, 2)}));
+  expect_valid_quads(mesh_sample("plate.msh", 5.0, {}, ElementType::kQuad,
+                                 {testing::control(SourceKind::kEdgePoint, {84.92, 0, 0}, 0.25, 2)}));
+  expect_valid_quads(mesh_sample("plate.msh", 6.0, {}, ElementType::kQuad,
+                                 {testing::control(SourceKind::kFacePoint, {79.73, 81.97, 0}, 0.5, 6),
+                                  testing::control(SourceKind::kFacePoint, {78.60, 74.89, 0}, 0.25, 2),
+                                  testing::control(SourceKind::kFacePoint, {27.04, 63.96, 0}, 0.5, 4)}));
+}
+
 TEST(MeshSurface, QuadBoxConformsAcrossEverySharedEdge) {
   Meshed m = mesh_sample("box.msh", 3.0, {}, ElementType::kQuad);
   expect_valid_quads(m);
