@@ -159,7 +159,8 @@ bool FrontalRefiner::new_point(int t, Vec2* p) const {
 // the cross at its midpoint, the new leg rises along the other axis (into
 // the triangle) from the endpoint lower along it, h long, so that the
 // triangle is right isosceles when the edge is on size and aligned, and
-// completes the square's corner when the edge is a diagonal. The leg is
+// completes the square when the edge is the diagonal of a square of side
+// h. The leg is
 // shortened to stay inside the circumcircle (so the triangle is in the
 // point's cavity); where that leaves under half of h, *p keeps the
 // equilateral point.

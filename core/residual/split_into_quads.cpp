@@ -360,8 +360,8 @@ namespace {
 // a lone t_k. Re-pairing along the path pairs both ends and keeps every
 // other triangle paired: two leftovers fewer (each would split into 3 kites
 // with short sides). Only pairs whose quad reaches min_sj are used; the
-// depth is bounded (kMaxAugmentingPairs), so the search is linear in the
-// number of leftovers.
+// depth is bounded (kMaxAugmentingPairs) and each triangle has at most 3
+// candidates, so the search costs a constant per leftover.
 constexpr int kMaxAugmentingPairs = 4;
 // The least quad an augmenting path may pair: 0.5 (the greedy pass's own
 // bound) paired a few more but lifted plate_hole's neighbour size ratio
@@ -410,9 +410,11 @@ void augment_pairs(const Candidates& candidates, double min_sj, std::vector<int>
     if (partner[s] >= 0 || arcs[s].empty()) continue;
     path.assign(1, s);
     on_path[s] = 1;
-    if (find_augmenting(arcs, partner, s, kMaxAugmentingPairs - 1, min_sj, on_path, path)) {
-      for (std::size_t i = 0; i + 1 < path.size(); i += 2) partner[path[i]] = path[i + 1], partner[path[i + 1]] = path[i];
-    }
+    if (find_augmenting(arcs, partner, s, kMaxAugmentingPairs - 1, min_sj, on_path, path))
+      for (std::size_t i = 0; i + 1 < path.size(); i += 2) {
+        partner[path[i]] = path[i + 1];
+        partner[path[i + 1]] = path[i];
+      }
     for (int t : path) on_path[t] = 0;
   }
 }
@@ -454,13 +456,13 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& gro
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
     return x.sj != y.sj ? x.sj > y.sj : (x.t1 != y.t1 ? x.t1 < y.t1 : x.t2 < y.t2);
   });
-  // First, a node held by exactly two triangles of a group (a domain corner,
-  // or a notch of a chamber's rim) gets them as one quad when it is good enough: paired
-  // elsewhere, each would give the corner a quad, and a 90° corner would have
-  // two of 45° that no swap reopens (the right-angled front lays many such
-  // corners as a square cut along its diagonal from the corner).
-  // Incident triangles of every node (CSR), to count a node's triangles of
-  // one group (at a chamber's rim node the residual's own count).
+  // First, a node held by exactly two triangles of one group (a domain
+  // corner, a notch of a chamber's rim) gets them as one quad if they are a
+  // candidate: paired elsewhere, each would give the node a quad, and a 90°
+  // corner would have two of 45° that no swap reopens (the right-angled
+  // front lays many corners as a square cut along its diagonal from the
+  // corner). Triangles per node are counted by group (CSR of incidences):
+  // at a chamber's rim node the residual's own triangles are what count.
   std::vector<int> start(tri.points.size() + 1, 0), items;
   for (const auto& T : tri.triangles)
     for (int v : T) ++start[v + 1];
