@@ -456,39 +456,6 @@ std::vector<int> pair_triangles(const TriMesh2& tri, const std::vector<int>& gro
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
     return x.sj != y.sj ? x.sj > y.sj : (x.t1 != y.t1 ? x.t1 < y.t1 : x.t2 < y.t2);
   });
-  // First, a node held by exactly two triangles of one group (a domain
-  // corner, a notch of a chamber's rim) gets them as one quad if they are a
-  // candidate: paired elsewhere, each would give the node a quad, and a 90°
-  // corner would have two of 45° that no swap reopens (the right-angled
-  // front lays many corners as a square cut along its diagonal from the
-  // corner). Triangles per node are counted by group (CSR of incidences):
-  // at a chamber's rim node the residual's own triangles are what count.
-  std::vector<int> start(tri.points.size() + 1, 0), items;
-  for (const auto& T : tri.triangles)
-    for (int v : T) ++start[v + 1];
-  for (std::size_t v = 0; v < tri.points.size(); ++v) start[v + 1] += start[v];
-  items.resize(start.back());
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int t = 0; t < nt; ++t)
-      for (int v : tri.triangles[t]) items[fill[v]++] = t;
-  }
-  auto fan_of_group = [&](int v, int g) {
-    int n = 0;
-    for (int k = start[v]; k < start[v + 1]; ++k) n += group[items[k]] == g;
-    return n;
-  };
-  for (const Candidate& c : candidates) {
-    if (partner[c.t1] >= 0 || partner[c.t2] >= 0) continue;
-    // The two shared nodes of an adjacent pair: those of t1 that t2 also has.
-    for (int v : tri.triangles[c.t1]) {
-      const auto& T2 = tri.triangles[c.t2];
-      if ((T2[0] == v || T2[1] == v || T2[2] == v) && fan_of_group(v, group[c.t1]) == 2) {
-        partner[c.t1] = c.t2, partner[c.t2] = c.t1;
-        break;
-      }
-    }
-  }
   for (const Candidate& c : candidates)
     if (partner[c.t1] < 0 && partner[c.t2] < 0) partner[c.t1] = c.t2, partner[c.t2] = c.t1;
   augment_pairs(candidates, std::max(min_sj, kAugmentingMinSj), &partner);
