@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_format.h"
 #include "core/io/read_surface.h"
+#include "core/pipeline/face_fingerprint.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -187,6 +188,7 @@ absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in) {
   o.feature_angle_deg = in.surface().feature_angle_deg() == 0 ? 30.0 : in.surface().feature_angle_deg();
   o.include_edge_discretization = in.options().include_edge_discretization();
   o.discretize_only = in.options().discretize_only();
+  o.include_surface = in.options().include_surface();
   if (o.discretize_only && in.has_face_job())
     return absl::InvalidArgumentError("options.discretize_only with a face_job: a face job meshes its faces");
   return o;
@@ -274,7 +276,20 @@ void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_i
   out->set_vertex_count(static_cast<std::uint32_t>(topo.vertices.size()));
   out->set_boundary_node_count(static_cast<std::uint64_t>(prepared.boundary.node_count));
   out->set_faces_to_mesh(static_cast<std::uint32_t>(prepared.faces_to_mesh.size()));
+  out->set_estimated_elements(prepared.estimated_elements);
+  if (prepared.options.include_surface) {
+    surface_to_proto(prepared.surface, out->mutable_surface());
+    auto* ids = out->mutable_surface()->mutable_face_ids();
+    ids->Clear();
+    for (int f : topo.triangle_face) ids->Add(topo.faces[f].id);
+  }
   if (!prepared.options.include_edge_discretization) return;
+  const std::vector<std::uint64_t> digests = face_fingerprints(prepared);
+  for (std::size_t f = 0; f < topo.faces.size(); ++f) {
+    v1::FaceFingerprint* fp = out->add_face_fingerprints();
+    fp->set_face_id(topo.faces[f].id);
+    fp->set_digest(digests[f]);
+  }
   for (std::size_t e = 0; e < topo.edges.size(); ++e) {
     const EdgeDiscretization& d = prepared.boundary.edges[e];
     v1::EdgeDiscretization* edge = out->add_edges();

@@ -56,9 +56,18 @@ absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI:
     const auto st = google::protobuf::util::JsonStringToMessage(text.str(), &request);
     if (!st.ok()) return absl::InvalidArgumentError(absl::StrFormat("--request %s: %s", a.request_file, st.ToString()));
   }
-  auto surface = bicameral::read_surface_file(a.input);
-  if (!surface.ok()) return surface.status();
-  bicameral::surface_to_proto(*surface, request.mutable_surface());
+  // INPUT replaces the request's surface; without it the request must carry
+  // one (arrays or Surface.file, as the browser page's saved request does).
+  if (!a.input.empty()) {
+    auto surface = bicameral::read_surface_file(a.input);
+    if (!surface.ok()) return surface.status();
+    const double feature_angle = request.surface().feature_angle_deg();
+    request.clear_surface();
+    bicameral::surface_to_proto(*surface, request.mutable_surface());
+    request.mutable_surface()->set_feature_angle_deg(feature_angle);
+  } else if (request.surface().coordinates().empty() && !request.surface().has_file()) {
+    return absl::InvalidArgumentError("no surface: give INPUT, or a --request whose surface has one");
+  }
   if (a.feature_angle > 0) request.mutable_surface()->set_feature_angle_deg(a.feature_angle);
   auto* sizing = request.mutable_sizing();
   if (mesh.count("--global-size")) sizing->set_global_size(a.global_size);
@@ -92,7 +101,7 @@ void draw_progress(int done, int total) {
 // --png / --svg settings, checked before anything is meshed.
 absl::StatusOr<bicameral::RenderOptions> render_options(const MeshArgs& a) {
   bicameral::RenderOptions render;
-  render.title = a.input;
+  render.title = a.input.empty() ? a.request_file : a.input;
   if (!a.view.empty()) {
     auto view = bicameral::parse_view_direction(a.view);
     if (!view.ok()) return view.status();
@@ -113,7 +122,7 @@ absl::Status write_outputs(const MeshArgs& a, const bicameral::MeshOutcome& outc
   if (!a.edge_plot.empty())
     if (auto st = bicameral::write_edge_plot(a.edge_plot, outcome.accepted); !st.ok()) return st;
   if (!a.report.empty())
-    if (auto st = bicameral::write_report(a.report, a.input, a.embedded ? "embedded" : a.server, outcome); !st.ok())
+    if (auto st = bicameral::write_report(a.report, a.input.empty() ? a.request_file : a.input, a.embedded ? "embedded" : a.server, outcome); !st.ok())
       return st;
   if (!a.png.empty() || !a.svg.empty()) {
     auto render = render_options(a);
@@ -175,7 +184,7 @@ int run_mesh(const MeshArgs& a, CLI::App& mesh) {
   const auto& q = s.quality();
   std::printf("%s: %u faces, %llu nodes, %llu elements in %.3f s; min angle %.2f, p1 %.2f, mean %.2f; "
               "inverted %llu\n",
-              a.input.c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
+              (a.input.empty() ? a.request_file : a.input).c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
               static_cast<unsigned long long>(s.elements()), s.wall_seconds(), q.min_angle(), q.min_angle_p1(),
               q.mean_min_angle(), static_cast<unsigned long long>(q.inverted()));
   for (const auto* path : {&a.output, &a.vtk, &a.obj, &a.report, &a.edge_plot, &a.png, &a.svg})
@@ -226,7 +235,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   MeshArgs a;
   CLI::App* mesh = app.add_subcommand("mesh", "mesh a tessellated surface");
-  mesh->add_option("input", a.input, "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply")->required();
+  mesh->add_option("input", a.input,
+                   "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply (optional with a --request that has one)");
   mesh->add_option("-o,--output", a.output, "output mesh, Gmsh MSH 4.1 ASCII");
   auto* server = mesh->add_option("--server", a.server,
                                   "server address HOST:PORT; several, comma-separated (or a gRPC target such as "

@@ -53,6 +53,7 @@ struct MeshOptions {
   std::uint64_t element_budget = 0;  // 0 = no budget beyond the caller's limit
   bool include_edge_discretization = false;
   bool discretize_only = false;  // prepare the surface, mesh no face
+  bool include_surface = false;  // the client wants the surface as read back
   double feature_angle_deg = 30.0;
 };
 

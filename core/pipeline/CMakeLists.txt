@@ -1,6 +1,7 @@
 # The pipeline: the whole-surface stages once per request (prepare_surface),
 # then one job per face (mesh_face) calling the stages in the paper's order.
-add_library(bicameral_pipeline STATIC prepare_surface.cpp face_loops.cpp mesh_face.cpp mesh_surface.cpp)
+add_library(bicameral_pipeline STATIC prepare_surface.cpp face_loops.cpp mesh_face.cpp mesh_surface.cpp
+  face_fingerprint.cpp)
 target_link_libraries(bicameral_pipeline PUBLIC
   bicameral_mesh bicameral_validate bicameral_topology bicameral_sizing bicameral_boundary
   bicameral_flatten bicameral_front bicameral_chamber bicameral_residual bicameral_quad bicameral_quality TBB::tbb

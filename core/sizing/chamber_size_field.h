@@ -38,6 +38,8 @@ class ChamberSizeField final : public SizeField3 {
                                                                   const std::vector<Vec3>& sources);
 
   double size_at(const Vec3& p) const override;
+  // Beyond this distance from its source, control k's law is s_g.
+  double reach(std::size_t k) const { return reach_.at(k); }
 
  private:
   struct Layered {
