@@ -14,6 +14,16 @@ option(BICAMERAL_CORE_ONLY "Build only core/ and its tests" OFF)
 option(BICAMERAL_BUILD_TESTS "Build the tests" ON)
 option(BICAMERAL_BUILD_BENCH "Build the benchmarks" ON)
 option(BICAMERAL_FUZZ "Build the libFuzzer targets (clang; see the fuzz preset)" OFF)
+# The browser page and its tests need Node.js (>= 20.19) and client/web's
+# npm packages (scripts/install-deps.sh); without node (the server image's
+# build stage) they are off.
+find_program(BICAMERAL_NODE node)
+if(BICAMERAL_NODE)
+  set(web_default ON)
+else()
+  set(web_default OFF)
+endif()
+option(BICAMERAL_WEB "Build the browser page (client/web) and its browser tests" ${web_default})
 
 add_compile_options(-Wall -Wextra -Werror=switch -Werror=return-type)
 

@@ -19,7 +19,7 @@ foreach(stage geom io validate topology quality sizing boundary flatten smooth f
   endif()
 endforeach()
 if(NOT BICAMERAL_CORE_ONLY)
-  foreach(dir api server client e2e python deploy)
+  foreach(dir api server client e2e python deploy web)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

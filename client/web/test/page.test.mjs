@@ -1,0 +1,156 @@
+// The page in one headless Chromium against the real C++ server (through the
+// gateway, no mocks): what a user does, checked against the CLI and our own
+// MSH reader. ctest runs it as web_page_browser (tests/web/CMakeLists.txt).
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { after, before, test } from "node:test";
+import { cliBin, clickWorld, loadPart, openPage, repoDir, settle, startStack } from "./harness.mjs";
+
+const data = (name) => join(repoDir, "tests/data", name);
+const digestBin = process.env.BICAMERAL_MSH_DIGEST ?? join(repoDir, "build/release/tests/web/bicameral_msh_digest");
+let stack, page, errors, tmp;
+
+before(async () => {
+  stack = await startStack();
+  ({ page, errors } = await openPage(stack));
+  tmp = mkdtempSync(join(tmpdir(), "bicameral-web-test-"));
+});
+
+after(async () => {
+  await stack?.stop();
+  if (tmp) rmSync(tmp, { recursive: true, force: true });
+});
+
+async function download(button, name) {
+  const [file] = await Promise.all([page.waitForEvent("download"), page.click(button)]);
+  const path = join(tmp, name);
+  await file.saveAs(path);
+  return path;
+}
+
+const mshDigest = (path) => JSON.parse(execFileSync(digestBin, [path], { encoding: "utf8" }));
+
+// The server's counters, through the gateway's Connect JSON endpoint (what curl gets).
+async function stats() {
+  const res = await fetch(`${stack.url}bicameral.v1.Mesher/GetStats`, {
+    method: "POST", headers: { "content-type": "application/json" }, body: "{}",
+  });
+  assert.equal(res.status, 200);
+  return res.json();
+}
+
+// The page's summary (bigints as numbers).
+const pageSummary = () =>
+  page.evaluate(() => {
+    const s = window.__bicameral.summary;
+    return { elements: Number(s.elements), nodes: Number(s.nodes), minAngle: s.quality.minAngle,
+      inverted: Number(s.quality.inverted), chamber: Number(s.quality.chamberElements) };
+  });
+
+const summaryCell = (key) => page.textContent(`#summary td[data-key="${key}"]`);
+
+test("plate.stl, a control clicked at the centre: the page's mesh is the CLI's for the same request", async () => {
+  await loadPart(page, data("plate.stl"));
+  assert.equal(await page.textContent("#part-info"), "1 faces, 4 edges, 4 vertices, 244 triangles");
+  await settle(page, () => clickWorld(page, [50, 50, 0]));
+  assert.equal(await page.inputValue('.control[data-index="0"] select[data-field="kind"]'), "face");
+  assert.match(await page.textContent("#estimate"), /^[\d,]+$/);
+  await settle(page, () => page.click("#mesh"));
+  const s = await pageSummary();
+  assert.equal(Number(await summaryCell("inverted")), 0);
+  assert.ok(Number(await summaryCell("chamber elements")) > 0, "no chamber element");
+  assert.equal(Number(await summaryCell("elements")), s.elements);
+
+  const request = await download("#dl-request", "plate.request.json");
+  const cliMsh = join(tmp, "plate_cli.msh"), cliReport = join(tmp, "plate_cli.report.json");
+  execFileSync(cliBin, ["mesh", "--request", request, "--server", `127.0.0.1:${stack.server.port}`, "-o", cliMsh,
+    "--report", cliReport]);
+  const cli = JSON.parse(readFileSync(cliReport, "utf8")).summary;
+  assert.equal(Number(cli.elements), s.elements);
+  assert.equal(Number(cli.nodes), s.nodes);
+  assert.equal(cli.quality.min_angle, s.minAngle);
+  assert.equal(Number(await summaryCell("min angle")), Number(cli.quality.min_angle.toFixed(2)));
+  assert.equal(s.inverted, 0);
+  assert.ok(s.chamber > 0);
+
+  // The MSH download, read back by our own reader: the page's counts, and
+  // the CLI's mesh of the saved request triangle for triangle.
+  const msh = mshDigest(await download("#dl-msh", "plate_page.msh"));
+  assert.equal(msh.triangles, s.elements);
+  assert.equal(msh.nodes, s.nodes);
+  assert.deepEqual(msh, mshDigest(cliMsh));
+  const vtk = readFileSync(await download("#dl-vtk", "plate_page.vtk"), "utf8");
+  assert.match(vtk, new RegExp(`^POINTS ${s.nodes} double$`, "m"));
+  assert.match(vtk, new RegExp(`^POLYGONS ${s.elements} ${4 * s.elements}$`, "m"));
+  const report = JSON.parse(readFileSync(await download("#dl-report", "plate.report.json"), "utf8"));
+  assert.equal(Number(report.summary.elements), s.elements);
+});
+
+test("a radius of -1: INVALID_ARGUMENT naming sizing.local_controls[0].radius beside that control", async () => {
+  await page.fill('.control[data-index="0"] input[data-field="radius"]', "-1");
+  await settle(page, () => page.press('.control[data-index="0"] input[data-field="radius"]', "Enter"));
+  const text = await page.textContent('.control[data-index="0"] .control-error');
+  assert.match(text, /^INVALID_ARGUMENT: /);
+  assert.match(text, /sizing\.local_controls\[0\]\.radius/);
+  assert.match(await page.textContent("#error"), /INVALID_ARGUMENT/);
+  await settle(page, () => page.click("#undo"));
+  assert.equal(await page.textContent('.control[data-index="0"] .control-error'), "");
+});
+
+// Faces as plain arrays, to compare across page states.
+const faceArrays = () =>
+  page.evaluate(() =>
+    Object.fromEntries([...window.__bicameral.faces.values()].map((f) => [f.faceId, {
+      nodeIds: [...f.nodeIds], coords: [...f.coords], elements: [...f.elements], zones: [...f.zones],
+    }])));
+
+test("box.msh: after an edit only the faces the control reaches change; the mesh is a fresh mesh's", async (t) => {
+  await loadPart(page, data("box.msh"));
+  assert.match(await page.textContent("#part-info"), /^6 faces, 12 edges, 8 vertices/);
+  await settle(page, () => clickWorld(page, [15, 10, 20])); // on the top face (z = 20)
+  assert.equal(await page.inputValue('.control[data-index="0"] select[data-field="kind"]'), "face");
+  await settle(page, () => page.click("#mesh"));
+  const before = await faceArrays();
+  assert.equal(Object.keys(before).length, 6);
+
+  await page.fill('.control[data-index="0"] input[data-field="size"]', "0.3");
+  await settle(page, () => page.press('.control[data-index="0"] input[data-field="size"]', "Enter"));
+  const edit = await page.evaluate(() => ({ ...window.__bicameral.lastEdit, changed: [...window.__bicameral.changed] }));
+  t.diagnostic(`edit: faces ${edit.changed} re-meshed, ${edit.kept} kept, ${edit.ms.toFixed(0)} ms`);
+  assert.ok(edit.changed.includes(6), `the control's own face was kept: ${JSON.stringify(edit)}`);
+  assert.ok(edit.kept >= 2, `the faces far from the control were meshed again: ${JSON.stringify(edit)}`);
+  const edited = await faceArrays();
+  for (const id of Object.keys(before)) {
+    if (edit.changed.includes(Number(id))) continue;
+    for (const key of ["coords", "elements", "zones"])
+      assert.deepEqual(edited[id][key], before[id][key], `face ${id}: ${key} moved although the edit does not reach it`);
+  }
+  assert.match(await page.getAttribute("#summary", "data-source"), /merged/);
+
+  await settle(page, () => page.click("#mesh")); // a fresh mesh of the edited request
+  const fresh = await faceArrays();
+  assert.deepEqual(Object.keys(fresh).sort(), Object.keys(edited).sort());
+  for (const id of Object.keys(fresh)) assert.deepEqual(edited[id], fresh[id], `face ${id} differs from a fresh mesh`);
+});
+
+test("cancel a large job: the page shows CANCELLED and GetStats counts it", async () => {
+  await loadPart(page, data("plate.stl"));
+  await page.fill("#global-size", "0.12");
+  await settle(page, () => page.press("#global-size", "Enter"));
+  assert.ok(Number((await page.textContent("#estimate")).replace(/,/g, "")) > 1e6);
+  const cancelledBefore = Number((await stats()).callsCancelled ?? 0);
+  await page.click("#mesh");
+  await page.waitForFunction(() => /about/.test(document.getElementById("run-info").textContent));
+  await settle(page, () => page.click("#cancel"));
+  assert.equal(await page.textContent("#error"), "CANCELLED");
+  let cancelled = cancelledBefore;
+  for (let i = 0; i < 100 && cancelled <= cancelledBefore; ++i) {
+    await new Promise((r) => setTimeout(r, 100));
+    cancelled = Number((await stats()).callsCancelled ?? 0);
+  }
+  assert.equal(cancelled, cancelledBefore + 1);
+  assert.deepEqual(errors, [], "the page threw");
+});
