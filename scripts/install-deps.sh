@@ -4,7 +4,12 @@
 #   scripts/install-deps.sh           build + test dependencies
 #   scripts/install-deps.sh --runtime only what the server binary needs at run time
 #   scripts/install-deps.sh --bench   also gmsh (the peer our benchmarks compare against)
+# Where Node.js is installed (not in the server image's build stage), the
+# build list also brings the browser page's packages: Debian's chromium for
+# its tests, and client/web's npm packages with `npm ci` from its
+# package-lock.json (the project's one npm install; the build downloads nothing).
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 mode=build
 for arg in "$@"; do
@@ -35,12 +40,38 @@ build_pkgs=(
   yamllint clang libclang-rt-14-dev
 )
 bench_pkgs=(gmsh python3-gmsh)
+web_pkgs=(chromium)
+has_node=0
+if command -v node >/dev/null && command -v npm >/dev/null; then has_node=1; fi
 
 case "$mode" in
   runtime) pkgs=("${runtime_pkgs[@]}") ;;
   build) pkgs=("${build_pkgs[@]}") ;;
   bench) pkgs=("${build_pkgs[@]}" "${bench_pkgs[@]}") ;;
 esac
+if [ "$mode" != runtime ] && [ "$has_node" = 1 ]; then pkgs+=("${web_pkgs[@]}"); fi
+
+# client/web's npm packages, again only when package-lock.json changed.
+install_web() {
+  [ "$mode" != runtime ] && [ -f "$root/client/web/package-lock.json" ] || return 0
+  if [ "$has_node" = 0 ]; then
+    echo "install-deps: no node/npm: the browser page (client/web) is not built (cmake turns BICAMERAL_WEB off)"
+    return 0
+  fi
+  local web=$root/client/web
+  if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 20 || (a === 20 && b >= 19) ? 0 : 1)'; then
+    echo "install-deps: client/web needs Node.js >= 20.19 (found $(node --version))" >&2
+    exit 1
+  fi
+  if [ -d "$web/node_modules" ] && [ -f "$web/node_modules/.bicameral-lock" ] &&
+     cmp -s "$web/package-lock.json" "$web/node_modules/.bicameral-lock"; then
+    echo "install-deps: client/web npm packages present"
+    return 0
+  fi
+  echo "install-deps: npm ci in client/web"
+  (cd "$web" && timeout 600 npm ci --no-audit --no-fund --prefer-offline --loglevel=error)
+  cp "$web/package-lock.json" "$web/node_modules/.bicameral-lock"
+}
 
 missing=()
 for p in "${pkgs[@]}"; do
@@ -48,8 +79,9 @@ for p in "${pkgs[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#pkgs[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
+  $APT install "${missing[@]}"
 fi
-echo "install-deps: installing ${missing[*]}"
-$SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
-$APT install "${missing[@]}"
+install_web

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: start bicameral-server on a free loopback port, mesh every
-# sample part through the CLI client, write meshes and reports to out/, stop
-# the server. Usage: scripts/main-job.sh BUILD_DIR
+# sample part through the CLI client, write meshes and reports to out/; start
+# the browser gateway, print the page's URL and take screenshots of the page
+# (out/web_*.png); stop both. Usage: scripts/main-job.sh BUILD_DIR
 set -euo pipefail
 build=${1:-build/release}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -11,7 +12,11 @@ mkdir -p "$out"
 log="$out/server.log"
 "$build/server/bicameral-server" --listen 127.0.0.1:0 >"$out/server.port" 2>"$log" &
 server_pid=$!
-trap 'kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true' EXIT
+gateway_pid=
+stop_all() {
+  for pid in $gateway_pid $server_pid; do kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; done
+}
+trap stop_all EXIT
 for _ in $(seq 100); do
   grep -q '^PORT ' "$out/server.port" 2>/dev/null && break
   kill -0 "$server_pid" 2>/dev/null || { echo "main-job: the server did not start:" >&2; cat "$log" >&2; exit 1; }
@@ -54,3 +59,22 @@ for c in "${chambers[@]}"; do
     --request-id "main-$name"
 done
 echo "meshes (MSH 4.1, VTK), reports (JSON) and chamber pictures (PNG) are in $out"
+
+# The browser page: the gateway on a free loopback port, forwarding to the server.
+if [ ! -f "$root/client/web/dist/index.html" ] || ! command -v node >/dev/null; then
+  echo "main-job: the browser page is not built (needs node and scripts/install-deps.sh); no gateway" >&2
+  exit 0
+fi
+node "$root/client/web/server.mjs" --listen 127.0.0.1:0 --upstream "127.0.0.1:$port" \
+  >"$out/gateway.port" 2>"$out/gateway.log" &
+gateway_pid=$!
+for _ in $(seq 100); do
+  grep -q '^PORT ' "$out/gateway.port" 2>/dev/null && break
+  kill -0 "$gateway_pid" 2>/dev/null || { echo "main-job: the gateway did not start:" >&2; cat "$out/gateway.log" >&2; exit 1; }
+  sleep 0.1
+done
+gport=$(awk '/^PORT /{print $2}' "$out/gateway.port")
+[ -n "$gport" ] || { echo "main-job: the gateway printed no port" >&2; exit 1; }
+echo "the page: http://127.0.0.1:$gport/ (gateway log: $out/gateway.log)"
+echo "page screenshots (box.msh: part, controls, streamed mesh):"
+node "$root/client/web/scripts/screenshots.mjs" "http://127.0.0.1:$gport/" "$out" | sed 's/^/  /'

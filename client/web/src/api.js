@@ -76,6 +76,33 @@ function faceArrays(f) {
   };
 }
 
+// A face sent in chunks: each chunk's arrays continue the previous ones;
+// quality and timing come with the last.
+function joinChunks(chunks) {
+  const cat = (Type, key, map) => {
+    const out = new Type(chunks.reduce((n, c) => n + c[key].length, 0));
+    let at = 0;
+    for (const c of chunks) {
+      if (map) for (let i = 0; i < c[key].length; ++i) out[at + i] = map(c[key][i]);
+      else out.set(c[key], at);
+      at += c[key].length;
+    }
+    return out;
+  };
+  const last = chunks[chunks.length - 1];
+  return {
+    faceId: last.faceId,
+    quads: last.elementType === ElementType.QUAD,
+    nodeIds: cat(Float64Array, "nodeIds", Number),
+    coords: cat(Float64Array, "coordinates"),
+    elements: cat(Uint32Array, "elements"),
+    zones: cat(Uint8Array, "zones"),
+    quality: last.quality,
+    fidelity: last.fidelity,
+    meshSeconds: last.meshSeconds,
+  };
+}
+
 // Reads one MeshSurface stream; handlers get the Accepted event, each face
 // (whole), progress and the summary. Resolves with { accepted, summary }.
 export async function streamMesh(request, { signal, onAccepted, onFace, onProgress } = {}) {
@@ -88,14 +115,10 @@ export async function streamMesh(request, { signal, onAccepted, onFace, onProgre
     } else if (e.case === "face") {
       const f = e.value;
       if (f.chunks > 1) {
-        if (f.chunk === 0) partial = { ...f, nodeIds: [], coordinates: [], elements: [], zones: [] };
-        partial.nodeIds.push(...f.nodeIds);
-        partial.coordinates.push(...f.coordinates);
-        partial.elements.push(...f.elements);
-        partial.zones.push(...f.zones);
+        if (f.chunk === 0) partial = [];
+        partial.push(f);
         if (f.chunk + 1 < f.chunks) continue;
-        Object.assign(partial, { quality: f.quality, fidelity: f.fidelity, meshSeconds: f.meshSeconds });
-        onFace?.(faceArrays(partial));
+        onFace?.(joinChunks(partial));
         partial = null;
       } else {
         onFace?.(faceArrays(f));

@@ -35,8 +35,14 @@ window.__bicameralViewer = viewer;
 
 const controlList = new ControlList($("controls"), $("undo"), {
   onChange: (controls, reason) => controlsChanged(reason),
-  onSelect: (i) => showMarkers(viewer, controlList.controls, settings().element, i),
+  onSelect: (i) => drawMarkers(i),
 });
+window.__bicameralControls = controlList;
+
+// With a mesh on screen the zones are drawn faintly, so the chambers show.
+function drawMarkers(selected = -1) {
+  showMarkers(viewer, controlList.controls, settings().element, selected, state.faces.size > 0);
+}
 
 function settings() {
   return {
@@ -186,6 +192,7 @@ async function meshAll() {
     state.baseline = accepted;
     state.summary = summary;
     state.seconds = (performance.now() - start) / 1000;
+    drawMarkers();
     $("progress").value = 1;
     setStatus(`meshed: ${summary.elements} elements in ${state.seconds.toFixed(2)} s`);
     refreshQuality();
@@ -196,7 +203,7 @@ async function meshAll() {
 // A control changed: preview, and with a mesh on screen, re-mesh the faces
 // whose digest changed (the others stay node for node).
 async function controlsChanged() {
-  showMarkers(viewer, controlList.controls, settings().element);
+  drawMarkers();
   if (!state.baseline || !$("auto-remesh").checked) return preview();
   clearErrors();
   const start = performance.now();
@@ -207,6 +214,7 @@ async function controlsChanged() {
     $("estimate").textContent = Number(plan.accepted.estimatedElements).toLocaleString("en");
     setStatus(`re-meshing ${plan.changed.length} of ${plan.accepted.faceCount} faces…`);
     for (const [id, face] of plan.kept) state.faces.set(id, face);
+    const planned = performance.now();
     await runEdit(plan, state.part, settings(), controlList.controls, {
       signal,
       onFace: addFace,
@@ -215,7 +223,8 @@ async function controlsChanged() {
     state.baseline = plan.accepted;
     state.summary = null;
     state.changed = new Set(plan.changed);
-    state.lastEdit = { ms: performance.now() - start, changed: plan.changed.length, kept: plan.kept.size };
+    const now = performance.now();
+    state.lastEdit = { ms: now - start, planMs: planned - start, jobMs: now - planned, changed: plan.changed.length, kept: plan.kept.size };
     setStatus(`edit: ${plan.changed.length} faces re-meshed, ${plan.kept.size} kept, ${state.lastEdit.ms.toFixed(0)} ms`);
     refreshQuality();
     return false;
@@ -288,7 +297,7 @@ viewer.renderer.domElement.addEventListener("pointerup", (ev) => {
 
 for (const id of ["global-size", "element-type", "beta", "smoothing", "curvature-segments"])
   $(id).addEventListener("change", () => {
-    showMarkers(viewer, controlList.controls, settings().element);
+    drawMarkers();
     preview();
   });
 $("feature-angle").addEventListener("change", () => state.part && readPart(false));

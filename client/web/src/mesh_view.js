@@ -19,25 +19,34 @@ function triangulate(face) {
 }
 
 // Sides of elements, each once ("all"), or the sides that one chamber
-// element has and no other chamber element ("chamber": the chambers' rims).
+// element has and no other chamber element ("chamber": the chambers' rims),
+// as segment coordinates. Side keys a·2^32 + b (a < b) sorted, runs counted.
 function sides(face, chamberOnly) {
-  const k = face.quads ? 4 : 3, e = face.elements;
-  const count = new Map();
-  for (let i = 0; i < e.length / k; ++i) {
+  const k = face.quads ? 4 : 3, e = face.elements, n = e.length / k;
+  const keys = new Float64Array(e.length);
+  let m = 0;
+  for (let i = 0; i < n; ++i) {
     if (chamberOnly && face.zones[i] !== 1) continue;
     for (let j = 0; j < k; ++j) {
       const a = e[k * i + j], b = e[k * i + ((j + 1) % k)];
-      const key = a < b ? a * 4294967296 + b : b * 4294967296 + a;
-      count.set(key, (count.get(key) ?? 0) + 1);
+      keys[m++] = a < b ? a * 4294967296 + b : b * 4294967296 + a;
     }
   }
-  const out = [];
-  for (const [key, n] of count) {
-    if (chamberOnly && n !== 1) continue;
-    const a = Math.floor(key / 4294967296), b = key % 4294967296;
-    out.push(...face.coords.subarray(3 * a, 3 * a + 3), ...face.coords.subarray(3 * b, 3 * b + 3));
+  const sorted = keys.subarray(0, m).sort();
+  const out = new Float32Array(6 * m);
+  let segments = 0;
+  for (let i = 0; i < m; ) {
+    let j = i + 1;
+    while (j < m && sorted[j] === sorted[i]) ++j;
+    if (!chamberOnly || j - i === 1) {
+      const a = Math.floor(sorted[i] / 4294967296), b = sorted[i] - a * 4294967296;
+      out.set(face.coords.subarray(3 * a, 3 * a + 3), 6 * segments);
+      out.set(face.coords.subarray(3 * b, 3 * b + 3), 6 * segments + 3);
+      ++segments;
+    }
+    i = j;
   }
-  return Float32Array.from(out);
+  return out.subarray(0, 6 * segments);
 }
 
 export class MeshView {
@@ -48,6 +57,18 @@ export class MeshView {
     this.showWire = true;
     this.showRims = true;
     this.hidden = new Set();
+    // Large meshes drop their wireframe while the view moves: the lines cost
+    // more than the surface on software WebGL.
+    this.moving = false;
+    viewer.controls.addEventListener("start", () => this.setMoving(true));
+    viewer.controls.addEventListener("end", () => this.setMoving(false));
+  }
+
+  setMoving(moving) {
+    if (this.elementCount() < 100000 && !this.moving) return;
+    this.moving = moving;
+    for (const entry of this.objects.values()) this.applyVisibility(entry);
+    this.viewer.requestRender();
   }
 
   clear() {
@@ -124,7 +145,7 @@ export class MeshView {
 
   applyVisibility(entry) {
     entry.group.visible = !this.hidden.has(entry.face.faceId);
-    entry.wire.visible = this.showWire;
+    entry.wire.visible = this.showWire && !this.moving;
     entry.rim.visible = this.showRims;
   }
 

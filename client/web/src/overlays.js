@@ -20,7 +20,7 @@ function squareFrame(normal, direction) {
   return new THREE.Matrix4().makeBasis(u, v, n);
 }
 
-export function showMarkers(viewer, controls, element, selected = -1) {
+export function showMarkers(viewer, controls, element, selected = -1, faint = false) {
   viewer.clear("markers");
   controls.forEach((c, i) => {
     const colour = controlColour(i);
@@ -31,7 +31,8 @@ export function showMarkers(viewer, controls, element, selected = -1) {
     group.add(dot);
     const square = c.shape === "square" || (c.shape === "default" && element === "quad");
     const r = Math.max(c.radius, 0);
-    const opacity = i === selected ? 0.28 : 0.14;
+    const opacity = faint ? 0 : i === selected ? 0.28 : 0.14;
+    const wire = faint ? 0.12 : 0.35;
     if (r > 0 && square) {
       const frame = squareFrame(c.normal ?? [0, 0, 1], c.direction);
       const plane = new THREE.Mesh(new THREE.PlaneGeometry(2 * r, 2 * r),
@@ -42,10 +43,11 @@ export function showMarkers(viewer, controls, element, selected = -1) {
       outline.applyMatrix4(frame);
       group.add(plane, outline);
     } else if (r > 0) {
-      group.add(new THREE.Mesh(new THREE.SphereGeometry(r, 32, 20),
-        new THREE.MeshBasicMaterial({ color: colour, transparent: true, opacity, depthWrite: false })));
+      if (opacity > 0)
+        group.add(new THREE.Mesh(new THREE.SphereGeometry(r, 32, 20),
+          new THREE.MeshBasicMaterial({ color: colour, transparent: true, opacity, depthWrite: false })));
       group.add(new THREE.LineSegments(new THREE.WireframeGeometry(new THREE.SphereGeometry(r, 16, 8)),
-        new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: 0.35 })));
+        new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: wire })));
     }
     group.userData.control = i;
     viewer.groups.markers.add(group);

@@ -42,7 +42,24 @@ export const CHROMIUM_FLAGS = [
   "--disable-component-update", "--disable-sync", "--enable-unsafe-swiftshader",
 ];
 
-export async function startStack({ serverArgs = [], viewport = { width: 1400, height: 860 } } = {}) {
+// One headless Chromium with a fresh profile; close() removes the profile.
+export async function launchBrowser(viewport = { width: 1400, height: 860 }) {
+  const profile = mkdtempSync(join(tmpdir(), "bicameral-chromium-"));
+  const browser = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    headless: true,
+    args: CHROMIUM_FLAGS,
+    viewport,
+    acceptDownloads: true,
+  });
+  browser.closeAll = async () => {
+    await browser.close().catch(() => {});
+    rmSync(profile, { recursive: true, force: true });
+  };
+  return browser;
+}
+
+export async function startStack({ serverArgs = [], viewport } = {}) {
   const server = await startWithPort(serverBin, ["--listen", "127.0.0.1:0", ...serverArgs], "bicameral-server");
   let gateway;
   try {
@@ -52,29 +69,21 @@ export async function startStack({ serverArgs = [], viewport = { width: 1400, he
     server.proc.kill();
     throw err;
   }
-  const profile = mkdtempSync(join(tmpdir(), "bicameral-chromium-"));
-  const browser = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    headless: true,
-    args: CHROMIUM_FLAGS,
-    viewport,
-    acceptDownloads: true,
-  });
+  const browser = await launchBrowser(viewport);
   const url = `http://127.0.0.1:${gateway.port}/`;
   const stop = async () => {
-    await browser.close().catch(() => {});
-    rmSync(profile, { recursive: true, force: true });
+    await browser.closeAll();
     for (const p of [gateway.proc, server.proc]) p.kill("SIGTERM");
   };
   return { server, gateway, browser, url, stop };
 }
 
 // A fresh page on the gateway's URL, page errors collected.
-export async function openPage(stack) {
-  const page = stack.browser.pages()[0] ?? (await stack.browser.newPage());
+export async function openPage({ browser, url }) {
+  const page = browser.pages()[0] ?? (await browser.newPage());
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
-  await page.goto(stack.url);
+  await page.goto(url);
   return { page, errors };
 }
 
