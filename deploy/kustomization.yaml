@@ -8,7 +8,12 @@ resources:
   - service.yaml
   - hpa.yaml
   - pdb.yaml
+  - gateway-deployment.yaml
+  - gateway-service.yaml
 images:
   - name: bicameral/bicameral-server
     newName: registry.example.com/bicameral/bicameral-server
+    newTag: 0.1.0
+  - name: bicameral/bicameral-gateway
+    newName: registry.example.com/bicameral/bicameral-gateway
     newTag: 0.1.0

@@ -11,7 +11,8 @@ import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { connectNodeAdapter } from "@connectrpc/connect-node";
 import { isLoopback, parseFlags, splitHostPort, usage } from "./gateway/flags.mjs";
-import { codeName, mesherRoutes, upstreamClient } from "./gateway/mesher_proxy.mjs";
+import { mesherRoutes, upstreamClient } from "./gateway/mesher_proxy.mjs";
+import { UpstreamPool } from "./gateway/upstream_pool.mjs";
 import { staticHandler } from "./gateway/static.mjs";
 
 const log = (line) => process.stderr.write(`[gateway] ${line}\n`);
@@ -34,7 +35,6 @@ if (flags.help) {
 if (!flags.upstream) fail(`--upstream is required\n${usage()}`);
 let listen;
 try {
-  splitHostPort(flags.upstream, "upstream");
   listen = splitHostPort(flags.listen, "listen");
 } catch (err) {
   fail(err.message);
@@ -52,9 +52,11 @@ if (!existsSync(join(staticRoot, "index.html")))
 
 let upstream;
 try {
-  upstream = upstreamClient(flags, maxBytes);
+  upstream = new UpstreamPool(flags.upstream, (address, name) => upstreamClient(flags, maxBytes, address, name), log);
+  upstreamClient(flags, maxBytes, "127.0.0.1:1", ""); // checks the TLS flags and files now
+  await upstream.start();
 } catch (err) {
-  fail(err.message);
+  fail(`--upstream ${flags.upstream}: ${err.message}`);
 }
 const page = staticHandler(staticRoot);
 
@@ -62,7 +64,7 @@ const page = staticHandler(staticRoot);
 async function probe(req, res) {
   if (req.url === "/healthz") return res.writeHead(200, { "content-type": "text/plain" }).end("ok\n");
   try {
-    const stats = await upstream.getStats({}, { timeoutMs: 2000 });
+    const stats = await upstream.pick().getStats({}, { timeoutMs: 2000 });
     if (stats.draining) throw new Error("upstream is draining");
     res.writeHead(200, { "content-type": "text/plain" }).end("ready\n");
   } catch (err) {
@@ -95,4 +97,3 @@ for (const signal of ["SIGTERM", "SIGINT"])
     server.closeAllConnections?.();
     setTimeout(() => process.exit(0), 5000).unref();
   });
-void codeName;

@@ -15,13 +15,16 @@
 //      type-checked, as an object literal, against kubernetes-models'
 //      TypeScript interface for its kind (TypeScript's excess-property check
 //      rejects any field the API does not have, at any depth).
-//   4. Project rules: the Deployment has native gRPC liveness/readiness
-//      probes on 50051, requests and limits, runAsNonRoot,
-//      readOnlyRootFilesystem, no privilege escalation, a termination grace
-//      above the server's --grace_seconds, --threads within the CPU limit and
-//      no replicas (the HPA owns them); the Service is headless and selects
-//      the pods; the HPA (autoscaling/v2, CPU) and the PodDisruptionBudget
-//      target them; kustomization.yaml lists exactly the manifests.
+//   4. Project rules: the server's Deployment has native gRPC liveness/readiness
+//      probes on 50051, a termination grace above the server's
+//      --grace_seconds, --threads within the CPU limit and no replicas (the
+//      HPA owns them); its Service is headless and selects the pods; the HPA
+//      (autoscaling/v2, CPU) and the PodDisruptionBudget target them. The
+//      gateway's Deployment (bicameral-gateway) has HTTP probes on /healthz
+//      and /readyz of 8080 and an --upstream naming the server's Service;
+//      its Service is not headless and targets 8080. Every container has
+//      requests and limits, runAsNonRoot, readOnlyRootFilesystem and no
+//      privilege escalation; kustomization.yaml lists exactly the manifests.
 // --self-test then breaks the manifests in memory, one way at a time, and
 // fails unless each break is reported (so a check that silently stopped
 // working is noticed).
@@ -35,6 +38,8 @@ const ts = require("typescript");
 
 const SERVER_PORT = 50051;
 const SERVER_DEFAULT_GRACE_SECONDS = 10; // bicameral-server --grace_seconds default
+const GATEWAY_NAME = "bicameral-gateway"; // client/web/server.mjs (docker/Dockerfile.gateway)
+const GATEWAY_PORT = 8080;
 
 // ---------------------------------------------------------------------------
 // Loading
@@ -189,6 +194,70 @@ function cpuCores(q) {
   return undefined;
 }
 
+// Every container of a Deployment: requests and limits, non-root, read-only
+// root filesystem, no privilege escalation, an image.
+function checkContainers(d) {
+  const errors = [];
+  const pod = (d.obj.spec && d.obj.spec.template && d.obj.spec.template.spec) || {};
+  const psc = pod.securityContext || {};
+  const e = (msg) => errors.push(`${label(d)}: rules: ${msg}`);
+  for (const c of pod.containers || []) {
+    const where = `container ${c.name}`;
+    const csc = c.securityContext || {};
+    const res = c.resources || {};
+    for (const r of ["cpu", "memory"]) {
+      if (!res.requests || res.requests[r] === undefined) e(`${where}: resources.requests.${r} is missing`);
+      if (!res.limits || res.limits[r] === undefined) e(`${where}: resources.limits.${r} is missing`);
+    }
+    const reqCpu = cpuCores(res.requests && res.requests.cpu);
+    const limCpu = cpuCores(res.limits && res.limits.cpu);
+    if (reqCpu !== undefined && limCpu !== undefined && reqCpu > limCpu)
+      e(`${where}: cpu request ${reqCpu} is above the limit ${limCpu}`);
+    if (!(csc.runAsNonRoot === true || (psc.runAsNonRoot === true && csc.runAsNonRoot !== false)))
+      e(`${where}: runAsNonRoot must be true`);
+    if (csc.readOnlyRootFilesystem !== true) e(`${where}: securityContext.readOnlyRootFilesystem must be true`);
+    if (csc.allowPrivilegeEscalation !== false) e(`${where}: securityContext.allowPrivilegeEscalation must be false`);
+    if (!c.image) e(`${where}: no image`);
+  }
+  return errors;
+}
+
+// The gateway (client/web/server.mjs): HTTP probes on /healthz and /readyz
+// of its port, --upstream naming the server Service's gRPC port, a Service
+// (not headless) that selects it and targets that port.
+function checkGateway(gw, gwSvc, svc) {
+  const errors = [];
+  if (!gw) return errors;
+  const e = (doc, msg) => errors.push(`${label(doc)}: rules: ${msg}`);
+  const pod = (gw.obj.spec && gw.obj.spec.template && gw.obj.spec.template.spec) || {};
+  const c = (pod.containers || [])[0] || {};
+  const port = (c.ports || []).find((p) => p.containerPort === GATEWAY_PORT);
+  if (!port) e(gw, `container ${c.name}: no containerPort ${GATEWAY_PORT}`);
+  for (const [probe, path] of [["livenessProbe", "/healthz"], ["readinessProbe", "/readyz"]]) {
+    const p = c[probe];
+    const target = p && p.httpGet && p.httpGet.port;
+    if (!p || !p.httpGet || p.httpGet.path !== path || !(target === GATEWAY_PORT || (port && target === port.name)))
+      e(gw, `container ${c.name}: ${probe} must be an httpGet probe of ${path} on port ${GATEWAY_PORT}`);
+  }
+  const args = [...(c.command || []), ...(c.args || [])];
+  const upstream = flagValue(args, "upstream");
+  const svcName = svc && svc.obj.metadata && svc.obj.metadata.name;
+  const names = (upstream || "").split(",").map((u) => u.trim());
+  if (!upstream || !names.every((u) => new RegExp(`^${svcName}(\\.[a-z0-9.-]+)?:${SERVER_PORT}$`).test(u)))
+    e(gw, `--upstream=${upstream} must name the server Service ${svcName} on port ${SERVER_PORT}`);
+  const labels = (gw.obj.spec.template && gw.obj.spec.template.metadata && gw.obj.spec.template.metadata.labels) || {};
+  if (!subsetOf(gw.obj.spec.selector && gw.obj.spec.selector.matchLabels, labels))
+    e(gw, "spec.selector.matchLabels must be non-empty and match the pod template's labels");
+  if (!gwSvc) return errors;
+  const spec = gwSvc.obj.spec || {};
+  if (spec.clusterIP === "None") e(gwSvc, "the gateway's Service is not headless (browsers reach it through an ingress)");
+  if (!subsetOf(spec.selector, labels)) e(gwSvc, "spec.selector must match the gateway's pod labels");
+  const sp = (spec.ports || [])[0];
+  const t = sp && (sp.targetPort === undefined ? sp.port : sp.targetPort);
+  if (!sp || !(t === GATEWAY_PORT || (port && t === port.name))) e(gwSvc, `targetPort must be the gateway's port ${GATEWAY_PORT}`);
+  return errors;
+}
+
 function checkRules(docs, kustomization, files) {
   const errors = [];
   const byKind = (k) => docs.filter((d) => d.obj.kind === k);
@@ -197,11 +266,25 @@ function checkRules(docs, kustomization, files) {
     if (found.length !== n) errors.push(`rules: expected ${n} ${k}, found ${found.length}`);
     return found;
   };
-  const [dep] = need("Deployment");
-  const [svc] = need("Service");
+  const serves = (d, port) =>
+    ((d.obj.spec && d.obj.spec.template && d.obj.spec.template.spec && d.obj.spec.template.spec.containers) || [])
+      .some((c) => (c.ports || []).some((p) => p.containerPort === port));
+  const deps = need("Deployment", 2);
+  const dep = deps.find((d) => serves(d, SERVER_PORT));
+  const gw = deps.find((d) => d.obj.metadata && d.obj.metadata.name === GATEWAY_NAME);
+  if (!dep) errors.push(`rules: no Deployment exposes containerPort ${SERVER_PORT} (the server)`);
+  if (!gw) errors.push(`rules: no Deployment named ${GATEWAY_NAME}`);
+  const svcs = need("Service", 2);
+  const podLabelsOf = (d) => (d && d.obj.spec && d.obj.spec.template && d.obj.spec.template.metadata &&
+    d.obj.spec.template.metadata.labels) || {};
+  const svc = svcs.find((x) => subsetOf(x.obj.spec && x.obj.spec.selector, podLabelsOf(dep))) ||
+    svcs.find((x) => x.obj.metadata && x.obj.metadata.name !== GATEWAY_NAME);
+  const gwSvc = svcs.find((x) => x !== svc);
   const [hpa] = need("HorizontalPodAutoscaler");
   const [pdb] = need("PodDisruptionBudget");
   const e = (doc, msg) => errors.push(`${label(doc)}: rules: ${msg}`);
+  for (const d of deps) errors.push(...checkContainers(d));
+  errors.push(...checkGateway(gw, gwSvc, svc));
 
   let podLabels = {};
   let container = null;
@@ -216,31 +299,14 @@ function checkRules(docs, kustomization, files) {
     const containers = pod.containers || [];
     container = containers.find((c) => (c.ports || []).some((p) => p.containerPort === SERVER_PORT));
     if (!container) e(dep, `no container exposes containerPort ${SERVER_PORT}`);
-    const psc = pod.securityContext || {};
     for (const c of containers) {
       const where = `container ${c.name}`;
-      const csc = c.securityContext || {};
       for (const probe of ["livenessProbe", "readinessProbe"]) {
         const p = c[probe];
         if (!p || !p.grpc || p.grpc.port !== SERVER_PORT)
           e(dep, `${where}: ${probe} must be a native gRPC probe on port ${SERVER_PORT} (grpc: {port: ${SERVER_PORT}})`);
         if (p && (p.httpGet || p.exec || p.tcpSocket)) e(dep, `${where}: ${probe} must use grpc only`);
       }
-      const res = c.resources || {};
-      for (const r of ["cpu", "memory"]) {
-        if (!res.requests || res.requests[r] === undefined) e(dep, `${where}: resources.requests.${r} is missing`);
-        if (!res.limits || res.limits[r] === undefined) e(dep, `${where}: resources.limits.${r} is missing`);
-      }
-      const reqCpu = cpuCores(res.requests && res.requests.cpu);
-      const limCpu = cpuCores(res.limits && res.limits.cpu);
-      if (reqCpu !== undefined && limCpu !== undefined && reqCpu > limCpu)
-        e(dep, `${where}: cpu request ${reqCpu} is above the limit ${limCpu}`);
-      if (!(csc.runAsNonRoot === true || (psc.runAsNonRoot === true && csc.runAsNonRoot !== false)))
-        e(dep, `${where}: runAsNonRoot must be true`);
-      if (csc.readOnlyRootFilesystem !== true) e(dep, `${where}: securityContext.readOnlyRootFilesystem must be true`);
-      if (csc.allowPrivilegeEscalation !== false)
-        e(dep, `${where}: securityContext.allowPrivilegeEscalation must be false`);
-      if (!c.image) e(dep, `${where}: no image`);
     }
     if (container) {
       const args = [...(container.command || []), ...(container.args || [])];
@@ -333,17 +399,22 @@ function selfTest(dir) {
     const l = loadDir(dir);
     return l;
   };
-  const find = (l, kind) => l.docs.find((d) => d.obj.kind === kind).obj;
-  const container = (l) => find(l, "Deployment").spec.template.spec.containers[0];
+  const find = (l, kind, name) =>
+    l.docs.find((d) => d.obj.kind === kind && (!name || d.obj.metadata.name === name)).obj;
+  const container = (l) => find(l, "Deployment", "bicameral-server").spec.template.spec.containers[0];
+  const gateway = (l) => find(l, "Deployment", GATEWAY_NAME).spec.template.spec.containers[0];
   // [what, break it, a word the report must contain]
   const breaks = [
     ["misspelt field (readinesProbe)", (l) => { const c = container(l); c.readinesProbe = c.readinessProbe; delete c.readinessProbe; }, "fields:"],
     ["wrong type (containerPort as text)", (l) => { container(l).ports[0].containerPort = "fifty"; }, "schema:"],
     ["missing required field (HPA maxReplicas)", (l) => { delete find(l, "HorizontalPodAutoscaler").spec.maxReplicas; }, "schema:"],
     ["unknown kind", (l) => { find(l, "PodDisruptionBudget").apiVersion = "policy/v9"; }, "schema:"],
-    ["Service not headless", (l) => { delete find(l, "Service").spec.clusterIP; }, "headless"],
+    ["Service not headless", (l) => { delete find(l, "Service", "bicameral-server").spec.clusterIP; }, "headless"],
+    ["gateway liveness probe not HTTP", (l) => { gateway(l).livenessProbe = { tcpSocket: { port: 8080 } }; }, "/healthz"],
+    ["gateway upstream elsewhere", (l) => { gateway(l).args[0] = "--upstream=other:50051"; }, "--upstream"],
+    ["gateway runs as root", (l) => { gateway(l).securityContext.runAsNonRoot = false; }, "runAsNonRoot"],
     ["exec liveness probe", (l) => { container(l).livenessProbe = { exec: { command: ["true"] } }; }, "gRPC probe"],
-    ["grace too short", (l) => { find(l, "Deployment").spec.template.spec.terminationGracePeriodSeconds = 5; }, "terminationGracePeriodSeconds"],
+    ["grace too short", (l) => { find(l, "Deployment", "bicameral-server").spec.template.spec.terminationGracePeriodSeconds = 5; }, "terminationGracePeriodSeconds"],
     ["writable root filesystem", (l) => { container(l).securityContext.readOnlyRootFilesystem = false; }, "readOnlyRootFilesystem"],
     ["PDB selects nothing", (l) => { find(l, "PodDisruptionBudget").spec.selector.matchLabels = { app: "other" }; }, "PodDisruptionBudget"],
   ];

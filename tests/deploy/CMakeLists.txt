@@ -33,3 +33,8 @@ if(TARGET bicameral-server)
             $<TARGET_FILE:bicameral-server>)
   set_tests_properties(deploy_server_args PROPERTIES TIMEOUT 180 LABELS "deploy")
 endif()
+
+# docker/Dockerfile.gateway: the browser gateway's image (client/web).
+add_test(NAME dockerfile_gateway
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_dockerfile_gateway.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(dockerfile_gateway PROPERTIES TIMEOUT 60 LABELS "deploy")

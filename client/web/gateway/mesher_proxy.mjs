@@ -3,11 +3,14 @@
 // events as they come, the upstream status (code and field-path message)
 // unchanged, the caller's deadline and cancellation passed on.
 import { readFileSync } from "node:fs";
+import { isIP } from "node:net";
 import { createClient } from "@connectrpc/connect";
 import { createGrpcTransport } from "@connectrpc/connect-node";
 import { Mesher } from "../gen/bicameral/v1/mesher_pb.js";
 
-export function upstreamClient(flags, maxBytes) {
+// A client of one upstream address; serverName: the name its TLS
+// certificate must carry (the --upstream host, not the resolved address).
+export function upstreamClient(flags, maxBytes, address, serverName) {
   const tls = flags["upstream-tls-ca"] !== "";
   if (!tls && (flags["upstream-tls-cert"] || flags["upstream-tls-key"]))
     throw new Error("--upstream-tls-cert/--upstream-tls-key need --upstream-tls-ca");
@@ -16,10 +19,11 @@ export function upstreamClient(flags, maxBytes) {
     nodeOptions.ca = readFileSync(flags["upstream-tls-ca"]);
     if (flags["upstream-tls-cert"]) nodeOptions.cert = readFileSync(flags["upstream-tls-cert"]);
     if (flags["upstream-tls-key"]) nodeOptions.key = readFileSync(flags["upstream-tls-key"]);
-    if (flags["upstream-server-name"]) nodeOptions.servername = flags["upstream-server-name"];
+    const name = flags["upstream-server-name"] || serverName;
+    if (name && !isIP(name)) nodeOptions.servername = name;
   }
   const transport = createGrpcTransport({
-    baseUrl: `${tls ? "https" : "http"}://${flags.upstream}`,
+    baseUrl: `${tls ? "https" : "http"}://${address}`,
     nodeOptions,
     readMaxBytes: maxBytes,
     writeMaxBytes: maxBytes,
@@ -35,6 +39,7 @@ function readToken(path) {
   return token;
 }
 
+// upstream: the pool (pick() gives the client of the next address).
 export function mesherRoutes(upstream, flags, log) {
   const token = readToken(flags["token-file"]);
   const callOptions = (ctx) => {
@@ -62,10 +67,10 @@ export function mesherRoutes(upstream, flags, log) {
   return (router) =>
     router.service(Mesher, {
       meshSurface: logged("MeshSurface", async function* (req, ctx) {
-        yield* upstream.meshSurface(req, callOptions(ctx));
+        yield* upstream.pick().meshSurface(req, callOptions(ctx));
       }),
       async getStats(req, ctx) {
-        return upstream.getStats(req, callOptions(ctx));
+        return upstream.pick().getStats(req, callOptions(ctx));
       },
     });
 }
