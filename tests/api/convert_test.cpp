@@ -3,6 +3,8 @@
 // InvalidArgument naming the field, and request_from_proto carries every part.
 #include "api/convert.h"
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "core/io/file_bytes.h"
@@ -113,6 +115,63 @@ TEST(RequestFromProto, TheFirstBadPartIsReportedByItsPath) {
   core = request_from_proto(r);
   ASSERT_EQ(core.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(core.status().message().find("sizing.local_controls[0].kind"), std::string::npos) << core.status();
+}
+
+}  // namespace
+}  // namespace bicameral
+
+namespace bicameral {
+namespace {
+
+// What a thin client reads back from a discretize_only call: the surface as
+// the server read it (each triangle tagged with its topology face), the
+// element estimate, and one digest per face.
+TEST(AcceptedToProto, CarriesTheSurfaceAsReadTheEstimateAndTheFaceDigests) {
+  const std::string box = std::string(BICAMERAL_TEST_DATA) + "/box.stl";  // faces found by feature angle
+  v1::MeshRequest r;
+  auto bytes = read_file_bytes(box);
+  ASSERT_TRUE(bytes.ok());
+  r.mutable_surface()->mutable_file()->set_data(*bytes);
+  r.mutable_surface()->mutable_file()->set_format("stl");
+  r.mutable_sizing()->set_global_size(4);
+  r.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_TRIANGLE);
+  r.mutable_options()->set_discretize_only(true);
+  r.mutable_options()->set_include_surface(true);
+  r.mutable_options()->set_include_edge_discretization(true);
+  auto core = request_from_proto(r);
+  ASSERT_TRUE(core.ok()) << core.status();
+  const std::size_t triangles = core->surface.triangles.size();
+  auto prepared = prepare_surface(std::move(core->surface), core->sizing, core->options, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  v1::Accepted a;
+  accepted_to_proto(**prepared, "job", &a);
+  EXPECT_EQ(a.face_count(), 6u);
+  EXPECT_EQ(a.faces_to_mesh(), 0u);
+  EXPECT_GT(a.estimated_elements(), 1000u);  // 2 (60·40 + 60·20 + 40·20) / (√3/4 · 16) ≈ 1270
+  EXPECT_EQ(static_cast<std::size_t>(a.surface().triangles_size()), 3 * triangles);
+  ASSERT_EQ(static_cast<std::size_t>(a.surface().face_ids_size()), triangles);
+  std::set<int> ids(a.surface().face_ids().begin(), a.surface().face_ids().end());
+  EXPECT_EQ(ids.size(), 6u);
+  ASSERT_EQ(a.face_fingerprints_size(), 6);
+  std::set<std::uint64_t> digests;
+  for (const auto& fp : a.face_fingerprints()) {
+    EXPECT_TRUE(ids.count(fp.face_id())) << fp.face_id();
+    digests.insert(fp.digest());
+  }
+  EXPECT_EQ(digests.size(), 6u);  // every face differs (its own edges)
+
+  // Without the options: no surface, no digests, still the estimate.
+  r.mutable_options()->clear_include_surface();
+  r.mutable_options()->clear_include_edge_discretization();
+  core = request_from_proto(r);
+  ASSERT_TRUE(core.ok());
+  prepared = prepare_surface(std::move(core->surface), core->sizing, core->options, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok());
+  v1::Accepted b;
+  accepted_to_proto(**prepared, "job", &b);
+  EXPECT_FALSE(b.has_surface());
+  EXPECT_EQ(b.face_fingerprints_size(), 0);
+  EXPECT_EQ(b.estimated_elements(), a.estimated_elements());
 }
 
 }  // namespace
