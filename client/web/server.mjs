@@ -11,7 +11,7 @@ import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { connectNodeAdapter } from "@connectrpc/connect-node";
 import { isLoopback, parseFlags, splitHostPort, usage } from "./gateway/flags.mjs";
-import { mesherRoutes, upstreamClient } from "./gateway/mesher_proxy.mjs";
+import { mesherRoutes, readToken, upstreamClient } from "./gateway/mesher_proxy.mjs";
 import { UpstreamPool } from "./gateway/upstream_pool.mjs";
 import { staticHandler } from "./gateway/static.mjs";
 
@@ -50,8 +50,9 @@ const staticRoot = flags.static || join(here, "dist");
 if (!existsSync(join(staticRoot, "index.html")))
   fail(`${staticRoot}/index.html is missing: build the page first (ninja -C build/release bicameral_web, or npm run build)`);
 
-let upstream;
+let upstream, token;
 try {
+  token = readToken(flags["token-file"]);
   upstream = new UpstreamPool(flags.upstream, (address, name) => upstreamClient(flags, maxBytes, address, name), log);
   upstreamClient(flags, maxBytes, "127.0.0.1:1", ""); // checks the TLS flags and files now
   await upstream.start();
@@ -64,7 +65,8 @@ const page = staticHandler(staticRoot);
 async function probe(req, res) {
   if (req.url === "/healthz") return res.writeHead(200, { "content-type": "text/plain" }).end("ok\n");
   try {
-    const stats = await upstream.pick().getStats({}, { timeoutMs: 2000 });
+    const headers = token ? { authorization: `Bearer ${token}` } : {};
+    const stats = await upstream.pick().getStats({}, { timeoutMs: 2000, headers });
     if (stats.draining) throw new Error("upstream is draining");
     res.writeHead(200, { "content-type": "text/plain" }).end("ready\n");
   } catch (err) {
@@ -73,7 +75,7 @@ async function probe(req, res) {
 }
 
 const handler = connectNodeAdapter({
-  routes: mesherRoutes(upstream, flags, log),
+  routes: mesherRoutes(upstream, token, log),
   readMaxBytes: maxBytes,
   writeMaxBytes: maxBytes,
   fallback: (req, res) => (req.url === "/healthz" || req.url === "/readyz" ? probe(req, res) : page(req, res)),

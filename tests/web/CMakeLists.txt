@@ -1,7 +1,8 @@
 # The browser page against the real server: one headless Debian Chromium
 # (playwright-core) drives client/web through its gateway to
 # bicameral-server on loopback (client/web/test/page.test.mjs, node --test).
-# bicameral_msh_digest reads the page's MSH download with our own reader.
+# bicameral_msh_digest reads the page's MSH download with our own reader;
+# web_gateway checks the gateway alone (client/web/test/gateway.test.mjs).
 if(NOT BICAMERAL_WEB)
   return()
 endif()
@@ -12,3 +13,8 @@ add_test(NAME web_page_browser
 set_tests_properties(web_page_browser PROPERTIES
   TIMEOUT 300 LABELS "web"
   ENVIRONMENT "BICAMERAL_BUILD_DIR=${CMAKE_BINARY_DIR};BICAMERAL_MSH_DIGEST=$<TARGET_FILE:bicameral_msh_digest>")
+# The gateway alone: TLS upstream, token pass-through, Connect JSON, probes, flags.
+add_test(NAME web_gateway
+  COMMAND ${BICAMERAL_NODE} --test --test-reporter=spec ${PROJECT_SOURCE_DIR}/client/web/test/gateway.test.mjs)
+set_tests_properties(web_gateway PROPERTIES TIMEOUT 120 LABELS "web"
+  ENVIRONMENT "BICAMERAL_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -32,7 +32,7 @@ export function upstreamClient(flags, maxBytes, address, serverName) {
 }
 
 // The token file's first line, read once.
-function readToken(path) {
+export function readToken(path) {
   if (!path) return "";
   const token = readFileSync(path, "utf8").split("\n")[0].trim();
   if (!token) throw new Error(`--token-file ${path}: empty`);
@@ -40,8 +40,8 @@ function readToken(path) {
 }
 
 // upstream: the pool (pick() gives the client of the next address).
-export function mesherRoutes(upstream, flags, log) {
-  const token = readToken(flags["token-file"]);
+// token: the gateway's own (--token-file), or "".
+export function mesherRoutes(upstream, token, log) {
   const callOptions = (ctx) => {
     const headers = {};
     // Pass-through: the caller's own credentials win over the gateway's.
