@@ -87,6 +87,30 @@ test("plate.stl, a control clicked at the centre: the page's mesh is the CLI's f
   assert.match(vtk, new RegExp(`^POLYGONS ${s.elements} ${4 * s.elements}$`, "m"));
   const report = JSON.parse(readFileSync(await download("#dl-report", "plate.report.json"), "utf8"));
   assert.equal(Number(report.summary.elements), s.elements);
+
+  await page.click("#worst");
+  const worst = await page.textContent("#worst-info");
+  const angle = Number(/min angle ([\d.]+)/.exec(worst)[1]);
+  assert.ok(Math.abs(angle - s.minAngle) < 0.05, `the worst element located (${worst}) is not the summary's ${s.minAngle}`);
+  await page.uncheck('#faces tr[data-face="1"] input');
+  assert.equal(await page.evaluate(() => window.__bicameralViewer.groups.mesh.children[0].visible), false);
+  await page.check('#faces tr[data-face="1"] input');
+});
+
+test("quads: the page streams an all-quad mesh and writes it", async () => {
+  await page.selectOption("#element-type", "quad");
+  await settle(page, () => page.click("#mesh"));
+  const q = await page.evaluate(() => {
+    const s = window.__bicameral.summary;
+    return { elements: Number(s.elements), quads: Number(s.quality.quads), inverted: Number(s.quality.inverted) };
+  });
+  assert.ok(q.elements > 0);
+  assert.equal(q.quads, q.elements);
+  assert.equal(q.inverted, 0);
+  const msh = mshDigest(await download("#dl-msh", "plate_quads.msh"));
+  assert.equal(msh.triangles, 2 * q.elements); // our reader splits each quad along its first diagonal
+  await page.selectOption("#element-type", "tri");
+  await settle(page, () => page.click("#mesh"));
 });
 
 test("a radius of -1: INVALID_ARGUMENT naming sizing.local_controls[0].radius beside that control", async () => {
