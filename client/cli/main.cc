@@ -60,9 +60,18 @@ absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI:
     const auto st = google::protobuf::util::JsonStringToMessage(text.str(), &request);
     if (!st.ok()) return absl::InvalidArgumentError(absl::StrFormat("--request %s: %s", a.request_file, st.ToString()));
   }
-  auto surface = bicameral::read_surface_file(a.input);
-  if (!surface.ok()) return surface.status();
-  bicameral::surface_to_proto(*surface, request.mutable_surface());
+  // INPUT replaces the request's surface; without it the request must carry
+  // one (arrays or Surface.file, as the browser page's saved request does).
+  if (!a.input.empty()) {
+    auto surface = bicameral::read_surface_file(a.input);
+    if (!surface.ok()) return surface.status();
+    const double feature_angle = request.surface().feature_angle_deg();
+    request.clear_surface();
+    bicameral::surface_to_proto(*surface, request.mutable_surface());
+    request.mutable_surface()->set_feature_angle_deg(feature_angle);
+  } else if (request.surface().coordinates().empty() && !request.surface().has_file()) {
+    return absl::InvalidArgumentError("no surface: give INPUT, or a --request whose surface has one");
+  }
   if (a.feature_angle > 0) request.mutable_surface()->set_feature_angle_deg(a.feature_angle);
   auto* sizing = request.mutable_sizing();
   if (mesh.count("--global-size")) sizing->set_global_size(a.global_size);
@@ -89,7 +98,7 @@ absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI:
 // --png / --svg settings, checked before anything is meshed.
 absl::StatusOr<bicameral::RenderOptions> render_options(const MeshArgs& a) {
   bicameral::RenderOptions render;
-  render.title = a.input;
+  render.title = a.input.empty() ? a.request_file : a.input;
   if (!a.view.empty()) {
     auto view = bicameral::parse_view_direction(a.view);
     if (!view.ok()) return view.status();
@@ -113,7 +122,7 @@ bicameral::OutputFiles output_files(const MeshArgs& a, const bicameral::RenderOp
   files.edge_plot = a.edge_plot;
   files.png = a.png;
   files.svg = a.svg;
-  files.input = a.input;
+  files.input = a.input.empty() ? a.request_file : a.input;
   files.mode = a.embedded ? "embedded" : a.server;
   files.render = render;
   return files;
@@ -199,7 +208,7 @@ int run_mesh(const MeshArgs& a, CLI::App& mesh) {
   const auto& q = s.quality();
   std::printf("%s: %u faces, %llu nodes, %llu elements in %.3f s; min angle %.2f, p1 %.2f, mean %.2f; "
               "inverted %llu\n",
-              a.input.c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
+              (a.input.empty() ? a.request_file : a.input).c_str(), s.faces(), static_cast<unsigned long long>(s.nodes()),
               static_cast<unsigned long long>(s.elements()), s.wall_seconds(), q.min_angle(), q.min_angle_p1(),
               q.mean_min_angle(), static_cast<unsigned long long>(q.inverted()));
   for (const auto& [flag, path] : files.requested()) std::printf("  wrote %s\n", path.c_str());
@@ -249,7 +258,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   MeshArgs a;
   CLI::App* mesh = app.add_subcommand("mesh", "mesh a tessellated surface");
-  mesh->add_option("input", a.input, "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply")->required();
+  mesh->add_option("input", a.input,
+                   "input surface: .msh (MSH 4.1), .stl, .obj, .off, .ply (optional with a --request that has one)");
   mesh->add_option("-o,--output", a.output, "output mesh, Gmsh MSH 4.1 (ASCII; --binary for binary)");
   mesh->add_flag("--binary", a.binary, "write -o as binary MSH 4.1");
   auto* server = mesh->add_option("--server", a.server,

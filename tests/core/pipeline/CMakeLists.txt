@@ -1,2 +1,3 @@
-bicameral_test(NAME bicameral_pipeline_test SOURCES mesh_surface_test.cpp face_job_test.cpp face_loops_test.cpp
+bicameral_test(NAME bicameral_pipeline_test
+  SOURCES mesh_surface_test.cpp face_job_test.cpp face_loops_test.cpp face_fingerprint_test.cpp
   LIBS bicameral_pipeline bicameral_io)
