@@ -2,7 +2,6 @@
 #include "core/boundary/loop_segments.h"
 
 #include <algorithm>
-#include <unordered_set>
 
 #include "absl/strings/str_format.h"
 
@@ -11,7 +10,9 @@ namespace bicameral {
 absl::StatusOr<std::vector<std::vector<LoopNode>>> face_loop_nodes(const TopoFace& face,
                                                                    const BoundaryDiscretization& boundary) {
   std::vector<std::vector<LoopNode>> out;
-  std::unordered_set<std::int64_t> seen;
+  // Boundary ids are dense in [0, node_count) (prepare_surface checks a
+  // given boundary's): a flag per id, not a hash set of millions.
+  std::vector<char> seen(static_cast<std::size_t>(std::max<std::int64_t>(boundary.node_count, 0)), 0);
   for (const FaceLoop& loop : face.loops) {
     std::vector<LoopNode> nodes;
     for (const EdgeUse& use : loop.uses) {
@@ -19,7 +20,11 @@ absl::StatusOr<std::vector<std::vector<LoopNode>>> face_loop_nodes(const TopoFac
       const std::size_t n = d.node_ids.size();
       for (std::size_t j = 0; j + 1 < n; ++j) {
         const std::size_t i = use.forward ? j : n - 1 - j;
-        if (!seen.insert(d.node_ids[i]).second)
+        const std::int64_t id = d.node_ids[i];
+        if (id < 0 || id >= boundary.node_count)
+          return absl::InternalError(absl::StrFormat("face %d: boundary node id %d is out of range [0, %d)", face.id,
+                                                     id, boundary.node_count));
+        if (seen[static_cast<std::size_t>(id)]++)
           return absl::FailedPreconditionError(absl::StrFormat(
               "face %d: boundary node %d is visited twice (a seam or a pinched face), which planar meshing "
               "does not support",

@@ -13,6 +13,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/sort_polling.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -57,7 +58,8 @@ std::uint32_t morton(std::uint32_t x, std::uint32_t y) {
   return code;
 }
 
-std::vector<int> brio_order(const std::vector<Vec2>& pts, const Vec2& lo, const Vec2& hi) {
+absl::StatusOr<std::vector<int>> brio_order(const std::vector<Vec2>& pts, const Vec2& lo, const Vec2& hi,
+                                            const CancelToken* cancel) {
   const int n = static_cast<int>(pts.size());
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
@@ -76,7 +78,8 @@ std::vector<int> brio_order(const std::vector<Vec2>& pts, const Vec2& lo, const 
   // Rounds [n/2, n), [n/4, n/2), ... from the back; sort each by key.
   for (int end = n; end > 0;) {
     const int begin = end <= 64 ? 0 : end / 2;
-    std::sort(order.begin() + begin, order.begin() + end, [&](int a, int b) { return key[a] < key[b]; });
+    BICAMERAL_RETURN_IF_ERROR(sort_polling(order.begin() + begin, order.begin() + end,
+                                           [&](int a, int b) { return key[a] < key[b]; }, cancel));
     end = begin;
   }
   return order;
@@ -101,7 +104,7 @@ absl::Status insert_nodes(const PlanarDomain& d, Triangulation* tri, const Cance
   // nodes are nearly collinear, and inserting them in order makes every
   // cavity a fan over all earlier nodes: O(n^2) (half a second for the
   // 5,000 nodes of a 100 x 100 plate at size 0.08).
-  const std::vector<int> order = brio_order(d.points, lo, hi);
+  BICAMERAL_ASSIGN_OR_RETURN(const std::vector<int> order, brio_order(d.points, lo, hi, cancel));
   int hint = t0;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const int v = order[k];
@@ -201,15 +204,17 @@ absl::Status recover_segment(Triangulation* tri, int a, int b, int loop, int seg
 }
 
 // Regions between constrained edges; keeps those on the left of the loops.
-absl::Status remove_exterior(const PlanarDomain& d, Triangulation* tri) {
+absl::Status remove_exterior(const PlanarDomain& d, Triangulation* tri, const CancelToken* cancel) {
   const int ns = tri->num_slots();
   std::vector<int> region(ns, -1), stack;
   int nreg = 0;
+  std::size_t visited = 0;
   for (int s = 0; s < ns; ++s) {
     if (!tri->alive(s) || region[s] >= 0) continue;
     region[s] = nreg;
     stack.push_back(s);
     while (!stack.empty()) {
+      if ((++visited & 65535) == 0 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
       const int t = stack.back();
       stack.pop_back();
       for (int i = 0; i < 3; ++i) {
@@ -226,6 +231,7 @@ absl::Status remove_exterior(const PlanarDomain& d, Triangulation* tri) {
   for (std::size_t l = 0; l < d.loops.size(); ++l) {
     const auto& loop = d.loops[l];
     for (std::size_t k = 0; k < loop.size(); ++k) {
+      if ((k & 65535) == 65535 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
       int t, i;
       if (!tri->find_edge(loop[k], loop[(k + 1) % loop.size()], &t, &i))
         return absl::InternalError("CDT: a segment is missing");
@@ -272,11 +278,14 @@ absl::Status build_constrained_delaunay(const PlanarDomain& domain, Triangulatio
   for (std::size_t l = 0; st.ok() && l < domain.loops.size(); ++l) {
     if (cancel != nullptr) st = cancel->check();
     const auto& loop = domain.loops[l];
-    for (std::size_t k = 0; st.ok() && k < loop.size(); ++k)
-      st = recover_segment(tri, loop[k], loop[(k + 1) % loop.size()], static_cast<int>(l), static_cast<int>(k));
+    for (std::size_t k = 0; st.ok() && k < loop.size(); ++k) {
+      if ((k & 4095) == 4095 && cancel != nullptr) st = cancel->check();
+      if (st.ok())
+        st = recover_segment(tri, loop[k], loop[(k + 1) % loop.size()], static_cast<int>(l), static_cast<int>(k));
+    }
   }
   if (st.ok()) st = tri->make_delaunay(cancel);
-  if (st.ok()) st = remove_exterior(domain, tri);
+  if (st.ok()) st = remove_exterior(domain, tri, cancel);
   return st;
 }
 

@@ -70,12 +70,14 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size,
   for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
   BICAMERAL_RETURN_IF_ERROR(tri->make_delaunay(cancel));
   BICAMERAL_RETURN_IF_ERROR(export_mesh(*tri, np, cancel, mesh));
-  auto collapsed = collapse_short_edges(*mesh, fixed, size, kCollapseFloorDeg);
+  auto collapsed = collapse_short_edges(*mesh, fixed, size, kCollapseFloorDeg, cancel);
   if (!collapsed.ok()) return collapsed.status();
+  if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   // Then flips towards regular valence, and the smoother once more on the
   // changed nodes and their neighbours (one round gives what four gave on
   // the plate cases).
-  const std::vector<bool> flipped = flip_towards_regular_valence(*mesh, fixed, kValenceFlipFloorDeg);
+  const std::vector<bool> flipped = flip_towards_regular_valence(*mesh, fixed, kValenceFlipFloorDeg, cancel);
+  if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   std::vector<bool> still(mesh->points.size(), true);
   for (const auto& t : mesh->triangles)
     if (flipped[t[0]] || flipped[t[1]] || flipped[t[2]] || collapsed->touched[t[0]] || collapsed->touched[t[1]] ||
@@ -90,7 +92,7 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size,
 
 absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const SizeField2& size,
                                             const FrontOptions& options, const CancelToken* cancel) {
-  BICAMERAL_RETURN_IF_ERROR(validate_planar_domain(domain));
+  BICAMERAL_RETURN_IF_ERROR(validate_planar_domain(domain, cancel));
   if (options.smoothing_passes < 0 || options.smoothing_passes > 100)
     return absl::InvalidArgumentError(absl::StrCat("smoothing_passes = ", options.smoothing_passes, " (0 .. 100 allowed)"));
   const int np = static_cast<int>(domain.points.size());
@@ -102,6 +104,7 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   std::vector<double> vsize(tri.num_vertices(), 0.0);
   for (int v = 0; v < np; ++v) {
+    if ((v & 8191) == 8191 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     vsize[v] = size.size_at(domain.points[v]);
     if (!(vsize[v] > 0.0) || !std::isfinite(vsize[v]))
       return absl::InvalidArgumentError(absl::StrCat("the size field returned ", vsize[v], " at point ", v));

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/status_macros.h"
+
 namespace bicameral {
 namespace {
 
@@ -316,9 +318,11 @@ bool Triangulation::make_delaunay() { return make_delaunay(nullptr).ok(); }
 absl::Status Triangulation::make_delaunay(const CancelToken* cancel) {
   std::vector<std::pair<int, int>>& stack = flip_stack_;
   stack.clear();
-  for (int t = 0; t < num_slots(); ++t)
+  for (int t = 0; t < num_slots(); ++t) {
+    if ((t & 65535) == 65535 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     if (alive(t))
       for (int i = 0; i < 3; ++i) stack.emplace_back(t, i);
+  }
   const std::size_t bound = 100 * stack.size() + (std::size_t{1} << 20);
   for (std::size_t it = 0; !stack.empty(); ++it) {
     if (it > bound) return absl::InternalError("Lawson flips did not converge");

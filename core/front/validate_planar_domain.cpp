@@ -1,16 +1,18 @@
 // File: validate_planar_domain.cpp
-// Domain checks with exact predicates. Segment intersections are found with a
-// uniform grid of buckets (cells about one mean segment long), so typical
-// boundaries cost O(n) instead of O(n^2).
+// Domain checks with exact predicates. Segment intersections are found by a
+// sweep line in O(n log n).
 #include "core/front/validate_planar_domain.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <set>
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/sort_polling.h"
+#include "core/mesh/status_macros.h"
 
 namespace bicameral {
 namespace {
@@ -52,7 +54,7 @@ bool adjacent_overlap(const Vec2& a, const Vec2& s, const Vec2& c) {
 
 std::string seg_name(const SegRef& s) { return absl::StrCat("loop ", s.loop, " segment ", s.index); }
 
-absl::Status check_indices(const PlanarDomain& d) {
+absl::Status check_indices(const PlanarDomain& d, const CancelToken* cancel) {
   if (d.loops.empty()) return absl::InvalidArgumentError("the domain has no loop");
   for (std::size_t i = 0; i < d.points.size(); ++i) {
     if (!std::isfinite(d.points[i].x()) || !std::isfinite(d.points[i].y()))
@@ -80,9 +82,13 @@ absl::Status check_indices(const PlanarDomain& d) {
   // Distinct indices with identical coordinates.
   std::vector<int> order(d.points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return d.points[a].x() < d.points[b].x() || (d.points[a].x() == d.points[b].x() && d.points[a].y() < d.points[b].y());
-  });
+  BICAMERAL_RETURN_IF_ERROR(sort_polling(
+      order.begin(), order.end(),
+      [&](int a, int b) {
+        return d.points[a].x() < d.points[b].x() ||
+               (d.points[a].x() == d.points[b].x() && d.points[a].y() < d.points[b].y());
+      },
+      cancel));
   for (std::size_t k = 1; k < order.size(); ++k) {
     const int a = order[k - 1], b = order[k];
     if (d.points[a] != d.points[b]) continue;
@@ -96,81 +102,120 @@ absl::Status check_indices(const PlanarDomain& d) {
   return absl::OkStatus();
 }
 
-absl::Status check_intersections(const PlanarDomain& d) {
-  std::vector<SegRef> segs;
-  double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY, total = 0;
-  for (std::size_t l = 0; l < d.loops.size(); ++l) {
-    const auto& loop = d.loops[l];
-    for (std::size_t k = 0; k < loop.size(); ++k) {
-      segs.push_back({static_cast<int>(l), static_cast<int>(k)});
-      const Vec2& a = d.points[loop[k]];
-      const Vec2& b = d.points[loop[(k + 1) % loop.size()]];
-      xmin = std::min(xmin, a.x()), xmax = std::max(xmax, a.x());
-      ymin = std::min(ymin, a.y()), ymax = std::max(ymax, a.y());
-      total += (b - a).norm();
-    }
-  }
-  const auto ends = [&](const SegRef& s, Vec2* a, Vec2* b) {
-    const auto& loop = d.loops[s.loop];
-    *a = d.points[loop[s.index]];
-    *b = d.points[loop[(s.index + 1) % loop.size()]];
-  };
-  // Grid: cells of about the mean segment length, at most 2048 per axis.
-  const double mean = std::max(total / static_cast<double>(segs.size()), 1e-300);
-  const double ex = std::max(xmax - xmin, mean), ey = std::max(ymax - ymin, mean);
-  const int nx = static_cast<int>(std::clamp(std::ceil(ex / mean), 1.0, 2048.0));
-  const int ny = static_cast<int>(std::clamp(std::ceil(ey / mean), 1.0, 2048.0));
-  const auto cell = [&](double v, double lo, double extent, int n) {
-    return std::clamp(static_cast<int>((v - lo) / extent * n), 0, n - 1);
-  };
-  // Only occupied cells are stored, as (cell, segment) pairs sorted by cell:
-  // a boundary touches O(n) cells of the nx * ny grid, and allocating the
-  // whole grid (1.5M buckets for a 100 x 100 plate at size 0.08) cost
-  // hundreds of milliseconds.
-  std::vector<std::pair<std::int64_t, int>> entries;
-  entries.reserve(2 * segs.size());
-  for (std::size_t s = 0; s < segs.size(); ++s) {
-    Vec2 a, b;
-    ends(segs[s], &a, &b);
-    const int i0 = cell(std::min(a.x(), b.x()), xmin, ex, nx), i1 = cell(std::max(a.x(), b.x()), xmin, ex, nx);
-    const int j0 = cell(std::min(a.y(), b.y()), ymin, ey, ny), j1 = cell(std::max(a.y(), b.y()), ymin, ey, ny);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) entries.emplace_back(static_cast<std::int64_t>(j) * nx + i, static_cast<int>(s));
-  }
-  std::sort(entries.begin(), entries.end());
-  std::vector<int> bucket;
-  for (std::size_t first = 0; first < entries.size();) {
-    std::size_t last = first;
-    bucket.clear();
-    while (last < entries.size() && entries[last].first == entries[first].first) bucket.push_back(entries[last++].second);
-    first = last;
-    for (std::size_t x = 0; x < bucket.size(); ++x) {
-      for (std::size_t y = x + 1; y < bucket.size(); ++y) {
-        const SegRef& s = segs[bucket[x]];
-        const SegRef& t = segs[bucket[y]];
-        Vec2 a, b, c, e;
-        ends(s, &a, &b);
-        ends(t, &c, &e);
-        const int n = static_cast<int>(d.loops[s.loop].size());
-        bool hit;
-        if (s.loop == t.loop && (t.index == (s.index + 1) % n)) {
-          hit = adjacent_overlap(a, b, e);
-        } else if (s.loop == t.loop && (s.index == (t.index + 1) % n)) {
-          hit = adjacent_overlap(c, e, b);
-        } else {
-          hit = segments_meet(a, b, c, e);
-        }
-        if (hit) {
-          const SegRef& lo = bucket[x] < bucket[y] ? s : t;
-          const SegRef& hi = bucket[x] < bucket[y] ? t : s;
-          const char* what = lo.loop == hi.loop ? " self-intersects: " : " intersects ";
-          return absl::InvalidArgumentError(absl::StrCat(seg_name(lo), what, seg_name(hi)));
-        }
+// Shamos-Hoey: the segments' ends are swept in (x, y) order, the segments
+// the sweep line crosses are kept ordered from below, and every pair that
+// becomes neighbours in that order is tested. The first crossing, touch or
+// overlap is found in O(n log n) whatever the shape; a grid of buckets goes
+// quadratic when one far-off point stretches the box (the whole boundary in
+// one cell). With exact orientations the order is exact up to the first
+// intersection, which is found before the sweep passes it.
+class IntersectionSweep {
+ public:
+  explicit IntersectionSweep(const PlanarDomain& d) : d_(d) {
+    for (std::size_t l = 0; l < d.loops.size(); ++l)
+      for (std::size_t k = 0; k < d.loops[l].size(); ++k) {
+        segs_.push_back({static_cast<int>(l), static_cast<int>(k)});
+        Vec2 a = d.points[d.loops[l][k]], b = d.points[d.loops[l][(k + 1) % d.loops[l].size()]];
+        if (lex_less(b, a)) std::swap(a, b);
+        lo_.push_back(a);
+        hi_.push_back(b);
       }
-    }
   }
-  return absl::OkStatus();
-}
+
+  absl::Status run(const CancelToken* cancel) {
+    const int n = static_cast<int>(segs_.size());
+    // Event 2s starts segment s, 2s + 1 ends it; at one point, ends first.
+    std::vector<int> events(2 * static_cast<std::size_t>(n));
+    std::iota(events.begin(), events.end(), 0);
+    const auto point = [&](int e) -> const Vec2& { return e % 2 ? hi_[e / 2] : lo_[e / 2]; };
+    BICAMERAL_RETURN_IF_ERROR(sort_polling(
+        events.begin(), events.end(),
+        [&](int a, int b) {
+          if (point(a) != point(b)) return lex_less(point(a), point(b));
+          return a % 2 > b % 2;
+        },
+        cancel));
+    std::set<int, Below> active(Below{this});
+    std::vector<std::set<int, Below>::iterator> where(static_cast<std::size_t>(n), active.end());
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      if (cancel && k % 4096 == 0) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+      const int s = events[k] / 2;
+      if (events[k] % 2) {
+        const auto it = where[s];
+        const auto above = std::next(it);
+        if (it != active.begin() && above != active.end() && meet(*std::prev(it), *above))
+          return report(*std::prev(it), *above);
+        active.erase(it);
+        continue;
+      }
+      const auto it = active.insert(s).first;
+      if (touch_a_ >= 0) return report(touch_a_, touch_b_);
+      where[s] = it;
+      if (it != active.begin() && meet(*std::prev(it), s)) return report(*std::prev(it), s);
+      if (std::next(it) != active.end() && meet(s, *std::next(it))) return report(s, *std::next(it));
+    }
+    return absl::OkStatus();
+  }
+
+ private:
+  struct Below {
+    const IntersectionSweep* sweep;
+    bool operator()(int a, int b) const { return sweep->below(a, b); }
+  };
+
+  static bool lex_less(const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  }
+
+  // Segment a lies below segment b where the sweep line crosses both. Only
+  // called for segments the sweep line crosses; an end of one lying on the
+  // other is an intersection, noted for run() to report.
+  bool below(int a, int b) const {
+    if (a == b) return false;
+    if (lo_[a] == lo_[b]) {  // neighbours in a loop, leaving their common point: by their other ends
+      const Orientation o = orient2d(lo_[b], hi_[b], hi_[a]);
+      return o == Orientation::kZero ? a < b : o == Orientation::kNegative;
+    }
+    const bool a_later = lex_less(lo_[b], lo_[a]);
+    const int later = a_later ? a : b, earlier = a_later ? b : a;
+    const Orientation o = orient2d(lo_[earlier], hi_[earlier], lo_[later]);
+    if (o == Orientation::kZero) {
+      if (touch_a_ < 0) touch_a_ = earlier, touch_b_ = later;
+      const Orientation o2 = orient2d(lo_[earlier], hi_[earlier], hi_[later]);
+      if (o2 == Orientation::kZero) return a < b;
+      return a_later ? o2 == Orientation::kNegative : o2 == Orientation::kPositive;
+    }
+    return a_later ? o == Orientation::kNegative : o == Orientation::kPositive;
+  }
+
+  // Segments a and b share a point they should not: anywhere for segments
+  // of different loops or apart in one loop, beyond their common end for
+  // neighbours in a loop.
+  bool meet(int a, int b) const {
+    const SegRef& s = segs_[a];
+    const SegRef& t = segs_[b];
+    const auto& loop = d_.loops[s.loop];
+    const int n = static_cast<int>(loop.size());
+    const auto at = [&](const SegRef& r, int k) -> const Vec2& {
+      return d_.points[d_.loops[r.loop][(r.index + k) % d_.loops[r.loop].size()]];
+    };
+    if (s.loop == t.loop && t.index == (s.index + 1) % n) return adjacent_overlap(at(s, 0), at(s, 1), at(t, 1));
+    if (s.loop == t.loop && s.index == (t.index + 1) % n) return adjacent_overlap(at(t, 0), at(t, 1), at(s, 1));
+    return segments_meet(lo_[a], hi_[a], lo_[b], hi_[b]);
+  }
+
+  absl::Status report(int a, int b) const {
+    const SegRef& lo = a < b ? segs_[a] : segs_[b];
+    const SegRef& hi = a < b ? segs_[b] : segs_[a];
+    const char* what = lo.loop == hi.loop ? " self-intersects: " : " intersects ";
+    return absl::InvalidArgumentError(absl::StrCat(seg_name(lo), what, seg_name(hi)));
+  }
+
+  const PlanarDomain& d_;
+  std::vector<SegRef> segs_;
+  std::vector<Vec2> lo_, hi_;  // each segment's ends, lo before hi in (x, y) order
+  mutable int touch_a_ = -1, touch_b_ = -1;
+};
 
 absl::Status check_orientation(const PlanarDomain& d) {
   for (std::size_t l = 0; l < d.loops.size(); ++l) {
@@ -198,9 +243,9 @@ absl::Status check_orientation(const PlanarDomain& d) {
 
 }  // namespace
 
-absl::Status validate_planar_domain(const PlanarDomain& domain) {
-  absl::Status st = check_indices(domain);
-  if (st.ok()) st = check_intersections(domain);
+absl::Status validate_planar_domain(const PlanarDomain& domain, const CancelToken* cancel) {
+  absl::Status st = check_indices(domain, cancel);
+  if (st.ok()) st = IntersectionSweep(domain).run(cancel);
   if (st.ok()) st = check_orientation(domain);
   return st;
 }

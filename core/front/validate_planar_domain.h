@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 #include "core/front/planar_domain.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
@@ -18,6 +19,7 @@ namespace bicameral {
 //   clockwise (zero area included).
 // Nesting (a hole outside the outer loop or inside another hole) is
 // detected later, by the constrained triangulation's flood fill.
-absl::Status validate_planar_domain(const PlanarDomain& domain);
+// O(n log n) in the number of segments; polls `cancel` (may be null).
+absl::Status validate_planar_domain(const PlanarDomain& domain, const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

@@ -3,6 +3,7 @@
 // any) → front mesher on the residual → back to 3D → quality.
 #include "core/geom/polygon_area.h"
 #include "core/pipeline/mesh_face.h"
+#include "core/pipeline/face_checks.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,9 @@
 
 namespace bicameral {
 namespace {
+
+// Between stages: each is bounded or polls inside, the gaps between them too.
+absl::Status poll(const CancelToken* cancel) { return cancel ? cancel->check() : absl::OkStatus(); }
 
 // The boundary nodes of a face, loop by loop, as the front mesher takes them.
 struct FaceLoops {
@@ -422,10 +426,11 @@ absl::StatusOr<FaceMesh> split_face_into_quads(const TopoFace& face, int face_in
 // Quality against the size the face was meshed for (a layered chamber's
 // field where there is one), fidelity for a curved face.
 void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart,
-                  const ChamberSizeField* layered, FaceResult& result) {
+                  const ChamberSizeField* layered, FaceResult& result, const CancelToken* cancel = nullptr) {
   result.quality = measure_quality(
       result.mesh, [&](const Vec3& p) { return layered ? layered->size_at(p) : prepared.size_field->size_at(p); },
-      [&](const Vec3& p) { return chart.normal_at(p); });
+      [&](const Vec3& p) { return chart.normal_at(p); }, cancel);
+  if (cancel != nullptr && !cancel->check().ok()) return;
   if (!chart.planar()) {
     result.curved = true;
     result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, chart);
@@ -453,6 +458,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const TopoFace& face = prepared.topology.faces.at(face_index);
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
   BICAMERAL_ASSIGN_OR_RETURN(const auto node_loops, face_loop_nodes(face, prepared.boundary));
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   // Quads: triangles on every other boundary node (2 h apart; the interior at
   // kQuadInteriorFactor h), split into quads below.
   const bool quads = prepared.sizing.element_type == ElementType::kQuad;
@@ -463,6 +469,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   }
   const auto& mesh_loops = quads ? coarse.loops : node_loops;
   BICAMERAL_ASSIGN_OR_RETURN(FaceLoops loops, face_loops(prepared, face_index, *chart, mesh_loops));
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
 
   const ChartSizeField2 size_exact(*prepared.size_field, *chart);
   const ScaledSizeField2 size(size_exact, quads ? kQuadInteriorFactor : 1.0);
@@ -532,6 +539,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
       return absl::Status(m.status().code(), absl::StrFormat("face %d: %s", face.id, m.status().message()));
     zoned = *std::move(m);
   }
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   FaceResult result;
   if (quads) {
     BICAMERAL_ASSIGN_OR_RETURN(result.mesh,
@@ -540,7 +548,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   } else {
     result.mesh = to_face_mesh_zoned(face, face_index, loops, zoned, prepared.virtual_geometry, *chart);
   }
-  measure_into(prepared, face, *chart, layered.get(), result);
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
+  measure_into(prepared, face, *chart, layered.get(), result, cancel);
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
+  BICAMERAL_RETURN_IF_ERROR(check_face_result(prepared, face_index, result));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

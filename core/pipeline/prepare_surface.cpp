@@ -13,6 +13,7 @@
 #include "core/boundary/given_boundary.h"
 #include "core/chamber/chamber_layers.h"
 #include "core/mesh/status_macros.h"
+#include "core/pipeline/face_checks.h"
 #include "core/pipeline/prepared_surface.h"
 #include "core/validate/validate_sizing.h"
 #include "core/validate/validate_surface.h"
@@ -84,10 +85,8 @@ double faces_area(const Surface& s, const Topology& topology, const std::vector<
   return area;
 }
 
-// Elements of the ideal shape that tile the faces at the requested sizes:
-// area / element area at s_g, plus, around each source, the extra elements
-// of its refined (or fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr
-// (every source's, even for a face job of a few faces: an upper bound).
+}  // namespace
+
 std::uint64_t estimate_elements(double area, const SizingRequest& sizing, const VirtualGeometry& vg) {
   const double shape = sizing.element_type == ElementType::kQuad ? 1.0 : std::sqrt(3.0) / 4.0;
   const double h = sizing.global_size;
@@ -104,6 +103,8 @@ std::uint64_t estimate_elements(double area, const SizingRequest& sizing, const 
   estimate = std::max(estimate, 1.0);
   return estimate > 1e18 ? std::uint64_t{1000000000000000000} : static_cast<std::uint64_t>(std::ceil(estimate));
 }
+
+namespace {
 
 // The faces a face job names, as topology indices in increasing order.
 absl::StatusOr<std::vector<int>> faces_of_job(const Topology& topology, const FaceJob& job) {
@@ -169,6 +170,9 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   } else if (!options.discretize_only) {
     prepared->faces_to_mesh = all_faces;
   }
+  // A corner too sharp to mesh fails here, before any work.
+  BICAMERAL_RETURN_IF_ERROR(check_face_corners(
+      surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh));
   // discretize_only estimates what meshing every face would make.
   prepared->estimated_elements = estimate_elements(
       faces_area(surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh),

@@ -49,6 +49,12 @@ struct PreparedSurface {
 // Area of a face's input triangles.
 double face_area(const Surface& surface, const TopoFace& face);
 
+// Elements of the ideal shape that tile `area` at the requested sizes: area
+// over the element area at s_g, plus, around each source, the extra elements
+// of its refined (or fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr
+// (every source's, even for a few faces: an upper bound).
+std::uint64_t estimate_elements(double area, const SizingRequest& sizing, const VirtualGeometry& vg);
+
 // Validates the request and runs the whole-surface stages (topology,
 // virtual geometry: sources, soft points, edge size laws; edge
 // discretization, or with a face job the check of its given boundary).

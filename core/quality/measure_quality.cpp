@@ -68,8 +68,14 @@ void record_quad(const QuadMetrics& m, QualityStats& stats, Samples& s) {
   stats.quad.scaled_jacobian_histogram.add(m.scaled_jacobian);
 }
 
+// True every 65536th item once the token fired: a face of millions of
+// elements takes seconds to measure.
+bool stopped(const CancelToken* cancel, std::size_t i) {
+  return cancel != nullptr && (i & 65535) == 65535 && !cancel->check().ok();
+}
+
 ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(const Vec3&)>& normal_at,
-                             QualityStats& stats) {
+                             QualityStats& stats, const CancelToken* cancel) {
   const int k = mesh.nodes_per_element();
   const std::size_t ne = mesh.elements.size() / static_cast<std::size_t>(k);
   const auto nn = static_cast<long long>(mesh.nodes.size());
@@ -88,6 +94,7 @@ ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(cons
   for (Zone z : mesh.zones) stats.chamber_elements += z == Zone::kChamber;
   (quad ? stats.quads : stats.triangles) = ne;
   for (std::size_t e = 0; e < ne; ++e) {
+    if (stopped(cancel, e)) break;
     const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
     bool valid = true;
     for (int i = 0; i < k; ++i) valid = valid && v[i] >= 0 && v[i] < nn;
@@ -194,7 +201,7 @@ EdgeBuckets bucket_edges(const FaceMesh& mesh, const ElementInfo& info) {
 }
 
 void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
-                   const ElementInfo& info, QualityStats& stats) {
+                   const ElementInfo& info, QualityStats& stats, const CancelToken* cancel) {
   EdgeBuckets b = bucket_edges(mesh, info);
   const bool has_ids = mesh.node_ids.size() == mesh.nodes.size();
   auto id_of = [&](int n) -> std::int64_t { return has_ids ? mesh.node_ids[static_cast<std::size_t>(n)] : n; };
@@ -203,6 +210,7 @@ void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)
   };
   ZoneAccumulator chamber, far_field;
   for (std::size_t lo = 0; lo < b.end.size(); ++lo) {
+    if (stopped(cancel, lo)) break;
     const auto first = b.entries.begin() + static_cast<std::ptrdiff_t>(lo == 0 ? 0 : b.end[lo - 1]);
     const auto last = b.entries.begin() + static_cast<std::ptrdiff_t>(b.end[lo]);
     std::sort(first, last, [](const EdgeEntry& x, const EdgeEntry& y) { return x.hi < y.hi; });
@@ -247,10 +255,11 @@ void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)
 }  // namespace
 
 QualityStats measure_quality(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
-                             const std::function<Vec3(const Vec3&)>& normal_at) {
+                             const std::function<Vec3(const Vec3&)>& normal_at, const CancelToken* cancel) {
   QualityStats stats;
-  const ElementInfo info = measure_elements(mesh, normal_at, stats);
-  measure_edges(mesh, target, info, stats);
+  const ElementInfo info = measure_elements(mesh, normal_at, stats, cancel);
+  if (cancel != nullptr && !cancel->check().ok()) return stats;
+  measure_edges(mesh, target, info, stats, cancel);
   return stats;
 }
 

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "core/geom/vec.h"
+#include "core/mesh/cancel.h"
 #include "core/mesh/face_mesh.h"
 #include "core/quality/quality_stats.h"
 
@@ -27,8 +28,10 @@ namespace bicameral {
 // @return the statistics; p1/p99 are exact order statistics of the
 //         per-element values (selected within the one sketch bin that holds
 //         the rank, see QuantileSketch::add_all_exact). Elements with an out-of-range node index count as
-//         degenerate and are otherwise ignored. Never fails.
+//         degenerate and are otherwise ignored. Never fails; once `cancel`
+//         (may be null) fires, the statistics stop where they are (the caller
+//         checks the token and discards them).
 QualityStats measure_quality(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
-                             const std::function<Vec3(const Vec3&)>& normal_at);
+                             const std::function<Vec3(const Vec3&)>& normal_at, const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

@@ -19,7 +19,7 @@ namespace {
 
 // Drops the four enclosing-box vertices (right after the domain's points)
 // and renumbers the live triangle slots densely.
-BackgroundMesh compact(const Triangulation& tri, int np) {
+absl::StatusOr<BackgroundMesh> compact(const Triangulation& tri, int np, const CancelToken* cancel) {
   BackgroundMesh bg;
   const int box_end = np + 4;
   const auto renum = [&](int v) { return v < np ? v : v - 4; };
@@ -32,6 +32,7 @@ BackgroundMesh compact(const Triangulation& tri, int np) {
   bg.triangles.resize(nt);
   bg.neighbours.resize(nt);
   for (int t = 0; t < tri.num_slots(); ++t) {
+    if ((t & 65535) == 65535 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     if (!tri.alive(t)) continue;
     for (int k = 0; k < 3; ++k) {
       bg.triangles[id[t]][k] = renum(tri.vertex(t, k));
@@ -46,7 +47,7 @@ BackgroundMesh compact(const Triangulation& tri, int np) {
 
 absl::StatusOr<BackgroundMesh> build_background_mesh(const PlanarDomain& domain, const std::vector<double>& node_spacing,
                                                      const SizeField2& spacing, const CancelToken* cancel) {
-  BICAMERAL_RETURN_IF_ERROR(validate_planar_domain(domain));
+  BICAMERAL_RETURN_IF_ERROR(validate_planar_domain(domain, cancel));
   const int np = static_cast<int>(domain.points.size());
   if (node_spacing.size() != domain.points.size())
     return absl::InvalidArgumentError(
@@ -60,7 +61,8 @@ absl::StatusOr<BackgroundMesh> build_background_mesh(const PlanarDomain& domain,
     vsize[v] = node_spacing[v];
   }
   BICAMERAL_RETURN_IF_ERROR(refine_frontal(&tri, &vsize, spacing, FrontalOptions{}, cancel));
-  return compact(tri, np);
+  if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+  return compact(tri, np, cancel);
 }
 
 }  // namespace bicameral

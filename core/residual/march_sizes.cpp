@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "core/mesh/status_macros.h"
 #include "core/residual/hopf_lax.h"
 
 namespace bicameral {
@@ -42,9 +43,12 @@ absl::Status march_sizes(const BackgroundMesh& mesh, double gradient, std::vecto
       return absl::InvalidArgumentError(absl::StrCat("march_sizes: size ", h[v], " at point ", v));
   std::vector<int> start, items;
   vertex_triangles(mesh, &start, &items);
+  if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  for (std::size_t v = 0; v < n; ++v) heap.emplace(h[v], static_cast<int>(v));
+  // Built at once from all nodes (O(n)) rather than by n pushes.
+  std::vector<Entry> initial(n);
+  for (std::size_t v = 0; v < n; ++v) initial[v] = {h[v], static_cast<int>(v)};
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(std::greater<Entry>(), std::move(initial));
   std::vector<char> done(n, 0);
   const auto relax = [&](int w, double cand) {
     if (cand < h[w]) h[w] = cand, heap.emplace(cand, w);

@@ -55,18 +55,23 @@ std::vector<double> initial_sizes(const BackgroundMesh& mesh, const std::vector<
 
 }  // namespace
 
-// Cells of about two background triangles; each lists the triangles whose
-// bounding box meets it (CSR), so a look-up has a start for its walk and,
-// when the walk is blocked by a hole or slot, a short list to scan.
+// Square cells of about two background triangles each over the bounding box
+// (sized by its area, so a long thin domain gets as many cells as a square
+// one: sized by its length and capped per axis, a domain 7.8 million long
+// and 80 wide had every triangle in one row of cells and each look-up walked
+// thousands of them); each lists the triangles whose bounding box meets it
+// (CSR), so a look-up has a start for its walk and, when the walk is
+// blocked by a hole or slot, a short list to scan.
 void ResidualSizeField::build_grid() {
   Vec2 lo = mesh_.points[0], hi = mesh_.points[0];
   for (const Vec2& p : mesh_.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const int nt = static_cast<int>(mesh_.triangles.size());
-  const int side = std::clamp(static_cast<int>(std::sqrt(0.5 * nt)), 1, 2048);
+  const double wanted = std::max(1.0, 0.5 * nt);
+  const Vec2 extent = hi - lo;
   origin_ = lo;
-  cell_ = std::max((hi - lo).maxCoeff() / side, 1e-300);
-  nx_ = std::clamp(static_cast<int>((hi.x() - lo.x()) / cell_) + 1, 1, side + 1);
-  ny_ = std::clamp(static_cast<int>((hi.y() - lo.y()) / cell_) + 1, 1, side + 1);
+  cell_ = std::max({std::sqrt(extent.x() * extent.y() / wanted), extent.maxCoeff() / wanted, 1e-300});
+  nx_ = static_cast<int>(std::clamp(extent.x() / cell_ + 1, 1.0, wanted + 1));
+  ny_ = static_cast<int>(std::clamp(extent.y() / cell_ + 1, 1.0, wanted + 1));
   const auto cells = [&](int t, int* i0, int* i1, int* j0, int* j1) {
     const auto& tr = mesh_.triangles[t];
     Vec2 a = mesh_.points[tr[0]], b = a;

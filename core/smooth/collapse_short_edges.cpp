@@ -12,6 +12,8 @@
 #include "core/geom/edge_key.h"
 #include "core/geom/min_angle.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/sort_polling.h"
+#include "core/mesh/status_macros.h"
 
 namespace bicameral {
 namespace {
@@ -23,13 +25,11 @@ struct Candidate {
 
 class Collapser {
  public:
+  // star: the triangles of each node
   Collapser(TriMesh2& mesh, const std::vector<bool>& fixed, std::vector<double> h, const SizeField2& size,
-            double floor_deg)
-      : m_(mesh), fixed_(fixed), h_(std::move(h)), size_(size), floor_(floor_deg), star_(mesh.points.size()),
-        dead_node_(mesh.points.size(), 0), dead_tri_(mesh.triangles.size(), 0) {
-    for (std::size_t t = 0; t < m_.triangles.size(); ++t)
-      for (int v : m_.triangles[t]) star_[v].push_back(static_cast<int>(t));
-  }
+            double floor_deg, std::vector<std::vector<int>> star)
+      : m_(mesh), fixed_(fixed), h_(std::move(h)), size_(size), floor_(floor_deg), star_(std::move(star)),
+        dead_node_(mesh.points.size(), 0), dead_tri_(mesh.triangles.size(), 0) {}
 
   double ratio(int a, int b) const { return (m_.points[a] - m_.points[b]).norm() / (0.5 * (h_[a] + h_[b])); }
   bool alive(int v) const { return !dead_node_[v]; }
@@ -237,7 +237,11 @@ class Collapser {
 }  // namespace
 
 absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
-                                                    const SizeField2& size, double floor_deg) {
+                                                    const SizeField2& size, double floor_deg,
+                                                    const CancelToken* cancel) {
+  const auto poll = [&](std::size_t i) {
+    return cancel != nullptr && (i & 16383) == 16383 ? cancel->check() : absl::OkStatus();
+  };
   const std::size_t n = mesh.points.size();
   if (fixed.size() != n)
     return absl::InvalidArgumentError(absl::StrCat("fixed has ", fixed.size(), " flags for ", n, " points"));
@@ -250,22 +254,33 @@ absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<
     }
   std::vector<double> h(n, 0);
   for (std::size_t v = 0; v < n; ++v) {
+    BICAMERAL_RETURN_IF_ERROR(poll(v));
     h[v] = size.size_at(mesh.points[v]);
     if (!(h[v] > 0) || !std::isfinite(h[v]))
       return absl::InvalidArgumentError(absl::StrCat("the size field returned ", h[v], " at node ", v));
   }
-  Collapser c(mesh, fixed, std::move(h), size, floor_deg);
+  std::vector<std::vector<int>> star(n);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    BICAMERAL_RETURN_IF_ERROR(poll(t));
+    for (int v : mesh.triangles[t]) star[v].push_back(static_cast<int>(t));
+  }
+  Collapser c(mesh, fixed, std::move(h), size, floor_deg, std::move(star));
   std::vector<Candidate> candidates;
-  for (std::uint64_t key : edges) {
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    BICAMERAL_RETURN_IF_ERROR(poll(i));
+    const std::uint64_t key = edges[i];
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
     const double r = c.ratio(a, b);
     if (r < kCollapseBelow) candidates.push_back({r, a, b});
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& x, const Candidate& y) { return x.ratio < y.ratio; });
+  BICAMERAL_RETURN_IF_ERROR(sort_polling(
+      candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.ratio < y.ratio; },
+      cancel));
   CollapseResult out;
   std::vector<char> touched(n, 0);
-  for (const Candidate& e : candidates) {
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if ((k & 1023) == 1023 && cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+    const Candidate& e = candidates[k];
     if (!c.alive(e.a) || !c.alive(e.b) || c.ratio(e.a, e.b) >= kCollapseBelow) continue;
     if (!c.try_collapse(e.a, e.b)) continue;
     ++out.collapsed;
@@ -285,6 +300,7 @@ absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<
   triangles.reserve(mesh.triangles.size());
   std::vector<bool> new_touched(next, false);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    BICAMERAL_RETURN_IF_ERROR(poll(t));
     if (c.dead_triangles()[t]) continue;
     const auto& tr = mesh.triangles[t];
     const bool changed = touched[tr[0]] || touched[tr[1]] || touched[tr[2]];

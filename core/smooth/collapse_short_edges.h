@@ -28,6 +28,7 @@
 #include "absl/status/statusor.h"
 #include "core/front/size_field.h"
 #include "core/front/tri_mesh2.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
@@ -48,8 +49,10 @@ struct CollapseResult {
 // @param[in]     size       target edge length field
 // @param[in]     floor_deg  the smallest angle a collapse may leave (if it was larger)
 // @return the collapses; InvalidArgument if fixed has the wrong length or the
-//   size field returns a non-finite or non-positive value.
+//   size field returns a non-finite or non-positive value; the token's
+//   status (cancel may be null), the mesh then part-collapsed: discard it.
 absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
-                                                    const SizeField2& size, double floor_deg);
+                                                    const SizeField2& size, double floor_deg,
+                                                    const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

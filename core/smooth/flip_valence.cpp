@@ -11,6 +11,7 @@
 #include "core/geom/edge_key.h"
 #include "core/geom/min_angle.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/sort_polling.h"
 
 namespace bicameral {
 namespace {
@@ -23,8 +24,10 @@ struct HalfEdge {
 
 }  // namespace
 
-std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bool>& fixed, double floor_deg) {
+std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bool>& fixed, double floor_deg,
+                                               const CancelToken* cancel) {
   const std::size_t n = m.points.size();
+  const auto stopped = [&](std::size_t i) { return cancel != nullptr && (i & 65535) == 65535 && !cancel->check().ok(); };
   std::vector<HalfEdge> half;
   half.reserve(3 * m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
@@ -32,11 +35,15 @@ std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bo
       half.push_back({undirected_edge_key(m.triangles[t][(k + 1) % 3], m.triangles[t][(k + 2) % 3]),
                       static_cast<int>(t), k});
     }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
+  if (!sort_polling(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; },
+                    cancel)
+           .ok())
+    return std::vector<bool>(n, false);
   // Edge counts, boundary nodes (on an edge with one triangle) and angle sums.
   std::vector<int> valence(n, 0);
   std::vector<char> boundary(n, 0);
   for (std::size_t i = 0; i < half.size();) {
+    if (stopped(i)) return std::vector<bool>(n, false);
     std::size_t j = i + 1;
     while (j < half.size() && half[j].key == half[i].key) ++j;
     const int a = static_cast<int>(half[i].key >> 32), b = static_cast<int>(half[i].key & 0xffffffffu);
@@ -45,15 +52,19 @@ std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bo
     i = j;
   }
   std::vector<double> angle(n, 0);
-  for (const auto& t : m.triangles)
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    if (stopped(i)) return std::vector<bool>(n, false);
+    const auto& t = m.triangles[i];
     for (int k = 0; k < 3; ++k) {
       const Vec2 u = m.points[t[(k + 1) % 3]] - m.points[t[k]], v = m.points[t[(k + 2) % 3]] - m.points[t[k]];
       angle[t[k]] += std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
     }
+  }
   auto ideal = [&](int v) { return boundary[v] ? static_cast<int>(std::lround(angle[v] / (M_PI / 3))) + 1 : 6; };
   std::vector<char> touched(m.triangles.size(), 0);
   std::vector<bool> flipped(n, false);
   for (std::size_t i = 0; i + 1 < half.size(); ++i) {
+    if (stopped(i)) break;
     // Interior manifold edges only: exactly two half-edges with this key.
     if (half[i].key != half[i + 1].key || (i > 0 && half[i - 1].key == half[i].key) ||
         (i + 2 < half.size() && half[i + 2].key == half[i].key))

@@ -17,13 +17,17 @@
 #include <vector>
 
 #include "core/front/tri_mesh2.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
 // @param[in,out] mesh       triangles counter-clockwise
 // @param[in]     fixed      #points: true for the domain's points
 // @param[in]     floor_deg  the smallest angle a flip may leave (if it was larger)
+// @param[in]     cancel     polled (may be null); once it fires no more edges
+//                           flip: the caller checks it and stops
 // @return #points: true for the nodes of every flipped pair
-std::vector<bool> flip_towards_regular_valence(TriMesh2& mesh, const std::vector<bool>& fixed, double floor_deg);
+std::vector<bool> flip_towards_regular_valence(TriMesh2& mesh, const std::vector<bool>& fixed, double floor_deg,
+                                               const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

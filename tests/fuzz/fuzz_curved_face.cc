@@ -73,8 +73,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!prepared.ok()) return 0;
   for (int f = 0; f < static_cast<int>((*prepared)->topology.faces.size()); ++f) {
     auto face = bicameral::mesh_face(**prepared, f);
+    if (bicameral::fuzz::inverted(face)) __builtin_trap();
     if (!face.ok()) continue;
-    if (face->quality.inverted != 0) __builtin_trap();
     for (const Vec3& p : face->mesh.nodes)
       if (!p.allFinite()) __builtin_trap();
   }

@@ -8,8 +8,10 @@
 #include <cstdint>
 #include <limits>
 
+#include "absl/strings/match.h"
 #include "core/mesh/sizing_request.h"
 #include "core/mesh/surface.h"
+#include "core/pipeline/mesh_face.h"
 
 namespace bicameral::fuzz {
 
@@ -31,6 +33,13 @@ class Bytes {
   const std::uint8_t* data_;
   std::size_t size_, pos_ = 0;
 };
+
+// A face job's result with an inverted element: mesh_face reports one as an
+// Internal status (core/pipeline/face_checks.h), an answer should carry none.
+inline bool inverted(const absl::StatusOr<FaceResult>& face) {
+  if (face.ok()) return face->quality.inverted != 0;
+  return absl::IsInternal(face.status()) && absl::StrContains(face.status().message(), " are inverted");
+}
 
 inline Surface surface_from(Bytes& in, bool planar) {
   Surface s;

@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!prepared.ok()) return 0;
   for (int f = 0; f < static_cast<int>((*prepared)->topology.faces.size()); ++f) {
     auto face = bicameral::mesh_face(**prepared, f);
-    if (face.ok() && face->quality.inverted != 0) __builtin_trap();
+    if (bicameral::fuzz::inverted(face)) __builtin_trap();
   }
   return 0;
 }

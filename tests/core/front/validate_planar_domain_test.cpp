@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
+
+#include "core/geom/predicates.h"
 
 namespace bicameral {
 namespace {
@@ -92,7 +95,8 @@ TEST(ValidatePlanarDomain, RejectsBacktrackingSpike) {
 TEST(ValidatePlanarDomain, RejectsLoopsThatCrossOrTouch) {
   PlanarDomain d = square();
   add_hole(&d, 8, 12);  // crosses the outer loop
-  expect_invalid(d, "loop 0 segment 1 intersects loop 1 segment");
+  expect_invalid(d, "loop 0 segment ");
+  expect_invalid(d, " intersects loop 1 segment ");
   d = square();
   const int b = static_cast<int>(d.points.size());
   d.points.insert(d.points.end(), {{5, 0}, {6, 2}, {4, 2}});  // a hole vertex on the outer boundary
@@ -117,6 +121,101 @@ TEST(ValidatePlanarDomain, RejectsZeroAreaLoop) {
   const absl::Status st = validate_planar_domain(d);
   EXPECT_EQ(st.code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(st.message().find("loop 0 segment"), std::string::npos) << st.message();
+}
+
+// The O(n^2) definition the sweep must agree with: two segments of the
+// loops share a point other than the common end of loop neighbours.
+bool any_intersection(const PlanarDomain& d) {
+  struct Seg {
+    int loop, index;
+    Vec2 a, b;
+  };
+  std::vector<Seg> segs;
+  for (std::size_t l = 0; l < d.loops.size(); ++l)
+    for (std::size_t k = 0; k < d.loops[l].size(); ++k)
+      segs.push_back({static_cast<int>(l), static_cast<int>(k), d.points[d.loops[l][k]],
+                      d.points[d.loops[l][(k + 1) % d.loops[l].size()]]});
+  const auto in_box = [](const Vec2& a, const Vec2& b, const Vec2& q) {
+    return std::min(a.x(), b.x()) <= q.x() && q.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= q.y() &&
+           q.y() <= std::max(a.y(), b.y());
+  };
+  const auto on = [&](const Vec2& a, const Vec2& b, const Vec2& q) {
+    return orient2d(a, b, q) == Orientation::kZero && in_box(a, b, q);
+  };
+  for (std::size_t i = 0; i < segs.size(); ++i)
+    for (std::size_t j = i + 1; j < segs.size(); ++j) {
+      const Seg& s = segs[i];
+      const Seg& t = segs[j];
+      const int n = static_cast<int>(d.loops[s.loop].size());
+      if (s.loop == t.loop && (t.index == (s.index + 1) % n || s.index == (t.index + 1) % n)) {
+        // Neighbours share one end; they meet elsewhere only when collinear and overlapping.
+        const Seg& first = t.index == (s.index + 1) % n ? s : t;
+        const Seg& second = t.index == (s.index + 1) % n ? t : s;
+        if (on(first.a, first.b, second.b) || on(second.a, second.b, first.a)) return true;
+        continue;
+      }
+      const Orientation o1 = orient2d(s.a, s.b, t.a), o2 = orient2d(s.a, s.b, t.b);
+      const Orientation o3 = orient2d(t.a, t.b, s.a), o4 = orient2d(t.a, t.b, s.b);
+      if (o1 != o2 && o3 != o4 && o1 != Orientation::kZero && o2 != Orientation::kZero &&
+          o3 != Orientation::kZero && o4 != Orientation::kZero)
+        return true;
+      if (on(s.a, s.b, t.a) || on(s.a, s.b, t.b) || on(t.a, t.b, s.a) || on(t.a, t.b, s.b)) return true;
+    }
+  return false;
+}
+
+// Random loops on a 7 x 7 lattice (collinear runs, touches and overlaps are
+// common there): the sweep finds an intersection exactly when there is one.
+TEST(ValidatePlanarDomain, FindsAnIntersectionExactlyWhenTheBruteForceDoes) {
+  std::mt19937 random(7);
+  int with = 0, without = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::vector<int> cells(49);
+    for (int i = 0; i < 49; ++i) cells[i] = i;
+    std::shuffle(cells.begin(), cells.end(), random);
+    PlanarDomain d;
+    const int loops = 1 + static_cast<int>(random() % 3);
+    int used = 0;
+    for (int l = 0; l < loops; ++l) {
+      const int n = 3 + static_cast<int>(random() % 6);
+      std::vector<int> loop;
+      for (int k = 0; k < n; ++k, ++used) {
+        d.points.push_back({static_cast<double>(cells[used] % 7), static_cast<double>(cells[used] / 7)});
+        loop.push_back(used);
+      }
+      d.loops.push_back(loop);
+    }
+    const bool expected = any_intersection(d);
+    const absl::Status st = validate_planar_domain(d);
+    const bool found = st.message().find("intersect") != std::string::npos;
+    EXPECT_EQ(found, expected) << "trial " << trial << ": " << st;
+    (expected ? with : without)++;
+  }
+  EXPECT_GT(with, 1000);
+  EXPECT_GT(without, 200);
+}
+
+// The shape of issue 25 (a needle a million long and a few units wide, a
+// segment every 8 units on both sides: 131,072 segments). A grid clamped to
+// 2048 cells a side held 64 segments per cell; the sweep keeps a handful
+// on its line. A cancelled token stops it at once.
+TEST(ValidatePlanarDomain, ANeedleOfAQuarterMillionSegmentsIsCheckedAndCanBeCancelled) {
+  PlanarDomain d;
+  const int n = 65536;
+  std::vector<int> loop;
+  for (int i = 0; i <= n; ++i) {  // bottom side, out to the tip
+    d.points.push_back({120.0 + 8.0 * i, 68.0 + 4.0 * i / n});
+    loop.push_back(i);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // top side, back
+    d.points.push_back({120.0 + 8.0 * i, 76.0 - 4.0 * i / n});
+    loop.push_back(static_cast<int>(d.points.size()) - 1);
+  }
+  d.loops = {loop};
+  EXPECT_TRUE(validate_planar_domain(d).ok());
+  CancelToken cancelled;
+  cancelled.cancel();
+  EXPECT_EQ(validate_planar_domain(d, &cancelled).code(), absl::StatusCode::kCancelled);
 }
 
 }  // namespace

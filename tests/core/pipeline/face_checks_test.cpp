@@ -1,0 +1,88 @@
+// A face mesh is an answer only if it is usable: no element under
+// kMinElementAngleDeg (a boundary corner under it is refused before
+// meshing), none inverted, and no more elements than the size field allows.
+#include "core/pipeline/face_checks.h"
+
+#include <gtest/gtest.h>
+
+#include "core/io/read_surface.h"
+#include "core/pipeline/mesh_surface.h"
+
+namespace bicameral {
+namespace {
+
+Surface sample(const std::string& name) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/" + name);
+  EXPECT_TRUE(surface.ok()) << surface.status();
+  return *surface;
+}
+
+SizingRequest triangles(double size) {
+  SizingRequest s;
+  s.global_size = size;
+  return s;
+}
+
+// Issue 25: plate_hole's node (120, 72, 0) at x = 7,864,320 (one flipped bit)
+// leaves a needle whose tip is a corner of 0.00006°. It meshed, 75 s and
+// 1.1 GB later, into 1.97 million elements of 0.00° and was returned.
+TEST(FaceChecks, TheIssuesFlippedNodeIsRefusedBeforeMeshingNamingTheCorner) {
+  Surface s = sample("plate_hole.msh");
+  for (Vec3& p : s.nodes)
+    if (p == Vec3(120, 72, 0)) p.x() = 7864320;
+  auto prepared = prepare_surface(s, triangles(8), {}, PipelineLimits{});
+  ASSERT_EQ(prepared.status().code(), absl::StatusCode::kFailedPrecondition) << prepared.status();
+  EXPECT_NE(prepared.status().message().find("face 1: its boundary has a corner of 5.83e-05 degrees"),
+            std::string::npos)
+      << prepared.status();
+  EXPECT_NE(prepared.status().message().find("(7.86432e+06, 72, 0)"), std::string::npos) << prepared.status();
+}
+
+// A strip 0.02 wide meshed at size 4: every triangle across it is under 1°.
+TEST(FaceChecks, AStripFarNarrowerThanTheSizeIsRefusedAfterMeshingNamingThePlace) {
+  Surface s;
+  s.nodes = {{0, 0, 0}, {100, 0, 0}, {100, 0.02, 0}, {0, 0.02, 0}};
+  s.triangles = {{0, 1, 2}, {0, 2, 3}};
+  auto prepared = prepare_surface(s, triangles(4), {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  const auto face = mesh_face(**prepared, 0);
+  ASSERT_EQ(face.status().code(), absl::StatusCode::kFailedPrecondition) << face.status();
+  EXPECT_NE(face.status().message().find("face 1: the mesh has "), std::string::npos) << face.status();
+  EXPECT_NE(face.status().message().find(" elements under 1 degrees, the thinnest "), std::string::npos)
+      << face.status();
+}
+
+// The sample parts mesh well inside the bound (it is no tight fit), and a
+// mesh with more elements than the bound, or an inverted one, is an error.
+TEST(FaceChecks, SampleFacesStayWellInsideTheirElementBound) {
+  for (const auto& [name, size] : std::vector<std::pair<std::string, double>>{
+           {"plate.msh", 4}, {"plate_hole.msh", 3}, {"l_bracket.msh", 2.5}, {"box.msh", 2}, {"curved_plate.msh", 4}}) {
+    auto prepared = prepare_surface(sample(name), triangles(size), {}, PipelineLimits{});
+    ASSERT_TRUE(prepared.ok()) << prepared.status();
+    for (int f : (*prepared)->faces_to_mesh) {
+      auto face = mesh_face(**prepared, f);
+      ASSERT_TRUE(face.ok()) << name << ": " << face.status();
+      EXPECT_LT(2 * face->mesh.element_count(), face_element_bound(**prepared, f)) << name << " face " << f;
+    }
+  }
+}
+
+TEST(FaceChecks, TooManyElementsOrAnInvertedOneIsInternal) {
+  auto prepared = prepare_surface(sample("plate.msh"), triangles(8), {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  auto face = mesh_face(**prepared, 0);
+  ASSERT_TRUE(face.ok()) << face.status();
+  FaceResult many = *face;
+  const std::vector<int> once = many.mesh.elements;
+  while (many.mesh.element_count() <= face_element_bound(**prepared, 0))
+    many.mesh.elements.insert(many.mesh.elements.end(), once.begin(), once.end());
+  const absl::Status st = check_face_result(**prepared, 0, many);
+  EXPECT_EQ(st.code(), absl::StatusCode::kInternal);
+  EXPECT_NE(st.message().find("the most a mesh that follows its size field can have"), std::string::npos) << st;
+  FaceResult inverted = *face;
+  inverted.quality.inverted = 1;
+  EXPECT_EQ(check_face_result(**prepared, 0, inverted).code(), absl::StatusCode::kInternal);
+}
+
+}  // namespace
+}  // namespace bicameral
