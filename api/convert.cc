@@ -72,7 +72,6 @@ absl::StatusOr<LocalControl> control_from_proto(const v1::LocalControl& in, cons
   auto layers = layer_function(in.layers().function(), path + ".layers.function");
   if (!layers.ok()) return layers.status();
   c.layer_function = *layers;
-  if (in.layers().count() > 100000) return bad(absl::StrFormat("%s.layers.count is too large (%d)", path, in.layers().count()));
   c.layer_count = static_cast<int>(in.layers().count());
   c.layer_radii.assign(in.layers().layer_radii().begin(), in.layers().layer_radii().end());
   switch (in.scheme()) {
@@ -192,7 +191,8 @@ absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in) {
   return o;
 }
 
-absl::StatusOr<CoreRequest> request_from_proto(const v1::MeshRequest& in) {
+absl::StatusOr<CoreRequest> request_from_proto(const v1::MeshRequest& in, const RequestLimits& limits) {
+  BICAMERAL_RETURN_IF_ERROR(check_request_limits(in, limits));
   CoreRequest out;
   BICAMERAL_ASSIGN_OR_RETURN(out.surface, surface_from_proto(in.surface()));
   BICAMERAL_ASSIGN_OR_RETURN(out.sizing, sizing_from_proto(in.sizing()));

@@ -9,6 +9,7 @@
 #include <grpcpp/support/status.h>
 
 #include "absl/status/statusor.h"
+#include "api/request_limits.h"
 #include "bicameral/v1/mesher.pb.h"
 #include "core/mesh/sizing_request.h"
 #include "core/mesh/surface.h"
@@ -48,9 +49,10 @@ struct CoreRequest {
   std::optional<FaceJob> face_job;
 };
 // The one translation of a MeshRequest, for the server and for the CLI's
-// in-process runs alike: surface, sizing, options and face job, each checked
-// for shape (values are checked by prepare_surface).
-absl::StatusOr<CoreRequest> request_from_proto(const v1::MeshRequest& in);
+// in-process runs alike: the counts of its repeated fields against `limits`
+// first, then surface, sizing, options and face job, each checked for shape
+// (values are checked by prepare_surface).
+absl::StatusOr<CoreRequest> request_from_proto(const v1::MeshRequest& in, const RequestLimits& limits = {});
 
 // The client side: a streamed face back into a core mesh (for the writers).
 absl::StatusOr<FaceMesh> face_from_proto(const v1::FaceMesh& in);

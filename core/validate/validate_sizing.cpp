@@ -25,7 +25,15 @@ absl::Status finite(const std::string& field, const Vec3& v) {
   return absl::OkStatus();
 }
 
-absl::Status validate_control(const LocalControl& c, const std::string& path, double global_size) {
+absl::Status validate_control(const LocalControl& c, const std::string& path, double global_size,
+                              const SizingLimits& limits) {
+  if (c.layer_radii.size() > limits.max_layers)
+    return absl::InvalidArgumentError(absl::StrFormat("%s.layers.layer_radii has %d entries, over the limit of %d",
+                                                      path, c.layer_radii.size(), limits.max_layers));
+  if (c.topology_ref < 0)
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "%s.topology_ref must be >= 0 (a face id or an input node index; 0 = not given), got %d", path,
+        c.topology_ref));
   if (auto st = finite(path + ".location", c.location); !st.ok()) return st;
   if (auto st = finite(path + ".direction", c.direction); !st.ok()) return st;
   if (auto st = positive(path + ".local_size", c.local_size); !st.ok()) return st;
@@ -37,8 +45,9 @@ absl::Status validate_control(const LocalControl& c, const std::string& path, do
         global_size, kMaxSizeSpan));
   if (c.chamber_end_size != 0)
     if (auto st = positive(path + ".size_function.end_size", c.chamber_end_size); !st.ok()) return st;
-  if (c.layer_count < 0 || c.layer_count > 100000)
-    return absl::InvalidArgumentError(absl::StrFormat("%s.layers.count must be in [0, 100000] (got %d)", path, c.layer_count));
+  if (c.layer_count < 0 || static_cast<std::size_t>(c.layer_count) > limits.max_layers)
+    return absl::InvalidArgumentError(absl::StrFormat("%s.layers.count must be in [0, %d], the limit (got %d)", path,
+                                                      limits.max_layers, c.layer_count));
   if (c.layer_function == LayerFunction::kExplicit) {
     if (c.layer_radii.empty())
       return absl::InvalidArgumentError(path + ".layers.layer_radii must not be empty for LAYER_FUNCTION_EXPLICIT");
@@ -61,14 +70,17 @@ absl::Status validate_control(const LocalControl& c, const std::string& path, do
 
 }  // namespace
 
-absl::Status validate_sizing(const SizingRequest& sizing) {
+absl::Status validate_sizing(const SizingRequest& sizing, const SizingLimits& limits) {
+  if (sizing.local_controls.size() > limits.max_controls)
+    return absl::InvalidArgumentError(absl::StrFormat("sizing.local_controls has %d entries, over the limit of %d",
+                                                      sizing.local_controls.size(), limits.max_controls));
   if (auto st = positive("sizing.global_size", sizing.global_size); !st.ok()) return st;
   if (!std::isfinite(sizing.beta) || sizing.beta <= 1.0 || sizing.beta > 10.0)
     return absl::InvalidArgumentError(
         absl::StrFormat("sizing.beta must be in (1, 10] (got %g); 0 in the request means the default 1.4", sizing.beta));
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
-    if (auto st = validate_control(sizing.local_controls[i], path, sizing.global_size); !st.ok()) return st;
+    if (auto st = validate_control(sizing.local_controls[i], path, sizing.global_size, limits); !st.ok()) return st;
   }
   return absl::OkStatus();
 }
