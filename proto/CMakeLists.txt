@@ -25,3 +25,20 @@ add_library(bicameral_health_proto STATIC
   ${HEALTH_OUT}/health.pb.cc ${HEALTH_OUT}/health.grpc.pb.cc)
 target_link_libraries(bicameral_health_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 target_include_directories(bicameral_health_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+
+# grpc.reflection.v1alpha client stubs (the service Debian's grpc++_reflection
+# serves), for the tests that ask the server which services it has.
+set(REFLECTION_PROTO /usr/share/grpc-proto/grpc/reflection/v1alpha/reflection.proto)
+set(REFLECTION_OUT ${CMAKE_CURRENT_BINARY_DIR}/grpc/reflection/v1alpha)
+add_custom_command(
+  OUTPUT ${REFLECTION_OUT}/reflection.pb.cc ${REFLECTION_OUT}/reflection.pb.h
+         ${REFLECTION_OUT}/reflection.grpc.pb.cc ${REFLECTION_OUT}/reflection.grpc.pb.h
+  COMMAND protobuf::protoc --cpp_out=${CMAKE_CURRENT_BINARY_DIR} --grpc_out=${CMAKE_CURRENT_BINARY_DIR}
+          --plugin=protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
+          -I/usr/share/grpc-proto ${REFLECTION_PROTO}
+  DEPENDS ${REFLECTION_PROTO}
+  COMMENT "Generating grpc.reflection.v1alpha stubs")
+add_library(bicameral_reflection_proto STATIC
+  ${REFLECTION_OUT}/reflection.pb.cc ${REFLECTION_OUT}/reflection.grpc.pb.cc)
+target_link_libraries(bicameral_reflection_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+target_include_directories(bicameral_reflection_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})

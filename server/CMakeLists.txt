@@ -1,5 +1,6 @@
 # The service: translation (api/) and scheduling only.
-add_library(bicameral_service STATIC mesher_service.cc admission.cc auth.cc server_stats.cc tls.cc)
+add_library(bicameral_service STATIC mesher_service.cc admission.cc auth.cc server_stats.cc tls.cc
+  listen_address.cc parse_request.cc)
 target_include_directories(bicameral_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bicameral_service PUBLIC bicameral_api spdlog::spdlog TBB::tbb)
 

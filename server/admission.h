@@ -28,8 +28,10 @@ class AdmissionControl {
     Ticket(Ticket&& other) noexcept { *this = std::move(other); }
     Ticket& operator=(Ticket&& other) noexcept;
     ~Ticket();
-    // Faces are known only once the surface is prepared: the second step of
-    // admission. ResourceExhausted when they do not fit.
+    // A call is admitted before its message is read (so that a refused call
+    // costs no memory): its bytes are added once read, its faces once the
+    // surface is prepared. ResourceExhausted when they do not fit.
+    absl::Status add_bytes(std::uint64_t bytes);
     absl::Status add_faces(std::uint64_t faces);
 
    private:
@@ -48,7 +50,8 @@ class AdmissionControl {
 
  private:
   void release(std::uint64_t faces, std::uint64_t bytes);
-  absl::Status reserve_faces(std::uint64_t faces);
+  absl::Status reserve(std::uint64_t faces, std::uint64_t bytes);
+  absl::Status fits(std::uint64_t faces, std::uint64_t bytes) const;
 
   const AdmissionLimits limits_;
   mutable std::mutex mutex_;

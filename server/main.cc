@@ -2,8 +2,10 @@
 // bicameral-server: the Mesher service, the standard health service and
 // server reflection on one port. Prints "PORT <n>" on stdout once listening
 // (so that a parent process can use --listen 127.0.0.1:0); logs go to stderr.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <thread>
@@ -11,6 +13,7 @@
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
+#include <grpcpp/impl/server_builder_option.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -18,6 +21,7 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/match.h"
+#include "server/listen_address.h"
 #include "server/mesher_service.h"
 #include "server/tls.h"
 
@@ -41,6 +45,8 @@ ABSL_FLAG(int, max_connection_age_s, 0,
           "close client connections after this many seconds (0 = never), so that round_robin clients find new "
           "replicas");
 ABSL_FLAG(std::uint64_t, chunk_kb, 1024, "largest FaceMesh event, KiB (larger faces are streamed in chunks)");
+ABSL_FLAG(bool, reflection, true,
+          "serve grpc.reflection.v1alpha (service and message descriptions; not guarded by --token_file)");
 
 namespace {
 
@@ -48,6 +54,19 @@ bool is_loopback(const std::string& address) {
   return absl::StartsWith(address, "127.") || absl::StartsWith(address, "localhost:") ||
          absl::StartsWith(address, "[::1]:");
 }
+
+// Takes the reflection plugin (registered by libgrpc++_reflection as soon as
+// it is loaded) out of the builder: the builder's only public way to leave
+// a linked plugin out.
+class WithoutReflection : public grpc::ServerBuilderOption {
+ public:
+  void UpdateArguments(grpc::ChannelArguments*) override {}
+  void UpdatePlugins(std::vector<std::unique_ptr<grpc::ServerBuilderPlugin>>* plugins) override {
+    plugins->erase(std::remove_if(plugins->begin(), plugins->end(),
+                                  [](const auto& p) { return p->name() == "proto_server_reflection"; }),
+                   plugins->end());
+  }
+};
 
 }  // namespace
 
@@ -68,6 +87,10 @@ int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::from_str(absl::GetFlag(FLAGS_log_level)));
 
   const std::string listen = absl::GetFlag(FLAGS_listen);
+  if (absl::Status st = bicameral::check_listen_address(listen); !st.ok()) {
+    spdlog::error("{}", std::string(st.message()));
+    return 2;
+  }
   bicameral::TlsFiles tls{absl::GetFlag(FLAGS_tls_cert), absl::GetFlag(FLAGS_tls_key),
                           absl::GetFlag(FLAGS_tls_client_ca)};
   auto credentials = bicameral::server_credentials(tls);
@@ -104,6 +127,7 @@ int main(int argc, char** argv) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
+  if (!absl::GetFlag(FLAGS_reflection)) builder.SetOption(std::make_unique<WithoutReflection>());
   int port = 0;
   builder.AddListeningPort(listen, *credentials, &port);
   const int max_bytes = static_cast<int>(std::min<std::uint64_t>(limits.max_message_bytes, INT32_MAX));
@@ -121,21 +145,31 @@ int main(int argc, char** argv) {
   }
   std::printf("PORT %d\n", port);
   std::fflush(stdout);
-  spdlog::info("bicameral-server listening on {} (port {}, {}{})", listen, port,
+  spdlog::info("bicameral-server listening on {} (port {}, {}{}{})", listen, port,
                tls.enabled() ? (tls.client_ca.empty() ? "TLS" : "mutual TLS") : "plaintext",
-               absl::GetFlag(FLAGS_token_file).empty() ? "" : ", bearer token");
+               absl::GetFlag(FLAGS_token_file).empty() ? "" : ", bearer token",
+               absl::GetFlag(FLAGS_reflection) ? ", reflection" : "");
 
   std::thread signal_thread([&] {
     int sig = 0;
     sigwait(&signals, &sig);
     const int grace = absl::GetFlag(FLAGS_grace_seconds);
     spdlog::info("signal {}: draining {} call(s), at most {} s", sig, service.active_calls(), grace);
-    service.start_draining();
+    const auto cancel_at = std::chrono::system_clock::now() + std::chrono::seconds(grace);
+    service.start_draining(cancel_at);
+    // Connections already open read NOT_SERVING; Shutdown closes the
+    // listener at once, so new connections are refused (UNAVAILABLE).
     server->GetHealthCheckService()->SetServingStatus(false);
-    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(grace));
+    server->Shutdown(cancel_at);
   });
   server->Wait();
   signal_thread.join();
+  // The calls are gone; their face jobs stop at their next token check.
+  if (!service.wait_idle(std::chrono::seconds(2))) {
+    spdlog::error("face jobs still running 2 s after the last call ended; exiting without waiting for them");
+    spdlog::shutdown();
+    std::_Exit(1);
+  }
   spdlog::info("bicameral-server stopped");
   return 0;
 }

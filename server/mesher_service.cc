@@ -2,36 +2,48 @@
 #include "server/mesher_service.h"
 
 #include <chrono>
-#include <condition_variable>
 #include <deque>
-#include <mutex>
 #include <optional>
 
+#include <grpcpp/support/method_handler.h>
 #include <spdlog/spdlog.h>
 #include <tbb/info.h>
 
 #include "absl/strings/str_format.h"
 #include "api/chunk_face.h"
 #include "api/convert.h"
+#include "core/mesh/status_macros.h"
 #include "core/mesh/tsan_handoff.h"
 #include "core/pipeline/mesh_face.h"
 #include "core/pipeline/mesh_surface.h"
+#include "server/parse_request.h"
 
 namespace bicameral {
-namespace {
 
-// What the face jobs of one call hand back to its handler thread. Shared
-// with the jobs, so that a job finishing after the call ended is harmless.
-struct CallState {
+// What the face jobs of one call share with its handler thread. The
+// admission ticket lives here, so the call keeps its slot until the handler
+// and every one of its jobs are done: a call that ended early (an error, its
+// deadline, the client's cancel) is still counted while its running jobs
+// wind down.
+struct MesherService::CallState {
   std::shared_ptr<const PreparedSurface> prepared;
   CancelToken cancel;
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<absl::StatusOr<FaceResult>> done;  // finished, not yet written
   int pending = 0;                                // jobs queued or running
+  bool handler_done = false;
+  AdmissionControl::Ticket ticket;
 
-  explicit CallState(CancelToken::Clock::time_point deadline) : cancel(deadline) {}
+  CallState(CancelToken::Clock::time_point deadline, AdmissionControl::Ticket t)
+      : cancel(deadline), ticket(std::move(t)) {}
+  // With mutex held: the last of the handler and the jobs gives the slot back.
+  void release_if_done() {
+    if (handler_done && pending == 0) ticket = AdmissionControl::Ticket();
+  }
 };
+
+namespace {
 
 CancelToken::Clock::time_point deadline_of(const grpc::ServerContext& context) {
   const auto remaining = context.deadline() - std::chrono::system_clock::now();
@@ -41,9 +53,9 @@ CancelToken::Clock::time_point deadline_of(const grpc::ServerContext& context) {
 }
 
 // One face job: mesh it, never let an exception reach the pool thread.
-absl::StatusOr<FaceResult> run_face(const CallState& state, int face) {
+absl::StatusOr<FaceResult> run_face(const PreparedSurface& prepared, const CancelToken& cancel, int face) {
   try {
-    return mesh_face(*state.prepared, face, &state.cancel);
+    return mesh_face(prepared, face, &cancel);
   } catch (const std::bad_alloc&) {
     return absl::ResourceExhaustedError(absl::StrFormat("face index %d: out of memory", face));
   } catch (const std::exception& e) {  // a library threw: fail this call, keep serving
@@ -59,151 +71,205 @@ MesherService::MesherService(int threads, ServiceLimits limits, TokenAuth auth)
       pool_(workers_, /*reserved_for_masters=*/0),
       limits_(limits),
       auth_(std::move(auth)),
-      admission_(limits.admission) {}
+      admission_(limits.admission) {
+  request_limits_.surface.max_triangles = limits.pipeline.max_input_triangles;
+  request_limits_.max_boundary_nodes = 3 * limits.pipeline.max_output_elements;
+  // Method 0 is MeshSurface, 1 GetStats (the order of mesher.proto).
+  MarkMethodStreamed(0, new grpc::internal::SplitServerStreamingHandler<grpc::ByteBuffer, v1::MeshEvent>(
+                            [this](grpc::ServerContext* context, MeshStream* stream) {
+                              return mesh_surface(context, stream);
+                            }));
+  MarkMethodStreamed(1, new grpc::internal::StreamedUnaryHandler<grpc::ByteBuffer, v1::ServerStats>(
+                            [this](grpc::ServerContext* context, StatsStream* stream) {
+                              return get_stats(context, stream);
+                            }));
+}
 
-grpc::Status MesherService::GetStats(grpc::ServerContext* context, const v1::StatsRequest*,
-                                     v1::ServerStats* response) {
+MesherService::~MesherService() {
+  std::unique_lock<std::mutex> lock(jobs_mutex_);
+  jobs_done_.wait(lock, [&] { return jobs_ == 0; });
+}
+
+void MesherService::start_draining(std::chrono::system_clock::time_point cancel_at) {
+  cancel_at_ = cancel_at.time_since_epoch().count();
+  stats_.draining = true;
+}
+
+bool MesherService::wait_idle(std::chrono::milliseconds bound) {
+  std::unique_lock<std::mutex> lock(jobs_mutex_);
+  return jobs_done_.wait_for(lock, bound, [&] { return jobs_ == 0; });
+}
+
+absl::Status MesherService::cancellation(const grpc::ServerContext& context) const {
+  const auto now = std::chrono::system_clock::now();
+  if (context.deadline() <= now) return absl::DeadlineExceededError("the call's deadline passed");
+  if (stats_.draining && now.time_since_epoch().count() >= cancel_at_)
+    return absl::CancelledError("the call was cancelled by the server's shutdown (its --grace_seconds ran out)");
+  return absl::CancelledError("the call was cancelled by the client");
+}
+
+grpc::Status MesherService::get_stats(grpc::ServerContext* context, StatsStream* stream) {
   if (auto st = auth_.check(*context); !st.ok()) return to_grpc_status(st);
-  stats_.to_proto(admission_.calls(), response);
+  grpc::ByteBuffer bytes;
+  if (!stream->Read(&bytes))
+    return to_grpc_status(context->IsCancelled() ? cancellation(*context)
+                                                 : absl::InvalidArgumentError("the call carried no request message"));
+  v1::StatsRequest request;
+  if (auto st = parse_request(&bytes, &request); !st.ok()) return to_grpc_status(st);
+  v1::ServerStats response;
+  stats_.to_proto(admission_.calls(), &response);
+  stream->Write(response);
   return grpc::Status::OK;
 }
 
-grpc::Status MesherService::MeshSurface(grpc::ServerContext* context, const v1::MeshRequest* request,
-                                        grpc::ServerWriter<v1::MeshEvent>* writer) {
+grpc::Status MesherService::mesh_surface(grpc::ServerContext* context, MeshStream* stream) {
   const auto start = std::chrono::steady_clock::now();
   ++stats_.calls_started;
-  const std::string job_id = request->request_id().empty()
-                                 ? absl::StrFormat("job-%d", next_job_.fetch_add(1))
-                                 : request->request_id();
-  grpc::Status status = mesh(context, *request, writer, job_id, start);
+  std::string job_id;
+  const absl::Status status = mesh(context, stream, &job_id, start);
   if (status.ok()) {
     ++stats_.calls_succeeded;
     stats_.record_latency(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   } else {
     ++stats_.calls_failed;
-    const auto code = status.error_code();
-    if (code == grpc::StatusCode::CANCELLED || code == grpc::StatusCode::DEADLINE_EXCEEDED) ++stats_.calls_cancelled;
-    spdlog::warn("[{}] {} {}", job_id, absl::StatusCodeToString(static_cast<absl::StatusCode>(code)),
-                 status.error_message());
+    if (absl::IsCancelled(status) || absl::IsDeadlineExceeded(status)) ++stats_.calls_cancelled;
+    if (job_id.empty()) job_id = next_job_id();
+    spdlog::warn("[{}] {} {}", job_id, absl::StatusCodeToString(status.code()), std::string(status.message()));
   }
-  return status;
+  return to_grpc_status(status);
 }
 
-grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshRequest& request,
-                                 grpc::ServerWriter<v1::MeshEvent>* writer, const std::string& job_id,
+absl::Status MesherService::mesh(grpc::ServerContext* context, MeshStream* stream, std::string* job_id,
                                  std::chrono::steady_clock::time_point start) {
-  if (auto st = auth_.check(*context); !st.ok()) return to_grpc_status(st);
-  if (stats_.draining) return grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down");
-  auto ticket = admission_.admit(0, request.ByteSizeLong());
+  // Nothing of the message is read until the caller is known and admitted.
+  BICAMERAL_RETURN_IF_ERROR(auth_.check(*context));
+  if (stats_.draining) return absl::UnavailableError("the server is shutting down");
+  auto ticket = admission_.admit(0, 0);
   if (!ticket.ok()) {
     ++stats_.calls_rejected;
-    return to_grpc_status(ticket.status());
+    return ticket.status();
   }
+  v1::MeshRequest request;
+  {
+    grpc::ByteBuffer bytes;
+    if (!stream->Read(&bytes))
+      return context->IsCancelled() ? cancellation(*context)
+                                    : absl::InvalidArgumentError("the call carried no request message");
+    if (auto st = ticket->add_bytes(bytes.Length()); !st.ok()) {
+      ++stats_.calls_rejected;
+      return st;
+    }
+    BICAMERAL_RETURN_IF_ERROR(parse_request(&bytes, &request));
+  }
+  *job_id = request.request_id().empty() ? next_job_id() : request.request_id();
+  BICAMERAL_ASSIGN_OR_RETURN(CoreRequest core, request_from_proto(request, request_limits_));
+  request.Clear();
 
-  auto core = request_from_proto(request);
-  if (!core.ok()) return to_grpc_status(core.status());
-
-  auto state = std::make_shared<CallState>(deadline_of(*context));
-  const bool face_job = core->face_job.has_value();
-  auto prepared = prepare_surface(std::move(core->surface), std::move(core->sizing), core->options, limits_.pipeline,
-                                  &state->cancel, face_job ? &*core->face_job : nullptr);
-  if (!prepared.ok()) return to_grpc_status(prepared.status());
-  state->prepared = *prepared;
+  auto state = std::make_shared<CallState>(deadline_of(*context), std::move(*ticket));
+  const bool face_job = core.face_job.has_value();
+  BICAMERAL_ASSIGN_OR_RETURN(state->prepared,
+                             prepare_surface(std::move(core.surface), std::move(core.sizing), core.options,
+                                             limits_.pipeline, &state->cancel, face_job ? &*core.face_job : nullptr));
   const auto& topo = state->prepared->topology;
-  const std::vector<int>& to_mesh = state->prepared->faces_to_mesh;
-  const int faces = static_cast<int>(to_mesh.size());
-  if (auto st = ticket->add_faces(faces); !st.ok()) {
+  const int faces = static_cast<int>(state->prepared->faces_to_mesh.size());
+  if (auto st = state->ticket.add_faces(faces); !st.ok()) {
     ++stats_.calls_rejected;
-    return to_grpc_status(st);
+    return st;
   }
-  spdlog::info("[{}] accepted: {} triangles, {} of {} faces{}, {} edges, about {} elements", job_id,
-               state->prepared->surface.triangles.size(), faces, topo.faces.size(),
-               face_job ? " (face job)" : "", topo.edges.size(), state->prepared->estimated_elements);
+  spdlog::info("[{}] accepted: {} triangles, {} of {} faces{}, {} edges, about {} elements", *job_id,
+               state->prepared->surface.triangles.size(), faces, topo.faces.size(), face_job ? " (face job)" : "",
+               topo.edges.size(), state->prepared->estimated_elements);
 
   v1::MeshEvent event;
   auto* accepted = event.mutable_accepted();
-  accepted_to_proto(*state->prepared, job_id, accepted);
+  accepted_to_proto(*state->prepared, *job_id, accepted);
   accepted->mutable_limits()->set_max_input_triangles(limits_.pipeline.max_input_triangles);
   accepted->mutable_limits()->set_max_output_elements(limits_.pipeline.max_output_elements);
   accepted->mutable_limits()->set_max_message_bytes(limits_.max_message_bytes);
-  if (!writer->Write(event)) return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
+  if (!stream->Write(event)) return absl::CancelledError("the client went away");
 
-  state->pending = faces;
-  stats_.queued_faces += faces;
+  enqueue_faces(state);
+  absl::Status status = stream_faces(context, stream, *state, *job_id, start);
+  // Queued jobs of a call that failed end at their first token check,
+  // running ones at the mesher's next poll; the last one out frees the slot.
+  if (!status.ok()) state->cancel.cancel();
+  std::lock_guard<std::mutex> lock(state->mutex);
+  state->handler_done = true;
+  state->release_if_done();
+  return status;
+}
+
+void MesherService::enqueue_faces(const std::shared_ptr<CallState>& state) {
+  const std::vector<int>& to_mesh = state->prepared->faces_to_mesh;
+  state->pending = static_cast<int>(to_mesh.size());
+  stats_.queued_faces += state->pending;
+  {
+    std::lock_guard<std::mutex> lock(jobs_mutex_);
+    jobs_ += state->pending;
+  }
   tsan_release(state.get());  // the call's state, as the jobs will read it (tsan_handoff.h)
   for (int f : to_mesh) {
-    pool_.enqueue([state, f, stats = &stats_] {
+    pool_.enqueue([state, f, this] {
       tsan_acquire(state.get());
-      --stats->queued_faces;
-      ++stats->running_faces;
-      absl::StatusOr<FaceResult> result = run_face(*state, f);
-      --stats->running_faces;
-      std::lock_guard<std::mutex> lock(state->mutex);
-      state->done.push_back(std::move(result));
-      --state->pending;
-      state->ready.notify_one();
+      --stats_.queued_faces;
+      ++stats_.running_faces;
+      absl::StatusOr<FaceResult> result = run_face(*state->prepared, state->cancel, f);
+      --stats_.running_faces;
+      {
+        std::lock_guard<std::mutex> lock(state->mutex);
+        state->done.push_back(std::move(result));
+        --state->pending;
+        state->release_if_done();
+        state->ready.notify_one();
+      }
+      // The job's last touch of the service: the destructor waits for it.
+      std::lock_guard<std::mutex> lock(jobs_mutex_);
+      --jobs_;
+      jobs_done_.notify_all();
     });
   }
+}
 
-  SummaryBuilder summary(state->prepared->boundary.node_count);
-  absl::Status error;
-  for (int written = 0; written < faces && error.ok();) {
-    std::unique_lock<std::mutex> lock(state->mutex);
-    state->ready.wait_for(lock, std::chrono::milliseconds(10), [&] { return !state->done.empty(); });
-    if (context->IsCancelled()) {
-      error = absl::CancelledError("the call was cancelled by the client");
-      break;
-    }
-    if (state->done.empty()) continue;
-    absl::StatusOr<FaceResult> result = std::move(state->done.front());
-    state->done.pop_front();
+absl::Status MesherService::stream_faces(grpc::ServerContext* context, MeshStream* stream, CallState& state,
+                                         const std::string& job_id, std::chrono::steady_clock::time_point start) {
+  const int faces = static_cast<int>(state.prepared->faces_to_mesh.size());
+  SummaryBuilder summary(state.prepared->boundary.node_count);
+  v1::MeshEvent event;
+  for (int written = 0; written < faces;) {
+    std::unique_lock<std::mutex> lock(state.mutex);
+    state.ready.wait_for(lock, std::chrono::milliseconds(10), [&] { return !state.done.empty(); });
+    if (context->IsCancelled()) return cancellation(*context);
+    if (state.done.empty()) continue;
+    absl::StatusOr<FaceResult> result = std::move(state.done.front());
+    state.done.pop_front();
     lock.unlock();
-    if (!result.ok()) {
-      error = result.status();
-      break;
-    }
+    if (!result.ok()) return result.status();
     summary.add(*result);
     spdlog::debug("[{}] face {}: {} elements, min angle {:.2f}, {:.3f} s", job_id, result->mesh.face_id,
                   result->mesh.element_count(), result->quality.triangle.min_angle_deg.min, result->seconds);
     ++stats_.faces_meshed;
     stats_.elements_meshed += result->mesh.element_count();
     v1::FaceMesh face;
-    face_to_proto(*result, state->prepared->options.statistics_only, &face);
+    face_to_proto(*result, state.prepared->options.statistics_only, &face);
     for (v1::FaceMesh& chunk : chunk_face(std::move(face), limits_.chunk_bytes)) {
       event.Clear();
       *event.mutable_face() = std::move(chunk);
-      if (!writer->Write(event)) {
-        error = absl::CancelledError("the client went away");
-        break;
-      }
+      if (!stream->Write(event)) return absl::CancelledError("the client went away");
     }
     ++written;
     event.Clear();
     event.mutable_progress()->set_faces_done(written);
     event.mutable_progress()->set_faces_total(faces);
-    writer->Write(event);
-  }
-  if (!error.ok()) {
-    // Stop the call's remaining faces: queued jobs end at their first token
-    // check, running ones at the mesher's next poll.
-    state->cancel.cancel();
-    // Hold the admission ticket until the jobs have really stopped, so the
-    // in-flight counts stay true; bounded, the jobs poll the token.
-    std::unique_lock<std::mutex> lock(state->mutex);
-    state->ready.wait_for(lock, std::chrono::seconds(10), [&] {
-      state->done.clear();
-      return state->pending == 0;
-    });
-    return to_grpc_status(error);
+    stream->Write(event);
   }
   const SurfaceSummary total =
       summary.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   event.Clear();
   summary_to_proto(total, job_id, event.mutable_summary());
-  writer->Write(event);
+  stream->Write(event);
   spdlog::info("[{}] done: {} faces, {} elements, min angle {:.2f}, {:.3f} s", job_id, total.faces, total.elements,
                total.quality.triangle.min_angle_deg.min, total.wall_seconds);
-  return grpc::Status::OK;
+  return absl::OkStatus();
 }
 
 }  // namespace bicameral

@@ -10,15 +10,25 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace bicameral::testing {
 
+// The server binary under test: $BICAMERAL_SERVER_UNDER_TEST when set (to run
+// the probes against another build, e.g. the one before a fix), else the one
+// built with the tests.
+inline std::string server_binary() {
+  const char* other = std::getenv("BICAMERAL_SERVER_UNDER_TEST");
+  return other && *other ? other : BICAMERAL_SERVER_BINARY;
+}
+
 class ServerProcess {
  public:
-  explicit ServerProcess(const std::vector<std::string>& extra_args = {}) {
+  // @param[in] stderr_file  where the server's log goes (empty: the test's stderr)
+  explicit ServerProcess(const std::vector<std::string>& extra_args = {}, const std::string& stderr_file = "") {
     int out[2];
     if (pipe(out) != 0) return;
     pid_ = fork();
@@ -27,9 +37,13 @@ class ServerProcess {
       // not leave its servers running, holding the test's output pipe open.
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       dup2(out[1], STDOUT_FILENO);
+      if (!stderr_file.empty()) {
+        FILE* log = std::fopen(stderr_file.c_str(), "w");
+        if (log) dup2(fileno(log), STDERR_FILENO);
+      }
       close(out[0]);
       close(out[1]);
-      std::vector<std::string> args = {BICAMERAL_SERVER_BINARY, "--listen", "127.0.0.1:0", "--threads", "2"};
+      std::vector<std::string> args = {server_binary(), "--listen", "127.0.0.1:0", "--threads", "2"};
       args.insert(args.end(), extra_args.begin(), extra_args.end());
       std::vector<char*> argv;
       for (auto& a : args) argv.push_back(a.data());
@@ -72,6 +86,19 @@ class ServerProcess {
     stdout_ = nullptr;
     exit_status_ = status;
     return status;
+  }
+
+  // A line of /proc/PID/status in kB ("VmHWM": peak resident memory,
+  // "VmRSS": now), or -1.
+  long status_kb(const std::string& key) const {
+    FILE* f = std::fopen(("/proc/" + std::to_string(pid_) + "/status").c_str(), "r");
+    if (!f) return -1;
+    char line[256];
+    long kb = -1;
+    while (std::fgets(line, sizeof line, f))
+      if (std::string(line).rfind(key + ":", 0) == 0) kb = std::atol(line + key.size() + 1);
+    std::fclose(f);
+    return kb;
   }
 
   // True while the process runs.

@@ -38,5 +38,20 @@ TEST(AdmissionControl, FaceAndByteLimits) {
   EXPECT_EQ(admission.calls(), 1u);
 }
 
+// Calls are admitted before their message is read; the bytes count once read.
+TEST(AdmissionControl, BytesAddedAfterAdmissionCountAgainstTheByteLimit) {
+  AdmissionControl admission({10, 100, 1000});
+  auto a = admission.admit(0, 0);
+  auto b = admission.admit(0, 0);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_TRUE(a->add_bytes(700).ok());
+  const absl::Status st = b->add_bytes(400);
+  EXPECT_EQ(st.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_NE(st.message().find("--max_inflight_mb"), std::string::npos);
+  EXPECT_TRUE(b->add_bytes(300).ok());
+  { auto done = std::move(*a); }
+  EXPECT_TRUE(admission.admit(0, 700).ok());
+}
+
 }  // namespace
 }  // namespace bicameral
