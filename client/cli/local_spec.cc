@@ -1,6 +1,7 @@
 // File: local_spec.cc
 #include "client/cli/local_spec.h"
 
+#include <set>
 #include <vector>
 
 #include "absl/strings/numbers.h"
@@ -140,7 +141,10 @@ absl::StatusOr<v1::LocalControl> parse_local_spec(const std::string& spec) {
   auto options = split_options(spec, spec.substr(colon + 1));
   if (!options.ok()) return options.status();
   bool has_size = false, has_radius = false;
+  std::set<std::string> seen;
   for (const auto& [key, value] : *options) {
+    // A key given twice would keep its last value silently: say so instead.
+    if (!seen.insert(key).second) return bad(spec, absl::StrFormat("%s= is given twice", key));
     if (auto st = apply_option(spec, key, value, c); !st.ok()) return st;
     has_size |= key == "size";
     has_radius |= key == "radius";
