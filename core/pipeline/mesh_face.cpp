@@ -16,6 +16,7 @@
 #include "core/flatten/map_back.h"
 #include "core/flatten/node_size_field.h"
 #include "core/mesh/status_macros.h"
+#include "core/pipeline/face_checks.h"
 #include "core/pipeline/face_loops.h"
 #include "core/quad/coarse_loops.h"
 #include "core/quad/mesh_quad_domain.h"
@@ -28,6 +29,9 @@ namespace {
 
 // Smoothing passes of the front mesher.
 constexpr int kFrontSmoothingPasses = 6;
+
+// Between stages: each is bounded or polls inside, the gaps between them too.
+absl::Status poll(const CancelToken* cancel) { return cancel ? cancel->check() : absl::OkStatus(); }
 
 absl::Status on_face(const TopoFace& face, const absl::Status& status) {
   return absl::Status(status.code(), absl::StrFormat("face %d: %s", face.id, status.message()));
@@ -81,14 +85,16 @@ std::unique_ptr<NodeSizeField2> face_geometric_sizes(const PreparedSurface& prep
 
 // Quality against the size the face was meshed for (with the geometric
 // sizes underneath), fidelity for a curved face.
-void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result) {
+void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result,
+                  const CancelToken* cancel = nullptr) {
   const SizeField3& target = prepared.target_size_field();
   const std::unique_ptr<NodeSizeField2> geometric = face_geometric_sizes(prepared, face, chart, 1.0);
   const auto size = [&](const Vec3& p) {
     const double h = target.size_at(p);
     return geometric ? std::min(h, geometric->model_size_at(chart.to_2d(p))) : h;
   };
-  result.quality = measure_quality(result.mesh, size, [&](const Vec3& p) { return chart.normal_at(p); });
+  result.quality = measure_quality(result.mesh, size, [&](const Vec3& p) { return chart.normal_at(p); }, cancel);
+  if (cancel != nullptr && !cancel->check().ok()) return;
   if (!chart.planar()) {
     result.curved = true;
     result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, chart);
@@ -124,6 +130,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   // other boundary node (coarse_loops.h).
   BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
   BICAMERAL_ASSIGN_OR_RETURN(const auto node_loops, face_loop_nodes(face, prepared.boundary));
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   CoarseLoops coarse;
   if (quads) {
     BICAMERAL_ASSIGN_OR_RETURN(coarse, coarsen_loops(node_loops, face.id));
@@ -131,6 +138,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const auto& mesh_loops = quads ? coarse.loops : node_loops;
   BICAMERAL_ASSIGN_OR_RETURN(const FaceLoops loops, face_loops(face, face_index, *chart, mesh_loops, vg));
   const PlanarDomain boundary = loops.boundary();
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
 
   // Chamber I.
   const std::vector<LocalChamber> chambers =
@@ -158,6 +166,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   if (quads) front = right_angled_front(front);
   ZonedMesh2& zoned = laid.mesh;
   if (absl::Status s = mesh_residual(laid.residual, residual, front, cancel, zoned); !s.ok()) return on_face(face, s);
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
 
   // Quads, then back to 3D.
   PlanarFaceMesh planar;
@@ -181,7 +190,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   FaceResult result;
   result.mesh = map_back(face.id, std::move(planar), *chart,
                          static_cast<std::int64_t>(face_index + 1) << kFaceIdShift);
-  measure_into(prepared, face, *chart, result);
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
+  measure_into(prepared, face, *chart, result, cancel);
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
+  BICAMERAL_RETURN_IF_ERROR(check_face_result(prepared, face_index, result));
   result.seconds = seconds_since(start);
   return result;
 }

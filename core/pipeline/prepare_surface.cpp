@@ -17,6 +17,7 @@
 #include "core/boundary/resolve_sources.h"
 #include "core/mesh/status_macros.h"
 #include "core/sizing/chamber_layers.h"
+#include "core/pipeline/face_checks.h"
 #include "core/validate/validate_sizing.h"
 #include "core/validate/validate_surface.h"
 
@@ -87,10 +88,8 @@ double faces_area(const Surface& s, const Topology& topology, const std::vector<
   return area;
 }
 
-// Elements of the ideal shape that tile the faces at the requested sizes:
-// area / element area at s_g, plus, around each source, the extra elements
-// of its refined (or fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr
-// (every source's, even for a face job of a few faces: an upper bound).
+}  // namespace
+
 std::uint64_t estimate_elements(const Surface& s, const Topology& topology, const std::vector<int>& faces,
                                 const SizingRequest& sizing, const VirtualGeometry& vg, const GeometricSizes* geometric) {
   const double shape = sizing.element_type == ElementType::kQuad ? 1.0 : std::sqrt(3.0) / 4.0;
@@ -120,6 +119,8 @@ std::uint64_t estimate_elements(const Surface& s, const Topology& topology, cons
   estimate = std::max(estimate, 1.0);
   return estimate > 1e18 ? std::uint64_t{1000000000000000000} : static_cast<std::uint64_t>(std::ceil(estimate));
 }
+
+namespace {
 
 // The faces a face job names, as topology indices in increasing order.
 absl::StatusOr<std::vector<int>> faces_of_job(const Topology& topology, const FaceJob& job) {
@@ -202,6 +203,9 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   } else if (!options.discretize_only) {
     prepared->faces_to_mesh = all_faces;
   }
+  // A corner too sharp to mesh fails here, before any work.
+  BICAMERAL_RETURN_IF_ERROR(check_face_corners(
+      surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh));
   // discretize_only estimates what meshing every face would make.
   prepared->estimated_elements =
       estimate_elements(surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh,

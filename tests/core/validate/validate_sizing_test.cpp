@@ -44,11 +44,11 @@ TEST(ValidateSizing, AcceptsValidRequests) {
   SizingRequest s = valid();
   s.local_controls.clear();
   EXPECT_TRUE(validate_sizing(s).ok());
-  // Bounds themselves are accepted: beta 10, 100000 layers, 10 transition
+  // Bounds themselves are accepted: beta 10, 1000 layers (the default limit), 10 transition
   // layers, sizes a factor 1e6 apart, the last explicit radius at R.
   s = valid();
   s.beta = 10;
-  second(s).layer_count = 100000;
+  second(s).layer_count = 1000;
   second(s).transition_layers = 10;
   second(s).local_size = 1e-5;
   second(s).layer_function = LayerFunction::kExplicit;
@@ -100,9 +100,9 @@ TEST(ValidateSizing, SizeFunctionLayersAndTransition) {
   EXPECT_EQ(refusal([](SizingRequest& s) { second(s).chamber_end_size = -3; }),
             "sizing.local_controls[1].size_function.end_size must be a finite number > 0 (got -3)");
   EXPECT_EQ(refusal([](SizingRequest& s) { second(s).layer_count = -1; }),
-            "sizing.local_controls[1].layers.count must be in [0, 100000] (got -1)");
-  EXPECT_EQ(refusal([](SizingRequest& s) { second(s).layer_count = 100001; }),
-            "sizing.local_controls[1].layers.count must be in [0, 100000] (got 100001)");
+            "sizing.local_controls[1].layers.count must be in [0, 1000], the limit (got -1)");
+  EXPECT_EQ(refusal([](SizingRequest& s) { second(s).layer_count = 1001; }),
+            "sizing.local_controls[1].layers.count must be in [0, 1000], the limit (got 1001)");
   EXPECT_EQ(refusal([](SizingRequest& s) { second(s).transition_layers = 11; }),
             "sizing.local_controls[1].transition_layers must be in [0, 10] (got 11)");
   EXPECT_EQ(refusal([](SizingRequest& s) { second(s).transition_layers = -1; }),
