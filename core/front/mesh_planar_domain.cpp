@@ -60,11 +60,14 @@ constexpr int kPolishPasses = 2;
 // smaller angle); then collapses of the edges far shorter than their size
 // (collapse_short_edges.h), flips towards regular valence (flip_valence.h)
 // and a last smoothing of what these changed. Domain points are fixed.
-absl::Status smooth_and_flip(Triangulation* tri, int np, const SizeField2& size, int passes, bool optimal_delaunay,
-                             const CancelToken* cancel, TriMesh2* mesh) {
+absl::Status smooth_and_flip(Triangulation* tri, int np, const std::vector<double>& vsize, const SizeField2& size,
+                             int passes, bool optimal_delaunay, const CancelToken* cancel, TriMesh2* mesh) {
   std::vector<bool> fixed(mesh->points.size(), false);
   for (int v = 0; v < np; ++v) fixed[v] = true;
-  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes, cancel, optimal_delaunay));
+  // The frontal stages asked the field at every node where it stands now.
+  std::vector<double> sizes(mesh->points.size());
+  for (std::size_t v = 0; v < sizes.size(); ++v) sizes[v] = vsize[static_cast<int>(v) < np ? v : v + 4];
+  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes, cancel, optimal_delaunay, &sizes));
   for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
   BICAMERAL_RETURN_IF_ERROR(tri->make_delaunay(cancel));
   BICAMERAL_RETURN_IF_ERROR(export_mesh(*tri, np, cancel, mesh));
@@ -121,7 +124,7 @@ absl::StatusOr<TriMesh2> mesh_planar_domain(const PlanarDomain& domain, const Si
   TriMesh2 mesh;
   BICAMERAL_RETURN_IF_ERROR(export_mesh(tri, np, cancel, &mesh));
   if (options.smoothing_passes > 0 && !options.right_angled())
-    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, size, options.smoothing_passes,
+    BICAMERAL_RETURN_IF_ERROR(smooth_and_flip(&tri, np, vsize, size, options.smoothing_passes,
                                               options.optimal_delaunay_smoothing, cancel, &mesh));
   return mesh;
 }

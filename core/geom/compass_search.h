@@ -7,6 +7,7 @@
 // steps · walks · 8 candidates.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -26,16 +27,26 @@ inline constexpr double kCompassSteps[] = {0.3, 0.2, 0.1, 0.05, 0.025};
 //                          candidate so far, which it then records as the
 //                          best (so the last true of a walk is its move)
 // @return true if the place moved
+// The eight unit directions, at multiples of 45°.
+inline const std::array<Vec2, 8>& compass_directions() {
+  static const std::array<Vec2, 8> directions = [] {
+    std::array<Vec2, 8> d;
+    for (int k = 0; k < 8; ++k) d[k] = Vec2(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+    return d;
+  }();
+  return directions;
+}
+
 template <std::size_t N, class Improves>
 bool compass_search(Vec2& place, double scale, const double (&steps)[N], int walks, Improves&& improves) {
+  const std::array<Vec2, 8>& directions = compass_directions();
   bool moved = false;
   for (double step : steps) {
     for (int walk = 0; walk < walks; ++walk) {
       const Vec2 here = place;
       bool improved = false;
       for (int d = 0; d < 8; ++d) {
-        const double a = d * M_PI / 4;
-        const Vec2 p = here + step * scale * Vec2(std::cos(a), std::sin(a));
+        const Vec2 p = here + step * scale * directions[d];
         if (improves(p)) place = p, improved = true;
       }
       moved |= improved;

@@ -8,7 +8,8 @@
 // Assumptions (those of the method): IEEE-754 binary64 with round-to-nearest-
 // even, no extended precision and no fused multiply-add contraction (this
 // library is compiled with -ffp-contract=off), and no overflow or underflow in
-// the products (|coordinates| within about 1e-140 .. 1e140).
+// the products (|coordinates| within about 1e-140 .. 1e140). The filters
+// are inline in predicates.h; this file holds what they fall back to.
 #include "core/geom/predicates.h"
 
 #include <cmath>
@@ -17,11 +18,7 @@ namespace bicameral {
 namespace {
 
 // Half an ulp of 1 (2^-53) and Dekker's splitter 2^27 + 1.
-constexpr double kEpsilon = 1.1102230246251565e-16;
 constexpr double kSplitter = 134217729.0;
-// Error bounds of the floating-point filters, from the paper (section 4).
-constexpr double kOrientErrBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kInCircleErrBound = (10.0 + 96.0 * kEpsilon) * kEpsilon;
 
 // --- error-free transformations ------------------------------------------
 
@@ -130,16 +127,10 @@ int negate(int elen, double* e) {
   return elen;
 }
 
-Orientation sign_of(int elen, const double* e) {
+Orientation sign_of_expansion(int elen, const double* e) {
   const double top = e[elen - 1];  // the largest component decides the sign
   if (top > 0.0) return Orientation::kPositive;
   if (top < 0.0) return Orientation::kNegative;
-  return Orientation::kZero;
-}
-
-Orientation sign_of(double d) {
-  if (d > 0.0) return Orientation::kPositive;
-  if (d < 0.0) return Orientation::kNegative;
   return Orientation::kZero;
 }
 
@@ -177,7 +168,7 @@ int lift_times(const Vec2& p, int mlen, const double* m, double* h) {
 Orientation orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c) {
   double m[12];
   const int n = minor_exact(a, b, c, m);
-  return sign_of(n, m);
+  return sign_of_expansion(n, m);
 }
 
 // D = la*M(bcd) - lb*M(acd) + lc*M(abd) - ld*M(abc): the 4x4 lifted
@@ -196,7 +187,7 @@ Orientation incircle_exact(const Vec2& a, const Vec2& b, const Vec2& c, const Ve
   const int n1 = expansion_sum(na, ta, nb, tb, s1);
   const int n2 = expansion_sum(nc, tc, nd, td, s2);
   const int nt = expansion_sum(n1, s1, n2, s2, total);
-  return sign_of(nt, total);
+  return sign_of_expansion(nt, total);
 }
 
 // The translated incircle determinant evaluated exactly from differences
@@ -229,29 +220,15 @@ Orientation incircle_exact_from_differences(double adx, double ady, double bdx, 
   const int nc = lifted(cdx, cdy, nab, ab, cdet);
   const int nab2 = expansion_sum(na, adet, nb, bdet, abdet);
   const int nt = expansion_sum(nab2, abdet, nc, cdet, total);
-  return sign_of(nt, total);
+  return sign_of_expansion(nt, total);
 }
 
 }  // namespace
 
-Orientation orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double detleft = (a.x() - c.x()) * (b.y() - c.y());
-  const double detright = (a.y() - c.y()) * (b.x() - c.x());
-  const double det = detleft - detright;
-  double detsum;
-  // When the two products have opposite signs (or one is zero) no
-  // cancellation can occur and the rounded difference has the right sign.
-  if (detleft > 0.0) {
-    if (detright <= 0.0) return sign_of(det);
-    detsum = detleft + detright;
-  } else if (detleft < 0.0) {
-    if (detright >= 0.0) return sign_of(det);
-    detsum = -detleft - detright;
-  } else {
-    return sign_of(det);
-  }
-  const double errbound = kOrientErrBound * detsum;
-  if (det >= errbound || -det >= errbound) return sign_of(det);
+namespace predicates_detail {
+
+// The filter (predicates.h) could not certify the sign.
+Orientation orient2d_uncertain(const Vec2& a, const Vec2& b, const Vec2& c) {
   // Differences without rounding error (the usual case for nearby points,
   // Sterbenz): the 2x2 determinant is then exact in 4 components.
   double acx, acxt, acy, acyt, bcx, bcxt, bcy, bcyt;
@@ -265,29 +242,15 @@ Orientation orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
     two_product(acy, bcx, r[1], r[0]);
     negate(2, r);
     const int n = expansion_sum(2, l, 2, r, h);
-    return sign_of(n, h);
+    return sign_of_expansion(n, h);
   }
   return orient2d_exact(a, b, c);
 }
 
-Orientation incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+Orientation incircle_uncertain(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double adx = a.x() - d.x(), ady = a.y() - d.y();
   const double bdx = b.x() - d.x(), bdy = b.y() - d.y();
   const double cdx = c.x() - d.x(), cdy = c.y() - d.y();
-
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double alift = adx * adx + ady * ady;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double clift = cdx * cdx + cdy * cdy;
-
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double errbound = kInCircleErrBound * permanent;
-  if (det > errbound || -det > errbound) return sign_of(det);
   // Exact differences (every rounding error zero): evaluate from them.
   const auto exact_diff = [](double p, double q) {
     double x, y;
@@ -299,5 +262,7 @@ Orientation incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
     return incircle_exact_from_differences(adx, ady, bdx, bdy, cdx, cdy);
   return incircle_exact(a, b, c, d);
 }
+
+}  // namespace predicates_detail
 
 }  // namespace bicameral

@@ -1,10 +1,14 @@
 // File: smooth_mesh.cpp
 // Guarded, size-weighted Laplacian smoothing (see smooth_mesh.h). The star
-// of each node (incident triangles, neighbour nodes) is stored in CSR arrays
-// built once; each pass is a Gauss-Seidel sweep over the free nodes.
+// of each node (its incident triangles, copied in their stored order, and
+// its neighbour nodes) is stored in CSR arrays built once; each pass is a
+// Gauss-Seidel sweep over the free nodes. A trial place is judged in one
+// loop over the star (orientation, worst and summed quality together) that
+// stops at the first triangle that already decides against it.
 #include "core/smooth/smooth_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
@@ -16,13 +20,24 @@
 namespace bicameral {
 namespace {
 
+// Twice the signed area of (a, b, c), and whether the triangle is
+// counter-clockwise (exact: the rounded area decides when it clears the
+// filter bound of orient2d(b, c, a), which is the same product difference;
+// orient2d decides otherwise).
+inline bool counter_clockwise(const Vec2& a, const Vec2& b, const Vec2& c, double* area2) {
+  const double l = (b.x() - a.x()) * (c.y() - a.y());
+  const double r = (b.y() - a.y()) * (c.x() - a.x());
+  *area2 = l - r;
+  if (*area2 > predicates_detail::kOrientErrBound * (std::fabs(l) + std::fabs(r))) return true;
+  return orient2d(a, b, c) == Orientation::kPositive;
+}
+
 // Signed square of the sine of the smallest angle (which faces the shortest
 // edge; its sine is 2A over the product of the two other edges): 3/4 at
 // best, <= 0 for flat or inverted triangles. The mesher's targets are
 // angles, so the smoother judges its moves by angles too; the square keeps
 // the order and saves a square root.
-double quality(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double area2 = signed_area2(a, b, c);
+inline double quality_of_area(double area2, const Vec2& a, const Vec2& b, const Vec2& c) {
   const double la = (b - c).squaredNorm(), lb = (c - a).squaredNorm(), lc = (a - b).squaredNorm();
   double p;
   if (la <= lb && la <= lc) {
@@ -33,6 +48,10 @@ double quality(const Vec2& a, const Vec2& b, const Vec2& c) {
     p = la * lb;
   }
   return p > 0.0 ? area2 * std::fabs(area2) / p : 0.0;
+}
+
+inline double quality(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return quality_of_area(signed_area2(a, b, c), a, b, c);
 }
 
 // A node whose incident triangles all have angles of 55 degrees or more is
@@ -54,8 +73,9 @@ constexpr double kCompassReach = 0.25;
 constexpr double kCompassGrowth = 1.03;
 
 struct Stars {
-  std::vector<int> tri_start, tris;  // CSR: incident triangles of each node
-  std::vector<int> nbr_start, nbrs;  // CSR: neighbour nodes of each node
+  std::vector<int> tri_start;              // CSR: incident triangles of each node
+  std::vector<std::array<int, 3>> tris;    // ... copied, in their stored order
+  std::vector<int> nbr_start, nbrs;        // CSR: neighbour nodes of each node
 };
 
 // Nodes (or triangles) handled between two cancel polls.
@@ -74,18 +94,19 @@ absl::Status build_stars(const TriMesh2& mesh, const CancelToken* cancel, Stars*
   for (int v = 0; v < n; ++v) s.tri_start[v + 1] += s.tri_start[v];
   s.tris.resize(s.tri_start[n]);
   std::vector<int> fill(s.tri_start.begin(), s.tri_start.end() - 1);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int v : mesh.triangles[t]) s.tris[fill[v]++] = static_cast<int>(t);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) s.tris[fill[v]++] = t;
   // Neighbours: the other vertices of the incident triangles, deduplicated
   // with a per-node marker (no sorting).
   s.nbr_start.assign(n + 1, 0);
+  s.nbrs.clear();
   s.nbrs.reserve(s.tris.size());
   std::vector<int> seen(n, -1);
   for (int v = 0; v < n; ++v) {
     absl::Status st = poll(cancel, static_cast<std::size_t>(v));
     if (!st.ok()) return st;
     for (int k = s.tri_start[v]; k < s.tri_start[v + 1]; ++k) {
-      for (int w : mesh.triangles[s.tris[k]]) {
+      for (int w : s.tris[k]) {
         if (w == v || seen[w] == v) continue;
         seen[w] = v;
         s.nbrs.push_back(w);
@@ -99,27 +120,43 @@ absl::Status build_stars(const TriMesh2& mesh, const CancelToken* cancel, Stars*
 // Measures of a node's star, read from the mesh as it stands.
 class StarMeasures {
  public:
-  StarMeasures(const TriMesh2& mesh, const Stars& stars) : mesh_(mesh), stars_(stars) {}
+  StarMeasures(const TriMesh2& mesh, const Stars& stars) : points_(mesh.points), stars_(stars) {}
 
-  // Smallest quality (signed sin² of the smallest angle) over v's triangles.
-  double worst(int v) const {
-    double q = INFINITY;
-    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) q = std::min(q, of(stars_.tris[k]));
-    return q;
+  // Smallest quality (signed sin² of the smallest angle) over v's
+  // triangles, and the sum over the star of the sine of each one's.
+  void worst_and_sum(int v, double* worst, double* sum) const {
+    double q = INFINITY, s = 0;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const double x = of(stars_.tris[k]);
+      q = std::min(q, x);
+      s += std::sqrt(std::max(0.0, x));
+    }
+    *worst = q, *sum = s;
   }
-  // Sum over the star of the sine of each triangle's smallest angle.
-  double sum(int v) const {
-    double q = 0;
-    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k)
-      q += std::sqrt(std::max(0.0, of(stars_.tris[k])));
-    return q;
+  // The same at v's place as it stands, false (and no figures) if a
+  // triangle is not counter-clockwise (exact) or one's quality is under
+  // `reject_below`, so that the place fails whatever the rest.
+  bool valid_worst_and_sum(int v, double reject_below, double* worst, double* sum) const {
+    double q = INFINITY, s = 0;
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
+      const auto& t = stars_.tris[k];
+      const Vec2 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]];
+      double area2;
+      if (!counter_clockwise(a, b, c, &area2)) return false;
+      const double x = quality_of_area(area2, a, b, c);
+      if (x < reject_below) return false;
+      q = std::min(q, x);
+      s += std::sqrt(std::max(0.0, x));
+    }
+    *worst = q, *sum = s;
+    return true;
   }
   // Every triangle of v's star counter-clockwise (exact).
   bool valid(int v) const {
+    double area2;
     for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
-      if (orient2d(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]) != Orientation::kPositive)
-        return false;
+      const auto& t = stars_.tris[k];
+      if (!counter_clockwise(points_[t[0]], points_[t[1]], points_[t[2]], &area2)) return false;
     }
     return true;
   }
@@ -130,46 +167,50 @@ class StarMeasures {
     double sum = 0;           // sum of the sines of the smallest angles
     double longest = 0;       // squared length of the star's longest edge at v
   };
-  Score score(int v) const {
+  // The score of v's star; false (score unfinished) as soon as its worst
+  // falls under `worst_below` or its longest edge passes `longest_above`.
+  bool score(int v, double worst_below, double longest_above, Score* out) const {
     Score s;
     for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
-      const double q = of(stars_.tris[k]);
+      const auto& t = stars_.tris[k];
+      const double q = of(t);
       s.worst = std::min(s.worst, q);
       s.good += q >= kSin50Sq;
       s.sum += std::sqrt(std::max(0.0, q));
       for (int w : t)
-        if (w != v) s.longest = std::max(s.longest, (mesh_.points[w] - mesh_.points[v]).squaredNorm());
+        if (w != v) s.longest = std::max(s.longest, (points_[w] - points_[v]).squaredNorm());
+      if (s.worst < worst_below || s.longest > longest_above) return false;
     }
-    return s;
+    *out = s;
+    return true;
   }
 
  private:
-  double of(int tri) const {
-    const auto& t = mesh_.triangles[tri];
-    return quality(mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]);
-  }
+  double of(const std::array<int, 3>& t) const { return quality(points_[t[0]], points_[t[1]], points_[t[2]]); }
 
-  const TriMesh2& mesh_;
+  const std::vector<Vec2>& points_;
   const Stars& stars_;
 };
 
 class Smoother {
  public:
-  Smoother(TriMesh2& mesh, const Stars& stars, const SizeField2& size, bool optimal_delaunay)
+  Smoother(TriMesh2& mesh, const Stars& stars, const SizeField2& size, bool optimal_delaunay,
+           const std::vector<double>* known_sizes)
       : mesh_(mesh), stars_(stars), star_(mesh, stars), size_(size), optimal_delaunay_(optimal_delaunay),
-        h_(mesh.points.size(), 0.0) {}
+        h_(known_sizes != nullptr ? *known_sizes : std::vector<double>(mesh.points.size(), 0.0)) {}
 
   // The first size field value found invalid, as an error; OK if none.
   const absl::Status& status() const { return status_; }
+  // The sizes asked so far (0 = not asked), at the nodes' places on entry.
+  std::vector<double>& sizes() { return h_; }
 
   // One attempt to move node v; true if it moved.
   bool relax(int v) {
     const int nb0 = stars_.nbr_start[v], nb1 = stars_.nbr_start[v + 1];
     if (nb1 - nb0 < 2) return false;
-    const double before = star_.worst(v);
+    double before, before_sum;
+    star_.worst_and_sum(v, &before, &before_sum);
     if (before >= kGoodEnough) return false;
-    const double before_sum = star_.sum(v);
     Vec2 target(0, 0);
     double wsum = 0.0;
     for (int k = nb0; k < nb1; ++k) {
@@ -189,6 +230,9 @@ class Smoother {
     Vec2 places[3] = {target, 0.5 * (target + ideal_apex(v))};
     int place_count = 2;
     if (optimal_delaunay_) places[place_count++] = 0.5 * (target + odt_point(v));
+    // A trial passes if its worst beats `before`, or stays at or above
+    // min(before, kFloor) while the star's sum grows: under that it fails.
+    const double reject_below = std::min(before, kFloor);
     Vec2 best = old;
     double best_sum = 0;
     bool moved = false;
@@ -198,9 +242,9 @@ class Smoother {
       double step = 1.0;
       for (int trial = 0; trial < 4; ++trial, step *= 0.5) {
         mesh_.points[v] = old + step * (place - old);
-        if (!star_.valid(v)) continue;
-        const double w = star_.worst(v), s = star_.sum(v);
-        if (w > before || (w >= std::min(before, kFloor) && s > before_sum + 1e-6)) {
+        double w, s;
+        if (!star_.valid_worst_and_sum(v, reject_below, &w, &s)) continue;
+        if (w > before || s > before_sum + 1e-6) {
           if (!moved || s > best_sum) best = mesh_.points[v], best_sum = s, moved = true;
           break;
         }
@@ -234,7 +278,7 @@ class Smoother {
     double wsum = 0;
     const int t0 = stars_.tri_start[v], t1 = stars_.tri_start[v + 1];
     for (int k = t0; k < t1; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
+      const auto& t = stars_.tris[k];
       const Vec2& a = mesh_.points[t[0]];
       const Vec2& b = mesh_.points[t[1]];
       const Vec2& c = mesh_.points[t[2]];
@@ -255,7 +299,7 @@ class Smoother {
     Vec2 sum(0, 0);
     const int t0 = stars_.tri_start[v], t1 = stars_.tri_start[v + 1];
     for (int k = t0; k < t1; ++k) {
-      const auto& t = mesh_.triangles[stars_.tris[k]];
+      const auto& t = stars_.tris[k];
       const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
       const Vec2& a = mesh_.points[t[(i + 1) % 3]];
       const Vec2& b = mesh_.points[t[(i + 2) % 3]];
@@ -299,20 +343,21 @@ absl::Status check_arguments(const char* who, const TriMesh2& mesh, const std::v
 bool polish_node(TriMesh2& mesh, const Stars& stars, const StarMeasures& star, int v, const Vec2& origin) {
   const int nb0 = stars.nbr_start[v], nb1 = stars.nbr_start[v + 1];
   if (nb1 - nb0 < 2) return false;
-  const StarMeasures::Score start = star.score(v);
+  StarMeasures::Score start;
+  star.score(v, -INFINITY, INFINITY, &start);
   if (start.worst >= kSin50Sq) return false;
   double edge = 0;
   for (int k = nb0; k < nb1; ++k) edge += (mesh.points[stars.nbrs[k]] - mesh.points[v]).norm();
   edge /= nb1 - nb0;
   StarMeasures::Score best = start;
   Vec2 place = mesh.points[v];
+  const double longest_above = kCompassGrowth * kCompassGrowth * start.longest;
   const bool moved = compass_search(place, edge, 3, [&](const Vec2& p) {
     if ((p - origin).norm() > kCompassReach * edge) return false;
     mesh.points[v] = p;
-    const StarMeasures::Score q = star.score(v);
-    if (q.worst < std::min(best.worst, kFloor) || q.good < best.good || q.sum < best.sum - 1e-12 ||
-        q.longest > kCompassGrowth * kCompassGrowth * start.longest)
-      return false;
+    StarMeasures::Score q;
+    if (!star.score(v, std::min(best.worst, kFloor), longest_above, &q)) return false;
+    if (q.good < best.good || q.sum < best.sum - 1e-12) return false;
     if (q.good == best.good && q.sum <= best.sum + 1e-9) return false;
     if (!star.valid(v)) return false;  // the exact test only for a move that would be kept
     best = q;
@@ -325,13 +370,15 @@ bool polish_node(TriMesh2& mesh, const Stars& stars, const StarMeasures& star, i
 }  // namespace
 
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
-                         const CancelToken* cancel, bool optimal_delaunay) {
+                         const CancelToken* cancel, bool optimal_delaunay, std::vector<double>* sizes) {
   BICAMERAL_RETURN_IF_ERROR(check_arguments("smooth_mesh", mesh, fixed, passes));
   const std::size_t n = mesh.points.size();
+  if (sizes != nullptr && sizes->size() != n)
+    return absl::InvalidArgumentError(absl::StrCat("smooth_mesh: ", sizes->size(), " sizes for ", n, " points"));
   if (passes == 0) return absl::OkStatus();
   Stars stars;
   BICAMERAL_RETURN_IF_ERROR(build_stars(mesh, cancel, &stars));
-  Smoother smoother(mesh, stars, size, optimal_delaunay);
+  Smoother smoother(mesh, stars, size, optimal_delaunay, sizes);
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t moved = 0;
     for (std::size_t v = 0; v < n; ++v) {
@@ -341,6 +388,7 @@ absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const S
     }
     if (moved == 0) break;
   }
+  if (sizes != nullptr) sizes->swap(smoother.sizes());
   return absl::OkStatus();
 }
 

@@ -33,12 +33,17 @@ namespace bicameral {
 // @param[in]     cancel  optional; polled every few thousand nodes
 // @param[in]     optimal_delaunay  also try the star's optimal-Delaunay place
 //                        (raises the mean angle of graded triangle meshes)
-// @return OK; InvalidArgument if fixed has the wrong length, passes is out
-//   of range, a triangle index is out of range, or the size field returns a
-//   non-finite or non-positive value where it is asked; the cancel token's
-//   status (the mesh is then valid but partly smoothed).
+// @param[in,out] sizes   optional, #points: the size field at each node's
+//                        place on entry where the caller knows it (> 0; 0 =
+//                        unknown, asked when needed); on return the same
+//                        with the sizes asked filled in (still the entry places)
+// @return OK; InvalidArgument if fixed or sizes has the wrong length, passes
+//   is out of range, a triangle index is out of range, or the size field
+//   returns a non-finite or non-positive value where it is asked; the cancel
+//   token's status (the mesh is then valid but partly smoothed).
 absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const SizeField2& size, int passes,
-                         const CancelToken* cancel = nullptr, bool optimal_delaunay = true);
+                         const CancelToken* cancel = nullptr, bool optimal_delaunay = true,
+                         std::vector<double>* sizes = nullptr);
 
 // After smoothing: a compass search at the free nodes whose star holds a
 // triangle under 50° (eight directions, steps shrinking from 0.3 to 0.025
