@@ -14,4 +14,5 @@ add_library(bicameral_chamber STATIC
   row_patterns.cpp
   tidy_clusters.cpp)
 target_link_libraries(bicameral_chamber PUBLIC
-  bicameral_mesh bicameral_geom bicameral_sizing bicameral_boundary bicameral_flatten absl::str_format)
+  bicameral_mesh bicameral_geom bicameral_sizing bicameral_boundary bicameral_flatten absl::str_format
+  absl::flat_hash_map absl::flat_hash_set)

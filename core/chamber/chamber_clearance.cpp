@@ -140,18 +140,24 @@ void SpatialGrid::insert(int id, const Box2& box) {
 }
 
 std::vector<int> SpatialGrid::query(const Box2& box) const {
-  ++stamp_;
   std::vector<int> out;
+  query(box, &out);
+  return out;
+}
+
+void SpatialGrid::query(const Box2& box, std::vector<int>* out) const {
+  ++stamp_;
+  out->clear();
   auto take = [&](int id) {
     if (id >= static_cast<int>(mark_.size())) mark_.resize(2 * id + 16, 0);
-    if (mark_[id] != stamp_) mark_[id] = stamp_, out.push_back(id);
+    if (mark_[id] != stamp_) mark_[id] = stamp_, out->push_back(id);
   };
   for (int id : big_) take(id);
   std::int64_t r[4];
   if (!range(box, r)) {
     for (const auto& [k, ids] : cells_)
       for (int id : ids) take(id);
-    return out;
+    return;
   }
   for (std::int64_t i = r[0]; i <= r[2]; ++i)
     for (std::int64_t j = r[1]; j <= r[3]; ++j) {
@@ -159,7 +165,6 @@ std::vector<int> SpatialGrid::query(const Box2& box) const {
       if (it != cells_.end())
         for (int id : it->second) take(id);
     }
-  return out;
 }
 
 }  // namespace bicameral

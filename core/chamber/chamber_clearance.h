@@ -11,6 +11,7 @@
 // boundary node) and count as touching, not as a conflict.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <unordered_map>
@@ -47,6 +48,14 @@ struct Box2 {
   Vec2 lo, hi;
   static Box2 of(std::initializer_list<Vec2> pts);
   Box2 grown(double d) const { return {lo - Vec2(d, d), hi + Vec2(d, d)}; }
+  // The open boxes meet (a shared side or corner does not count).
+  bool interiors_meet(const Box2& o) const {
+    return lo.x() < o.hi.x() && o.lo.x() < hi.x() && lo.y() < o.hi.y() && o.lo.y() < hi.y();
+  }
+  // The gap between the boxes along x or y, whichever is larger (< 0 if they meet).
+  double gap(const Box2& o) const {
+    return std::max(std::max(o.lo.x() - hi.x(), lo.x() - o.hi.x()), std::max(o.lo.y() - hi.y(), lo.y() - o.hi.y()));
+  }
 };
 
 // Buckets of item ids on a uniform grid (hashed cells), for "what is near
@@ -58,6 +67,8 @@ class SpatialGrid {
   void insert(int id, const Box2& box);
   // Ids whose boxes may meet `box`, each once.
   std::vector<int> query(const Box2& box) const;
+  // The same into *out (cleared first), which callers reuse between queries.
+  void query(const Box2& box, std::vector<int>* out) const;
 
  private:
   static constexpr std::int64_t kMaxCellsPerItem = 4096;

@@ -61,6 +61,7 @@ struct ClusterState {
 
  private:
   std::vector<std::unordered_set<std::uint64_t>> own_;  // [chamber] keys of own segments
+  mutable std::vector<int> found_;                       // grid query results, reused
 };
 
 // Ties between chambers and holes in their clusters: fills one-triangle

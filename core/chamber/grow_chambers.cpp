@@ -8,6 +8,7 @@
 #include <deque>
 #include <unordered_map>
 
+#include "absl/container/flat_hash_set.h"
 #include "core/chamber/cluster_state.h"
 #include "core/chamber/template_patterns.h"
 #include "core/geom/predicates.h"
@@ -114,7 +115,8 @@ bool ClusterState::clear_of_boundary(int c, const IdTriangle& t) const {
   const Box2 box = box_of(t);
   // A segment matters within clearance × max(size, its length); long
   // segments are found through their own boxes, which the grid holds.
-  for (int s : segment_grid.query(box.grown(clearance_factor * size))) {
+  segment_grid.query(box.grown(clearance_factor * size), &found_);
+  for (int s : found_) {
     const auto [a, b] = segments[s];
     const IdPoint pa{domain.points[a], a}, pb{domain.points[b], b};
     const double clearance = clearance_factor * std::max(size, (pb.p - pa.p).norm());
@@ -125,17 +127,25 @@ bool ClusterState::clear_of_boundary(int c, const IdTriangle& t) const {
 
 bool ClusterState::clear_of_kept(int c, const IdTriangle& t) const {
   const double size = size_of(t);
+  const Box2 box = box_of(t);
   // Neighbours up to a few sizes away; their own size may be larger.
-  for (int k : kept_grid.query(box_of(t).grown(clearance_factor * std::max(size, largest_size)))) {
+  kept_grid.query(box.grown(clearance_factor * std::max(size, largest_size)), &found_);
+  for (int k : found_) {
     const auto [d, u] = kept_list[k];
     if (!kept[d][u]) continue;
     const IdTriangle other = triangle(d, u);
+    const Box2 other_box = box_of(other);
     if (d == c) {
-      // The chamber's own triangles: sharing nodes is the pattern, area never.
-      if (overlaps_triangle(t, other)) return false;
+      // The chamber's own triangles: sharing nodes is the pattern, area
+      // never (interiors can overlap only where their boxes' do).
+      if (box.interiors_meet(other_box) && overlaps_triangle(t, other)) return false;
       continue;
     }
-    if (conflicts_with_triangle(t, other, clearance_factor * std::max(size, size_of(other)))) return false;
+    // Boxes apart by well over the clearance: no conflict (the exact tests
+    // below would find none; the margin covers their rounding).
+    const double clearance = clearance_factor * std::max(size, size_of(other));
+    if (box.gap(other_box) > 1.01 * clearance) continue;
+    if (conflicts_with_triangle(t, other, clearance)) return false;
   }
   return true;
 }
@@ -218,9 +228,9 @@ void drop_lone_halves(const ClusterState& s, std::vector<Proposal>& props) {
 // Keeps the proposals connected to what each chamber kept (edge-adjacent,
 // or at the source in the first layer). @return per chamber: kept any.
 std::vector<char> keep_connected(ClusterState& s, std::vector<Proposal>& props,
-                                 std::vector<std::unordered_set<std::uint64_t>>& edges) {
+                                 std::vector<absl::flat_hash_set<std::uint64_t>>& edges) {
   std::vector<char> any(s.chambers.size(), 0);
-  std::unordered_map<std::uint64_t, std::vector<int>> by_edge;
+  std::vector<std::pair<std::uint64_t, int>> by_edge;  // (edge key, proposal), sorted
   std::deque<int> queue;
   for (std::size_t i = 0; i < props.size(); ++i) {
     if (props[i].dropped) continue;
@@ -229,12 +239,13 @@ std::vector<char> keep_connected(ClusterState& s, std::vector<Proposal>& props,
     bool seed = false;
     for (int k = 0; k < 3; ++k) {
       const std::uint64_t e = pair_key(p.geometry[k].id, p.geometry[(k + 1) % 3].id);
-      by_edge[e].push_back(static_cast<int>(i));
+      by_edge.push_back({e, static_cast<int>(i)});
       seed = seed || edges[p.chamber].count(e) > 0;
       seed = seed || tt.nodes[k] == s.templates[p.chamber].center;
     }
     if (seed) queue.push_back(static_cast<int>(i));
   }
+  std::sort(by_edge.begin(), by_edge.end());
   std::vector<char> done(props.size(), 0);
   while (!queue.empty()) {
     const int i = queue.front();
@@ -247,8 +258,9 @@ std::vector<char> keep_connected(ClusterState& s, std::vector<Proposal>& props,
     for (int k = 0; k < 3; ++k) {
       const std::uint64_t e = pair_key(p.geometry[k].id, p.geometry[(k + 1) % 3].id);
       edges[p.chamber].insert(e);
-      for (int j : by_edge[e])
-        if (!done[j] && props[j].chamber == p.chamber) queue.push_back(j);
+      auto it = std::lower_bound(by_edge.begin(), by_edge.end(), std::make_pair(e, -1));
+      for (; it != by_edge.end() && it->first == e; ++it)
+        if (!done[it->second] && props[it->second].chamber == p.chamber) queue.push_back(it->second);
     }
   }
   return any;
@@ -308,7 +320,7 @@ absl::StatusOr<ChamberMesh> grow_chambers(const PlanarDomain& domain, const std:
     last = std::max(last, layers);
   }
   std::vector<char> active(chambers.size(), 1);
-  std::vector<std::unordered_set<std::uint64_t>> edges(chambers.size());
+  std::vector<absl::flat_hash_set<std::uint64_t>> edges(chambers.size());
   for (int k = 1; k <= last; ++k) {
     if (cancel) {
       if (absl::Status st = cancel->check(); !st.ok()) return st;

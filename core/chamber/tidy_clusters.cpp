@@ -6,6 +6,7 @@
 #include <deque>
 #include <unordered_map>
 
+#include "absl/container/flat_hash_map.h"
 #include "core/chamber/cluster_state.h"
 #include "core/chamber/template_patterns.h"
 #include "core/geom/predicates.h"
@@ -19,8 +20,8 @@ std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
 }
 
 // Edge key → number of kept triangles of chamber c using it.
-std::unordered_map<std::uint64_t, int> edge_use(const ClusterState& s, int c) {
-  std::unordered_map<std::uint64_t, int> use;
+absl::flat_hash_map<std::uint64_t, int> edge_use(const ClusterState& s, int c) {
+  absl::flat_hash_map<std::uint64_t, int> use;
   for (std::size_t t = 0; t < s.kept[c].size(); ++t) {
     if (!s.kept[c][t]) continue;
     const IdTriangle g = s.triangle(c, static_cast<int>(t));
@@ -37,7 +38,7 @@ bool fill_notches(ClusterState& s) {
   for (std::size_t c = 0; c < s.kept.size(); ++c) {
     const int ci = static_cast<int>(c);
     const auto use = edge_use(s, ci);
-    std::unordered_map<std::int64_t, int> nodes;
+    absl::flat_hash_map<std::int64_t, int> nodes;
     for (std::size_t t = 0; t < s.kept[c].size(); ++t)
       if (s.kept[c][t])
         for (const IdPoint& p : s.triangle(ci, static_cast<int>(t))) ++nodes[p.id];
@@ -110,8 +111,69 @@ std::vector<Fan> fans_at(const ClusterState& s, std::int64_t v, const std::vecto
   return fans;
 }
 
+// Whether the kept triangles `tris` around node v (with the outside of the
+// face, for a boundary node) certainly form one fan, as fans_at would find:
+// their link edges a → b have distinct tails and make one chain or one
+// cycle. False when unsure (fans_at decides then).
+bool one_fan(const ClusterState& s, std::int64_t v, const std::array<int, 2>* tris, std::size_t count,
+             std::vector<std::array<std::int64_t, 2>>& links) {
+  links.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    const IdTriangle g = s.triangle(tris[i][0], tris[i][1]);
+    for (int k = 0; k < 3; ++k)
+      if (g[k].id == v) links.push_back({g[(k + 1) % 3].id, g[(k + 2) % 3].id});
+  }
+  if (v < static_cast<std::int64_t>(s.loop_next.size()) && s.loop_next[v] >= 0)
+    links.push_back({s.loop_prev[v], s.loop_next[v]});
+  const std::size_t n = links.size();
+  auto find = [&](std::int64_t a) -> std::size_t {
+    for (std::size_t i = 0; i < n; ++i)
+      if (links[i][0] == a) return i;
+    return n;
+  };
+  std::size_t start = 0, starts = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (links[j][0] == links[i][0]) return false;
+    bool is_end = false;
+    for (std::size_t j = 0; j < n; ++j) is_end = is_end || links[j][1] == links[i][0];
+    if (!is_end) start = i, ++starts;
+  }
+  if (starts > 1 || n == 0) return false;
+  // Follow the links from the chain's start (or, for cycles only, from the
+  // first link); a walk longer than n links ran into a cycle: unsure.
+  std::size_t visited = 0, i = start;
+  do {
+    if (++visited > n) return false;
+    i = find(links[i][1]);
+  } while (i < n && (starts == 1 || i != start));
+  return visited == n && (starts == 1 ? i == n : i == start);
+}
+
+// True if some node of the kept triangles may be a pinch (one_fan fails).
+bool may_have_pinches(const ClusterState& s) {
+  std::vector<std::pair<std::int64_t, std::array<int, 2>>> at;
+  for (std::size_t c = 0; c < s.kept.size(); ++c)
+    for (std::size_t t = 0; t < s.kept[c].size(); ++t)
+      if (s.kept[c][t])
+        for (const IdPoint& p : s.triangle(static_cast<int>(c), static_cast<int>(t)))
+          at.push_back({p.id, {static_cast<int>(c), static_cast<int>(t)}});
+  std::sort(at.begin(), at.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::array<int, 2>> tris;
+  std::vector<std::array<std::int64_t, 2>> links;
+  for (std::size_t i = 0; i < at.size();) {
+    std::size_t j = i;
+    tris.clear();
+    for (; j < at.size() && at[j].first == at[i].first; ++j) tris.push_back(at[j].second);
+    if (!one_fan(s, at[i].first, tris.data(), tris.size(), links)) return true;
+    i = j;
+  }
+  return false;
+}
+
 // Removes the smallest fan at every pinch node. @return whether anything changed.
 bool remove_pinches(ClusterState& s) {
+  if (!may_have_pinches(s)) return false;
   std::unordered_map<std::int64_t, std::vector<std::array<int, 2>>> around;
   for (std::size_t c = 0; c < s.kept.size(); ++c)
     for (std::size_t t = 0; t < s.kept[c].size(); ++t)
@@ -146,16 +208,18 @@ bool drop_unreachable(ClusterState& s) {
   bool changed = false;
   for (std::size_t c = 0; c < s.kept.size(); ++c) {
     const int ci = static_cast<int>(c);
-    std::unordered_map<std::uint64_t, std::vector<int>> by_edge;
+    // (edge key, triangle) of the kept triangles, by key.
+    std::vector<std::pair<std::uint64_t, int>> by_edge;
     std::deque<int> queue;
     for (std::size_t t = 0; t < s.kept[c].size(); ++t) {
       if (!s.kept[c][t]) continue;
       const auto& tt = s.templates[c].triangles[t];
       for (int k = 0; k < 3; ++k) {
-        by_edge[pair_key(s.id(ci, tt.nodes[k]), s.id(ci, tt.nodes[(k + 1) % 3]))].push_back(static_cast<int>(t));
+        by_edge.push_back({pair_key(s.id(ci, tt.nodes[k]), s.id(ci, tt.nodes[(k + 1) % 3])), static_cast<int>(t)});
         if (tt.nodes[k] == s.templates[c].center) queue.push_back(static_cast<int>(t));
       }
     }
+    std::sort(by_edge.begin(), by_edge.end());
     std::vector<char> reached(s.kept[c].size(), 0);
     while (!queue.empty()) {
       const int t = queue.front();
@@ -163,9 +227,12 @@ bool drop_unreachable(ClusterState& s) {
       if (reached[t]) continue;
       reached[t] = 1;
       const auto& tt = s.templates[c].triangles[t];
-      for (int k = 0; k < 3; ++k)
-        for (int u : by_edge[pair_key(s.id(ci, tt.nodes[k]), s.id(ci, tt.nodes[(k + 1) % 3]))])
-          if (!reached[u]) queue.push_back(u);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint64_t key = pair_key(s.id(ci, tt.nodes[k]), s.id(ci, tt.nodes[(k + 1) % 3]));
+        auto it = std::lower_bound(by_edge.begin(), by_edge.end(), std::make_pair(key, -1));
+        for (; it != by_edge.end() && it->first == key; ++it)
+          if (!reached[it->second]) queue.push_back(it->second);
+      }
     }
     for (std::size_t t = 0; t < s.kept[c].size(); ++t)
       if (s.kept[c][t] && !reached[t]) s.kept[c][t] = 0, changed = true;
