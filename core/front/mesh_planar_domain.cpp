@@ -67,11 +67,15 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const std::vector<doubl
   // The frontal stages asked the field at every node where it stands now.
   std::vector<double> sizes(mesh->points.size());
   for (std::size_t v = 0; v < sizes.size(); ++v) sizes[v] = vsize[static_cast<int>(v) < np ? v : v + 4];
+  const std::vector<Vec2> before = mesh->points;
   BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, fixed, size, passes, cancel, optimal_delaunay, &sizes));
+  // The sizes stay known where the nodes stayed.
+  for (std::size_t v = 0; v < sizes.size(); ++v)
+    if (mesh->points[v] != before[v]) sizes[v] = 0;
   for (int v = np; v < static_cast<int>(mesh->points.size()); ++v) tri->mutable_point(v + 4) = mesh->points[v];
   BICAMERAL_RETURN_IF_ERROR(tri->make_delaunay(cancel));
   BICAMERAL_RETURN_IF_ERROR(export_mesh(*tri, np, cancel, mesh));
-  auto collapsed = collapse_short_edges(*mesh, fixed, size, kCollapseFloorDeg);
+  auto collapsed = collapse_short_edges(*mesh, fixed, size, kCollapseFloorDeg, &sizes);
   if (!collapsed.ok()) return collapsed.status();
   // Then flips towards regular valence, and the smoother once more on the
   // changed nodes and their neighbours (more rounds gain nothing).
@@ -81,7 +85,7 @@ absl::Status smooth_and_flip(Triangulation* tri, int np, const std::vector<doubl
     if (flipped[t[0]] || flipped[t[1]] || flipped[t[2]] || collapsed->touched[t[0]] || collapsed->touched[t[1]] ||
         collapsed->touched[t[2]])
       for (int v : t) still[v] = fixed[v];
-  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, still, size, passes, cancel, optimal_delaunay));
+  BICAMERAL_RETURN_IF_ERROR(smooth_mesh(*mesh, still, size, passes, cancel, optimal_delaunay, &sizes));
   if (!optimal_delaunay) return absl::OkStatus();
   return polish_bad_triangles(*mesh, fixed, kPolishPasses, cancel);
 }

@@ -26,14 +26,27 @@ class Collapser {
   Collapser(TriMesh2& mesh, const std::vector<bool>& fixed, std::vector<double> h, const SizeField2& size,
             double floor_deg)
       : m_(mesh), fixed_(fixed), h_(std::move(h)), size_(size), floor_(floor_deg), star_(mesh.points.size()),
-        dead_node_(mesh.points.size(), 0), dead_tri_(mesh.triangles.size(), 0) {
+        built_(mesh.points.size(), 0), moved_(mesh.points.size(), 0), dead_node_(mesh.points.size(), 0),
+        dead_tri_(mesh.triangles.size(), 0) {
+    // The stars as they are on entry (CSR, triangles in increasing order);
+    // a node's own list is made from it the first time a collapse needs it.
+    const std::size_t n = mesh.points.size();
+    first_.assign(n + 1, 0);
+    for (const auto& t : m_.triangles)
+      for (int v : t) ++first_[v + 1];
+    for (std::size_t v = 0; v < n; ++v) first_[v + 1] += first_[v];
+    incident_.resize(first_[n]);
+    std::vector<int> fill(first_.begin(), first_.end() - 1);
     for (std::size_t t = 0; t < m_.triangles.size(); ++t)
-      for (int v : m_.triangles[t]) star_[v].push_back(static_cast<int>(t));
+      for (int v : m_.triangles[t]) incident_[fill[v]++] = static_cast<int>(t);
   }
 
   double ratio(int a, int b) const { return (m_.points[a] - m_.points[b]).norm() / (0.5 * (h_[a] + h_[b])); }
   bool alive(int v) const { return !dead_node_[v]; }
   const std::vector<char>& dead_nodes() const { return dead_node_; }
+  // Nodes a collapse moved (the kept node, its relaxed ring).
+  const std::vector<char>& moved_nodes() const { return moved_; }
+  const std::vector<double>& sizes() const { return h_; }
   const std::vector<char>& dead_triangles() const { return dead_tri_; }
 
   // Collapses a-b if every condition of the header holds.
@@ -42,7 +55,7 @@ class Collapser {
     if (fixed_[a]) std::swap(a, b);  // a is removed, b is kept
     // The two triangles of the edge and their opposite nodes.
     std::vector<int> shared, opposite;
-    for (int t : star_[a]) {
+    for (int t : star(a)) {
       const auto& tr = m_.triangles[t];
       if (tr[0] != b && tr[1] != b && tr[2] != b) continue;
       shared.push_back(t);
@@ -57,7 +70,7 @@ class Collapser {
     if (common != opposite) return false;
     double before = 180;
     for (int v : {a, b})
-      for (int t : star_[v]) before = std::min(before, min_angle_of(m_.triangles[t]));
+      for (int t : star(v)) before = std::min(before, min_angle_of(m_.triangles[t]));
     // Where the kept node goes: onto a fixed b; else the best of the
     // midpoint, either end and the mean of both nodes' neighbours (the two
     // opposite nodes, neighbours of both, count twice: it pulls towards the
@@ -73,8 +86,8 @@ class Collapser {
           if (w != a && w != b) ring += m_.points[w], ++count;
       places = {0.5 * (m_.points[a] + m_.points[b]), m_.points[a], m_.points[b], ring / std::max(count, 1)};
     }
-    std::vector<int> both = star_[a];
-    both.insert(both.end(), star_[b].begin(), star_[b].end());
+    std::vector<int> both = star(a);
+    both.insert(both.end(), star(b).begin(), star(b).end());
     const std::vector<std::array<int, 3>> kept = merged(a, b, shared, both);
     double best = -1, hp = 0;
     Vec2 p = Vec2::Zero();
@@ -99,21 +112,22 @@ class Collapser {
       // fraction of an edge.
       if (!relaxed(a, b, shared, na, nb, p, moved)) return false;
     }
-    for (const auto& [w, q] : moved) m_.points[w] = q;
+    for (const auto& [w, q] : moved) m_.points[w] = q, moved_[w] = 1;
     // Apply.
     m_.points[b] = p;
+    moved_[b] = 1;
     h_[b] = hp;
     dead_node_[a] = 1;
     for (int t : shared) {
       dead_tri_[t] = 1;
-      for (int v : m_.triangles[t]) erase(star_[v], t);
+      for (int v : m_.triangles[t]) erase(star(v), t);
     }
-    for (int t : star_[a]) {
+    for (int t : star(a)) {
       for (int& w : m_.triangles[t])
         if (w == a) w = b;
-      star_[b].push_back(t);
+      star(b).push_back(t);
     }
-    star_[a].clear();
+    star(a).clear();
     return true;
   }
 
@@ -131,8 +145,8 @@ class Collapser {
       if (w != a && w != b && !fixed_[w]) movable.push_back(w);
     // Every triangle that a moved node or the merge touches, as it will be.
     std::vector<int> tris;
-    for (int v : {a, b}) tris.insert(tris.end(), star_[v].begin(), star_[v].end());
-    for (int w : movable) tris.insert(tris.end(), star_[w].begin(), star_[w].end());
+    for (int v : {a, b}) tris.insert(tris.end(), star(v).begin(), star(v).end());
+    for (int w : movable) tris.insert(tris.end(), star(w).begin(), star(w).end());
     std::sort(tris.begin(), tris.end());
     tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
     double before = 180;
@@ -213,7 +227,7 @@ class Collapser {
 
   std::vector<int> neighbours(int v) const {
     std::vector<int> n;
-    for (int t : star_[v])
+    for (int t : star(v))
       for (int w : m_.triangles[t])
         if (w != v) n.push_back(w);
     std::sort(n.begin(), n.end());
@@ -230,17 +244,30 @@ class Collapser {
   std::vector<double> h_;
   const SizeField2& size_;
   double floor_;
-  std::vector<std::vector<int>> star_;
+  // The incident triangles of each node: CSR on entry, then each node's
+  // list once a collapse touched it (built_).
+  std::vector<int>& star(int v) const {
+    if (!built_[v]) star_[v].assign(incident_.begin() + first_[v], incident_.begin() + first_[v + 1]), built_[v] = 1;
+    return star_[v];
+  }
+
+  std::vector<int> first_, incident_;
+  mutable std::vector<std::vector<int>> star_;
+  mutable std::vector<char> built_;
+  std::vector<char> moved_;
   std::vector<char> dead_node_, dead_tri_;
 };
 
 }  // namespace
 
 absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
-                                                    const SizeField2& size, double floor_deg) {
+                                                    const SizeField2& size, double floor_deg,
+                                                    std::vector<double>* sizes) {
   const std::size_t n = mesh.points.size();
   if (fixed.size() != n)
     return absl::InvalidArgumentError(absl::StrCat("fixed has ", fixed.size(), " flags for ", n, " points"));
+  if (sizes != nullptr && sizes->size() != n)
+    return absl::InvalidArgumentError(absl::StrCat(sizes->size(), " sizes for ", n, " points"));
   std::vector<std::uint64_t> edges;
   edges.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles)
@@ -250,6 +277,10 @@ absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<
     }
   std::vector<double> h(n, 0);
   for (std::size_t v = 0; v < n; ++v) {
+    if (sizes != nullptr && (*sizes)[v] > 0) {
+      h[v] = (*sizes)[v];
+      continue;
+    }
     h[v] = size.size_at(mesh.points[v]);
     if (!(h[v] > 0) || !std::isfinite(h[v]))
       return absl::InvalidArgumentError(absl::StrCat("the size field returned ", h[v], " at node ", v));
@@ -273,6 +304,7 @@ absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<
   }
   if (out.collapsed == 0) {
     out.touched.assign(n, false);
+    if (sizes != nullptr) *sizes = c.sizes();
     return out;
   }
   // Compact. A removed node's neighbours changed too: mark every node of a
@@ -295,9 +327,14 @@ absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<
   }
   std::vector<Vec2> points;
   std::vector<bool> new_fixed;
+  std::vector<double> new_sizes;
   points.reserve(next), new_fixed.reserve(next);
   for (std::size_t v = 0; v < n; ++v)
-    if (index[v] >= 0) points.push_back(mesh.points[v]), new_fixed.push_back(fixed[v]);
+    if (index[v] >= 0) {
+      points.push_back(mesh.points[v]), new_fixed.push_back(fixed[v]);
+      new_sizes.push_back(c.moved_nodes()[v] ? 0.0 : c.sizes()[v]);
+    }
+  if (sizes != nullptr) *sizes = std::move(new_sizes);
   mesh.points = std::move(points);
   mesh.triangles = std::move(triangles);
   fixed = std::move(new_fixed);

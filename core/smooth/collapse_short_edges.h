@@ -47,9 +47,14 @@ struct CollapseResult {
 //                           compacted with the mesh
 // @param[in]     size       target edge length field
 // @param[in]     floor_deg  the smallest angle a collapse may leave (if it was larger)
-// @return the collapses; InvalidArgument if fixed has the wrong length or the
-//   size field returns a non-finite or non-positive value.
+// @param[in,out] sizes      optional, #points: the size field at each node's
+//                           place where the caller knows it (> 0; 0 = ask);
+//                           on return, compacted with the mesh, the same for
+//                           every node a collapse did not move (0 for those it did)
+// @return the collapses; InvalidArgument if fixed or sizes has the wrong
+//   length or the size field returns a non-finite or non-positive value.
 absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
-                                                    const SizeField2& size, double floor_deg);
+                                                    const SizeField2& size, double floor_deg,
+                                                    std::vector<double>* sizes = nullptr);
 
 }  // namespace bicameral

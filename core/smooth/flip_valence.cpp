@@ -21,18 +21,33 @@ struct HalfEdge {
   int corner;  // the corner opposite the edge
 };
 
+// The half-edges in increasing key order: bucketed by their smaller node
+// (counting sort), each bucket sorted by the larger one. The two halves of
+// one edge may come in either order; the flip below treats them alike.
+std::vector<HalfEdge> sorted_half_edges(const TriMesh2& m) {
+  const std::size_t n = m.points.size();
+  std::vector<int> start(n + 1, 0);
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) ++start[std::min(t[(k + 1) % 3], t[(k + 2) % 3]) + 1];
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<HalfEdge> half(3 * m.triangles.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.triangles[t][(k + 1) % 3], b = m.triangles[t][(k + 2) % 3];
+      half[fill[std::min(a, b)]++] = {undirected_edge_key(a, b), static_cast<int>(t), k};
+    }
+  for (std::size_t v = 0; v < n; ++v)
+    std::sort(half.begin() + start[v], half.begin() + start[v + 1],
+              [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
+  return half;
+}
+
 }  // namespace
 
 std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bool>& fixed, double floor_deg) {
   const std::size_t n = m.points.size();
-  std::vector<HalfEdge> half;
-  half.reserve(3 * m.triangles.size());
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      half.push_back({undirected_edge_key(m.triangles[t][(k + 1) % 3], m.triangles[t][(k + 2) % 3]),
-                      static_cast<int>(t), k});
-    }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
+  const std::vector<HalfEdge> half = sorted_half_edges(m);
   // Edge counts, boundary nodes (on an edge with one triangle) and angle sums.
   std::vector<int> valence(n, 0);
   std::vector<char> boundary(n, 0);
@@ -44,9 +59,11 @@ std::vector<bool> flip_towards_regular_valence(TriMesh2& m, const std::vector<bo
     if (j - i == 1) boundary[a] = boundary[b] = 1;
     i = j;
   }
+  // Interior angle sums, needed at boundary nodes only.
   std::vector<double> angle(n, 0);
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k) {
+      if (!boundary[t[k]]) continue;
       const Vec2 u = m.points[t[(k + 1) % 3]] - m.points[t[k]], v = m.points[t[(k + 2) % 3]] - m.points[t[k]];
       angle[t[k]] += std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
     }
