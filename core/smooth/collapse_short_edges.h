@@ -48,11 +48,17 @@ struct CollapseResult {
 //                           compacted with the mesh
 // @param[in]     size       target edge length field
 // @param[in]     floor_deg  the smallest angle a collapse may leave (if it was larger)
-// @return the collapses; InvalidArgument if fixed has the wrong length or the
-//   size field returns a non-finite or non-positive value; the token's
-//   status (cancel may be null), the mesh then part-collapsed: discard it.
+// @param[in,out] sizes      optional, #points: the size field at each node's
+//                           place where the caller knows it (> 0; 0 = ask);
+//                           on return, compacted with the mesh, the same for
+//                           every node a collapse did not move (0 for those it did)
+// @param[in]     cancel     polled (may be null)
+// @return the collapses; InvalidArgument if fixed or sizes has the wrong
+//   length or the size field returns a non-finite or non-positive value; the
+//   token's status, the mesh then part-collapsed: discard it.
 absl::StatusOr<CollapseResult> collapse_short_edges(TriMesh2& mesh, std::vector<bool>& fixed,
                                                     const SizeField2& size, double floor_deg,
+                                                    std::vector<double>* sizes = nullptr,
                                                     const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral
