@@ -23,11 +23,6 @@ export const LAYERS = {
 export const LAWS = { parabolic: StageTwoLaw.PARABOLIC, linear: StageTwoLaw.LINEAR, geometric: StageTwoLaw.GEOMETRIC };
 export const SCHEMES = { staged: TransitionScheme.STAGED, immediate: TransitionScheme.IMMEDIATE };
 
-// Whether this build of the API has SizingRequest.curvature_segments.
-export const HAS_CURVATURE_SEGMENTS = MeshRequestSchema.fields
-  .find((f) => f.name === "sizing")
-  .message.fields.some((f) => f.name === "curvature_segments");
-
 const vec = ([x, y, z]) => ({ x, y, z });
 
 // The request of the page's state. `extra` sets options and face_job.
@@ -48,7 +43,9 @@ export function buildRequest(part, settings, controls, extra = {}) {
       stageTwoLaw: LAWS[c.law],
     })),
   };
-  if (HAS_CURVATURE_SEGMENTS) sizing.curvatureSegments = settings.curvatureSegments;
+  // Geometric sizing: N segments per full circle (0 = off), a floor (0 = none).
+  sizing.curvatureSegments = settings.curvatureSegments;
+  if (settings.minSize !== 0) sizing.minSize = settings.minSize; // the server refuses a bad one, naming it
   return create(MeshRequestSchema, {
     requestId: extra.requestId ?? "",
     surface: { file: { data: part.bytes, format: part.format }, featureAngleDeg: settings.featureAngle },

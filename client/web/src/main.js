@@ -2,7 +2,7 @@
 // the boundary, mesh through the gateway, look at the quality, download,
 // and edit a control to see only the faces it reaches meshed again.
 import {
-  HAS_CURVATURE_SEGMENTS, buildRequest, describeError, discretize, isCancel, reportJson, requestJson, streamMesh,
+  buildRequest, describeError, discretize, isCancel, reportJson, requestJson, streamMesh,
 } from "./api.js";
 import { ControlList } from "./control_list.js";
 import { planEdit, runEdit } from "./edit.js";
@@ -12,7 +12,7 @@ import { showFaceTable, showSummary } from "./panels.js";
 import { formatOf, niceSize, partFromAccepted } from "./part.js";
 import { drawColourBar, scaleOf } from "./quality.js";
 import { Viewer } from "./viewer.js";
-import { writeMsh41, writeVtk } from "./writers.js";
+import { writeBdf, writeInp, writeMsh41, writeVtk, writeVtu } from "./writers.js";
 
 const $ = (id) => document.getElementById(id);
 const viewer = new Viewer($("view"));
@@ -51,6 +51,7 @@ function settings() {
     beta: Number($("beta").value),
     featureAngle: Number($("feature-angle").value),
     curvatureSegments: Number($("curvature-segments").value),
+    minSize: Number($("min-size").value || 0),
     smoothing: $("smoothing").checked,
   };
 }
@@ -85,7 +86,7 @@ function enable() {
   $("preview").disabled = busy || !part;
   $("mesh").disabled = busy || !part;
   $("cancel").disabled = !busy;
-  for (const id of ["dl-msh", "dl-vtk", "dl-report", "worst"]) $(id).disabled = busy || !mesh;
+  for (const id of ["dl-msh", "dl-vtk", "dl-vtu", "dl-inp", "dl-bdf", "dl-report", "worst"]) $(id).disabled = busy || !mesh;
   $("dl-request").disabled = !part;
 }
 
@@ -295,7 +296,7 @@ viewer.renderer.domElement.addEventListener("pointerup", (ev) => {
   controlList.place(viewer.snap(hit, ev.clientX, ev.clientY), normal, defaults());
 });
 
-for (const id of ["global-size", "element-type", "beta", "smoothing", "curvature-segments"])
+for (const id of ["global-size", "element-type", "beta", "smoothing", "curvature-segments", "min-size"])
   $(id).addEventListener("change", () => {
     drawMarkers();
     preview();
@@ -324,13 +325,18 @@ $("worst").addEventListener("click", () => {
 });
 $("dl-msh").addEventListener("click", () => download(`${baseName()}_mesh.msh`, writeMsh41(sortedFaces())));
 $("dl-vtk").addEventListener("click", () => download(`${baseName()}_mesh.vtk`, writeVtk(sortedFaces())));
+$("dl-vtu").addEventListener("click", () => download(`${baseName()}_mesh.vtu`, writeVtu(sortedFaces())));
+$("dl-inp").addEventListener("click", () => download(`${baseName()}_mesh.inp`, writeInp(sortedFaces())));
+$("dl-bdf").addEventListener("click", () => {
+  try {
+    download(`${baseName()}_mesh.bdf`, writeBdf(sortedFaces()));
+  } catch (err) {
+    $("error").textContent = err.message; // over Nastran's 8-digit ids
+  }
+});
 $("dl-report").addEventListener("click", () =>
   download(`${baseName()}.report.json`, reportJson(state.part.name, state.baseline, sortedFaces(), state.summary), "application/json"));
 $("dl-request").addEventListener("click", () =>
   download(`${baseName()}.request.json`, requestJson(buildRequest(state.part, settings(), controlList.controls)), "application/json"));
 
-if (!HAS_CURVATURE_SEGMENTS) {
-  $("curvature-segments").disabled = true;
-  $("curvature-note").textContent = "Not in this server's API yet (SizingRequest.curvature_segments): not sent.";
-}
 enable();

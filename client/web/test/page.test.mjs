@@ -50,6 +50,20 @@ const pageSummary = () =>
       inverted: Number(s.quality.inverted), chamber: Number(s.quality.chamberElements) };
   });
 
+// Reads two files with meshio; prints "same NODES CELLS" when their points,
+// cells and cell data are equal.
+const MESHIO_SAME = `
+import sys, numpy, meshio
+a, b = (meshio.read(p) for p in sys.argv[1:3])
+assert numpy.array_equal(a.points, b.points), "points differ"
+assert [c.type for c in a.cells] == [c.type for c in b.cells], "cell types differ"
+assert all(numpy.array_equal(x.data, y.data) for x, y in zip(a.cells, b.cells)), "cells differ"
+assert sorted(a.cell_data) == sorted(b.cell_data), "cell data names differ"
+for k in a.cell_data:
+    assert all(numpy.array_equal(x, y) for x, y in zip(a.cell_data[k], b.cell_data[k])), k + " differs"
+print("same", len(a.points), sum(len(c.data) for c in a.cells))
+`;
+
 const summaryCell = (key) => page.textContent(`#summary td[data-key="${key}"]`);
 
 test("plate.stl, a control clicked at the centre: the page's mesh is the CLI's for the same request", async () => {
@@ -82,9 +96,17 @@ test("plate.stl, a control clicked at the centre: the page's mesh is the CLI's f
   assert.equal(msh.triangles, s.elements);
   assert.equal(msh.nodes, s.nodes);
   assert.deepEqual(msh, mshDigest(cliMsh));
-  const vtk = readFileSync(await download("#dl-vtk", "plate_page.vtk"), "utf8");
-  assert.match(vtk, new RegExp(`^POINTS ${s.nodes} double$`, "m"));
-  assert.match(vtk, new RegExp(`^POLYGONS ${s.elements} ${4 * s.elements}$`, "m"));
+  // VTK, VTU, INP and BDF: meshio reads the page's file and the CLI's of the
+  // same request to the same points, cells and cell data.
+  const cliFiles = {};
+  for (const ext of ["vtk", "vtu", "inp", "bdf"]) cliFiles[ext] = join(tmp, `plate_cli.${ext}`);
+  execFileSync(cliBin, ["mesh", "--request", request, "--server", `127.0.0.1:${stack.server.port}`, "-q",
+    "--vtk", cliFiles.vtk, "--vtu", cliFiles.vtu, "--inp", cliFiles.inp, "--bdf", cliFiles.bdf]);
+  for (const ext of ["vtk", "vtu", "inp", "bdf"]) {
+    const mine = await download(`#dl-${ext}`, `plate_page.${ext}`);
+    const same = execFileSync("/usr/bin/python3", ["-c", MESHIO_SAME, mine, cliFiles[ext]], { encoding: "utf8" });
+    assert.equal(same.trim(), `same ${s.nodes} ${s.elements}`, `${ext}: the page's file is not the CLI's`);
+  }
   const report = JSON.parse(readFileSync(await download("#dl-report", "plate.report.json"), "utf8"));
   assert.equal(Number(report.summary.elements), s.elements);
 
@@ -122,6 +144,18 @@ test("a radius of -1: INVALID_ARGUMENT naming sizing.local_controls[0].radius be
   assert.match(await page.textContent("#error"), /INVALID_ARGUMENT/);
   await settle(page, () => page.click("#undo"));
   assert.equal(await page.textContent('.control[data-index="0"] .control-error'), "");
+});
+
+test("geometric sizing reaches the request: a min size of -1 is refused naming sizing.min_size beside its field", async () => {
+  const sent = await page.evaluate(() => document.getElementById("curvature-segments").value);
+  assert.equal(sent, "16");
+  await page.fill("#min-size", "-1");
+  await settle(page, () => page.press("#min-size", "Enter"));
+  assert.match(await page.textContent('.field-error[data-field="sizing.min_size"]'), /sizing\.min_size/);
+  assert.match(await page.textContent("#error"), /INVALID_ARGUMENT/);
+  await page.fill("#min-size", "");
+  await settle(page, () => page.press("#min-size", "Enter"));
+  assert.equal(await page.textContent('.field-error[data-field="sizing.min_size"]'), "");
 });
 
 // Faces as plain arrays, to compare across page states.
