@@ -14,6 +14,7 @@
 #include "core/boundary/quad_corner.h"
 #include "core/boundary/resolve_sources.h"
 #include "core/mesh/status_macros.h"
+#include "core/sizing/chamber_size_field.h"
 #include "core/sizing/combined_size.h"
 
 namespace bicameral {
@@ -195,18 +196,43 @@ struct EdgeLawSet {
   std::vector<SourcePoint> sources;
   std::vector<bool> on_edge;
   std::vector<double> side_factors, radii;
+  // Per law: the layered chamber's law (chamber_size_field.h), or null.
+  std::vector<std::shared_ptr<const LayeredLaw>> layered;
 
   double size_at(double s) const {
     SizeCombiner combiner(global_size);
     for (std::size_t k = 0; k < laws.size(); ++k) {
       const double d = on_edge[k] ? on_edge_distance(v0, v1, edge_index, length, sources[k], s)
                                   : (line->point_at(s) - sources[k].position).norm();
+      if (const LayeredLaw* l = layered[k].get()) {
+        // The chamber's fronts along the edges at its source; its size
+        // field where the zone crosses another edge.
+        combiner.add(on_edge[k] ? l->boundary_spacing(d)
+                                : d <= l->radius() ? l->size_inside(d) : l->beyond->size_at(d));
+        continue;
+      }
       const bool side = on_edge[k] && d < radii[k];
       combiner.add((side ? side_factors[k] : 1.0) * laws[k].size_at(d));
     }
     return combiner.result();
   }
 };
+
+// The layered law of every control that has layers (chamber_size_field.h), else null.
+absl::StatusOr<std::vector<std::shared_ptr<const LayeredLaw>>> layered_laws(const SizingRequest& sizing,
+                                                                           const std::vector<EdgeSizeLaw>& laws) {
+  std::vector<std::shared_ptr<const LayeredLaw>> out(laws.size());
+  for (std::size_t c = 0; c < laws.size(); ++c) {
+    const LocalControl& control = sizing.local_controls[c];
+    if (!has_layers(control, sizing.element_type)) continue;
+    auto l = layered_law(control, laws[c], sizing.element_type);
+    if (!l.ok())
+      return absl::Status(l.status().code(),
+                          absl::StrFormat("sizing.local_controls[%d].layers: %s", c, l.status().message()));
+    out[c] = std::make_shared<const LayeredLaw>(*std::move(l));
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -232,6 +258,7 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
     vg.laws.push_back(std::move(law));
   }
   vg.side_factors = corner_side_factors(surface, topology, sizing, vg.sources);
+  BICAMERAL_ASSIGN_OR_RETURN(const auto layered, layered_laws(sizing, vg.laws));
   const std::size_t ne = topology.edges.size(), nc = vg.sources.size();
   std::vector<std::vector<ZoneInterval>> zones(ne);
   vg.edge_end_distance.assign(nc, std::vector<std::array<double, 2>>(ne, {kUnreached, kUnreached}));
@@ -272,12 +299,22 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
       const bool touches = on_edge_distance(topology.edges[e].v0, topology.edges[e].v1, static_cast<int>(e), length,
                                             src, 0.5 * length) < kUnreached;
       const double nearest = touches ? 0.0 : lines[e].nearest(src.position).distance;
-      if (nearest >= vg.laws[c].reaches_global_at()) continue;
+      const double reach = layered[c] ? std::max(vg.laws[c].reaches_global_at(), layered[c]->beyond->reaches_global_at())
+                                      : vg.laws[c].reaches_global_at();
+      if (nearest >= reach) continue;
       reaching.push_back(static_cast<int>(c));
       on_edge.push_back(touches);
-      // Kinks of the law along an edge that carries its source.
+      // Kinks of the law along an edge that carries its source (a layered
+      // chamber's fronts: its spacing jumps there).
+      std::vector<double> kinks{sizing.local_controls[c].radius, vg.laws[c].stage_two_end(),
+                                vg.laws[c].reaches_global_at()};
+      if (layered[c]) {
+        kinks = layered[c]->fronts.radii;
+        kinks.push_back(layered[c]->beyond->stage_two_end());
+        kinks.push_back(layered[c]->beyond->reaches_global_at());
+      }
       if (touches)
-        for (double x : {sizing.local_controls[c].radius, vg.laws[c].stage_two_end(), vg.laws[c].reaches_global_at()})
+        for (double x : kinks)
           for (double s : {x, length - x, src.arc - x, src.arc + x})
             if (s > 0 && s < length) profile.kinks.push_back(s);
     }
@@ -296,6 +333,7 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
       set->on_edge.push_back(on_edge[k]);
       set->side_factors.push_back(vg.side_factors[reaching[k]]);
       set->radii.push_back(sizing.local_controls[reaching[k]].radius);
+      set->layered.push_back(layered[reaching[k]]);
     }
     profile.size = [set](double s) { return set->size_at(s); };
   }

@@ -11,6 +11,7 @@ add_library(bicameral_chamber STATIC
   polar_patterns.cpp
   relax_chambers.cpp
   residual_domains.cpp
+  ray_patterns.cpp
   row_patterns.cpp
   tidy_clusters.cpp)
 target_link_libraries(bicameral_chamber PUBLIC

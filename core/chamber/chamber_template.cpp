@@ -3,6 +3,7 @@
 #include "core/chamber/chamber_template.h"
 
 #include <cmath>
+#include <optional>
 
 #include "absl/strings/str_format.h"
 #include "core/boundary/quad_corner.h"
@@ -75,13 +76,16 @@ Vec2 ChamberRays::point(int r, int k) const {
     return source_ + radius * Vec2(std::cos(theta), std::sin(theta));
   }
   if (const auto* s = side(r)) return side_point(*s, k);
+  return point_at(static_cast<double>(r) / sectors_, k);
+}
+
+Vec2 ChamberRays::point_at(double u, int k) const {
   const Vec2 pb = side_point(chamber_->side_b, k) - source_;
   const Vec2 pa = side_point(chamber_->side_a, k) - source_;
   // Opening of this front, kept near the opening at the source when the sides curve.
   double open = ccw_angle(pb, pa);
   if (open - opening_ > M_PI) open -= kTwoPi;
   if (opening_ - open > M_PI) open += kTwoPi;
-  const double u = static_cast<double>(r) / sectors_;
   const double theta = std::atan2(pb.y(), pb.x()) + u * open;
   const double radius = (1 - u) * pb.norm() + u * pa.norm();
   return source_ + radius * Vec2(std::cos(theta), std::sin(theta));
@@ -185,10 +189,20 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   int best = 1;
   for (int m = 2; m <= 8; ++m)
     if (lattice_min_angle(alpha / m) > lattice_min_angle(alpha / best)) best = m;
-  const bool even = c.end_size <= 0;
+  const bool even = !graded_layers(c.layer_function, c.end_size);
   if (even && lattice_min_angle(alpha / best) >= 48.0 * M_PI / 180) {
     const ChamberRays rays(c, points, best);
     return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
+  }
+  // A layer function's fronts: the boundary stage put the side nodes on
+  // them (chamber_size_field.h); the spacing along each is the layers'.
+  // Layers too thick for one row each are staggered rays.
+  std::optional<ChamberFronts> layered;
+  if (c.layer_function != LayerFunction::kConstant) {
+    auto layers = chamber_layers(layer_request(c));
+    if (!layers.ok()) return layers.status();
+    if (staggered_fronts(*layers)) return staggered_rays_pattern(c, points);
+    layered = chamber_fronts(*layers, false);
   }
   // Rows: the sector count whose template scores best (share of triangles
   // with all angles >= 50°, then the worst angle).
@@ -198,12 +212,16 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   for (int m = std::max(1, m0 - 1); m <= m0 + 1; ++m) {
     const ChamberRays rays(c, points, m);
     const int fronts = rays.fronts_to_cover(c.radius);
-    // Spacing along front k: the boundary's own spacing there (the edge law).
+    // Spacing along front k: the boundary's own spacing there (the edge law),
+    // or the layers'.
     auto spacing = [&](int r, int k) {
       return (rays.point(r, k) - (k == 1 ? rays.source() : rays.point(r, k - 1))).norm();
     };
     std::vector<double> sizes;
-    for (int k = 1; k <= fronts; ++k) sizes.push_back(0.5 * (spacing(0, k) + spacing(m, k)));
+    for (int k = 1; k <= fronts; ++k)
+      sizes.push_back(layered && k <= static_cast<int>(layered->spacing.size())
+                          ? layered->spacing[k - 1]
+                          : 0.5 * (spacing(0, k) + spacing(m, k)));
     auto t = rows_pattern(rays, sizes, fronts);
     if (!t.ok()) return t.status();
     const double score = template_score(*t, c);

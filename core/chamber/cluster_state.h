@@ -16,8 +16,14 @@ namespace bicameral {
 
 // No chamber triangle is kept with a smaller angle than this (a sharper
 // corner lowers it to 0.9 × its own angle): where a template is strained
-// that far, the residual mesher does better.
-inline constexpr double kMinChamberAngleDeg = 25.0;
+// that far, the residual mesher does better. Above it relaxation evens a
+// strained triangle out, while one dropped inside a chamber leaves a hole
+// of one triangle that the residual cannot improve.
+inline constexpr double kMinChamberAngleDeg = 20.0;
+// Corners sharper than kSharpCornerDeg keep the floor of
+// min(kSharpCornerFloorDeg, 0.9 × their angle): their strips are slivers.
+inline constexpr double kSharpCornerDeg = 45.0;
+inline constexpr double kSharpCornerFloorDeg = 25.0;
 
 struct ClusterState {
   ClusterState(const PlanarDomain& domain, const std::vector<LocalChamber>& chambers,

@@ -64,7 +64,7 @@ ClusterState::ClusterState(const PlanarDomain& d, const std::vector<LocalChamber
       double angle = std::atan2(b.x() * a.y() - b.y() * a.x(), b.dot(a)) * 180 / M_PI;
       opening = angle < 0 ? angle + 360 : angle;
     }
-    min_angle.push_back(std::min(kMinChamberAngleDeg, 0.9 * opening));
+    min_angle.push_back(opening < kSharpCornerDeg ? std::min(kSharpCornerFloorDeg, 0.9 * opening) : kMinChamberAngleDeg);
   }
   own_.resize(ch.size());
   for (std::size_t c = 0; c < ch.size(); ++c) {

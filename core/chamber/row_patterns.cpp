@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "absl/strings/str_format.h"
+#include "core/chamber/cluster_state.h"
 #include "core/chamber/template_patterns.h"
 #include "core/geom/predicates.h"
 
@@ -28,7 +29,10 @@ double score_of(const std::vector<Vec2>& pts, const std::vector<std::array<int, 
     good += a >= 50.0;
     worst = std::min(worst, a);
   }
-  return static_cast<double>(good) / tris.size() + 1e-4 * worst;
+  // A triangle under the advance's floor (kMinChamberAngleDeg) would be
+  // dropped and leave a hole in the chamber: such strips rank last.
+  const double score = static_cast<double>(good) / tris.size() + 1e-4 * worst;
+  return worst < kMinChamberAngleDeg ? 0.25 * score : score;
 }
 
 // Position of each chain node along its chain in [0, 1]: the angle around

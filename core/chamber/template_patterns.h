@@ -46,6 +46,9 @@ class ChamberRays {
   int center_point() const { return closed_ ? -1 : chamber_->source_point; }
   // The point of ray r on front k (k >= 1); r in [0, sectors()].
   Vec2 point(int r, int k) const;
+  // The point a share u in [0, 1] of the way round front k from ray 0 to
+  // ray sectors() (edge-based chambers).
+  Vec2 point_at(double u, int k) const;
   // The face point at ray r, front k, if there is one (a boundary node), else -1.
   int domain_point(int r, int k) const;
   // True where ray r, front k is past the end of a boundary side.
@@ -81,6 +84,16 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
                                                     bool paired = false);
 // sizes[k - 1]: node spacing along front k.
 absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std::vector<double>& sizes, int fronts);
+
+// Layers too thick for one row each about a boundary source
+// (chamber_fronts): rays about kStaggeredRayDeg apart, an even count; the
+// even rays (the sides among them) carry the fronts, the odd ones a node
+// between each two fronts, so every strip between two rays is a zigzag of
+// near-equilateral triangles; inside r_1 a core of kStaggeredCoreFronts
+// fronts zipped to the first.
+absl::StatusOr<ChamberTemplate> staggered_rays_pattern(const LocalChamber& chamber,
+                                                       const std::vector<Vec2>& domain_points);
+inline constexpr double kStaggeredRayDeg = 15.0;
 
 // Layers too thick for one row each (chamber_layers.h): a hexagonal core
 // in layer 1, then the plan's rows of one node count.

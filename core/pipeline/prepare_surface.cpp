@@ -68,13 +68,6 @@ absl::Status check_implemented(const SizingRequest& sizing) {
           "%s.layers.count = %d: quad chambers take an even layer count (each triangle layer of the lattice "
           "splits into two rings of quads)",
           path, c.layer_count));
-    const bool layered = c.layer_function != LayerFunction::kConstant || c.layer_count != 0;
-    if (layered && c.kind != SourceKind::kFacePoint)
-      return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers is not implemented for vertex and edge sources yet: their layers start from the boundary "
-          "nodes, which follow the edge size law (s_l or the size function); use a face source, or "
-          "size_function for a graded chamber",
-          path));
   }
   return absl::OkStatus();
 }

@@ -1,6 +1,7 @@
 // File: chamber_layers.cpp
 #include "core/sizing/chamber_layers.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_format.h"
@@ -138,24 +139,29 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LayerRequest& chamber) {
   return out;
 }
 
-absl::Status check_polar_quad_fit(const ChamberLayers& layers) {
+int polar_ring_sectors(double opening) {
+  const int m = 2 * static_cast<int>(std::lround(0.5 * kPolarQuadSectors * opening / (2 * M_PI)));
+  return std::max(2, m);
+}
+
+absl::Status check_polar_quad_fit(const ChamberLayers& layers, double opening, int sectors) {
   int worst_layer = 0;
   double worst = 1;  // tangential / radial side
   for (std::size_t k = 1; k < layers.radii.size(); ++k) {
     const double t = layers.radii[k] - layers.radii[k - 1];
     // The ring's quads at its inner and at its outer front.
     for (double r : {layers.radii[k - 1], layers.radii[k]}) {
-      const double aspect = (2 * M_PI * r / (2 * kPolarQuadSectors)) / (0.5 * t);
+      const double aspect = (opening * r / (2 * sectors)) / (0.5 * t);
       if (worst_layer == 0 || std::abs(std::log(aspect)) > std::abs(std::log(worst)))
         worst_layer = static_cast<int>(k) + 1, worst = aspect;
     }
   }
   if (std::abs(std::log(worst)) <= std::log(kPolarQuadMaxAspect)) return absl::OkStatus();
   return absl::UnimplementedError(absl::StrFormat(
-      "a graded quad chamber is laid as polar rings of %d cells, and layer %d would give quads %.2f times as "
-      "wide as thick (%.2f to %g are built); layers that thicken about as fast as their radius fit (Fibonacci), "
-      "or use layers.count for square layers",
-      kPolarQuadSectors, worst_layer, worst, 1 / kPolarQuadMaxAspect, kPolarQuadMaxAspect));
+      "a graded quad chamber is laid as polar rings of %d cells over %.0f degrees, and layer %d would give quads "
+      "%.2f times as wide as thick (%.2f to %g are built); layers that thicken about as fast as their radius fit "
+      "(Fibonacci), or use layers.count for square layers",
+      sectors, opening * 180 / M_PI, worst_layer, worst, 1 / kPolarQuadMaxAspect, kPolarQuadMaxAspect));
 }
 
 absl::StatusOr<ChamberLayers> control_layers(const LocalControl& control, ElementType element) {
@@ -222,6 +228,39 @@ std::optional<PolarRowsPlan> polar_rows_plan(const ChamberLayers& layers) {
 double polar_rows_spacing(const PolarRowsPlan& plan, const ChamberLayers& layers, double d) {
   const double core = layers.radii[0] / plan.core_rings;
   return d <= layers.radii[0] ? core : std::max(core, 2 * M_PI * d / plan.nodes);
+}
+
+double ChamberFronts::gap_at(double d) const {
+  const std::size_t k = std::lower_bound(radii.begin(), radii.end(), d) - radii.begin();
+  if (k >= radii.size()) return radii.size() >= 2 ? radii.back() - radii[radii.size() - 2] : radii.back();
+  return radii[k] - (k > 0 ? radii[k - 1] : 0.0);
+}
+
+bool staggered_fronts(const ChamberLayers& layers) { return polar_rows_plan(layers).has_value(); }
+
+ChamberFronts chamber_fronts(const ChamberLayers& layers, bool square_cells) {
+  ChamberFronts out;
+  const auto& r = layers.radii;
+  if (square_cells || !staggered_fronts(layers)) {
+    out.radii = r;
+    for (std::size_t k = 0; k < r.size(); ++k)
+      out.spacing.push_back(square_cells ? M_PI * r[k] / kPolarQuadSectors : layers.sizes[k]);
+    return out;
+  }
+  for (int k = 1; k <= kStaggeredCoreFronts; ++k) out.radii.push_back(r[0] * k / kStaggeredCoreFronts);
+  for (std::size_t k = 1; k < r.size(); ++k) {
+    double from = r[k - 1], q = r[k] / r[k - 1];
+    if (k == 1 && q >= 1.2 * kStaggeredSeamStep) {
+      from *= kStaggeredSeamStep;
+      out.radii.push_back(from);
+      q = r[k] / from;
+    }
+    const int steps = std::max(1, static_cast<int>(std::lround(std::log(q) / std::log(kStaggeredStep))));
+    for (int i = 1; i <= steps; ++i) out.radii.push_back(i == steps ? r[k] : from * std::pow(q, double(i) / steps));
+  }
+  out.spacing.push_back(out.radii[0]);
+  for (std::size_t k = 1; k < out.radii.size(); ++k) out.spacing.push_back(out.radii[k] - out.radii[k - 1]);
+  return out;
 }
 
 }  // namespace bicameral

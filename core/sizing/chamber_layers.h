@@ -27,6 +27,7 @@
 // that the spacing along each front is g.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -85,8 +86,16 @@ inline constexpr double kPolarQuadMaxAspect = 2.1;
 
 // OK when every ring's quads, at both of its fronts, are within
 // kPolarQuadMaxAspect of square; else Unimplemented naming the layer and
-// the aspect it would have.
-absl::Status check_polar_quad_fit(const ChamberLayers& layers);
+// the aspect it would have. A ring of `sectors` cells spanning `opening`
+// (2π about a face point; a boundary source's interior angle, with
+// polar_ring_sectors of it) has quads opening·r / (2·sectors) wide.
+absl::Status check_polar_quad_fit(const ChamberLayers& layers, double opening = 2 * M_PI,
+                                  int sectors = kPolarQuadSectors);
+
+// The cell count of a polar ring about a boundary source of interior angle
+// `opening`: the full ring's kPolarQuadSectors in proportion, even (the
+// core's kites take two cells each), at least 2.
+int polar_ring_sectors(double opening);
 
 // Triangle chambers whose layers thicken about as fast as their radius
 // (Fibonacci: radius ratios 2, 2, 1.75, 1.71, 1.67 per layer) cannot be one
@@ -113,5 +122,34 @@ std::optional<PolarRowsPlan> polar_rows_plan(const ChamberLayers& layers);
 // The node spacing of a polar-rows chamber at distance d from its source:
 // the core lattice's r_1 / core_rings inside r_1, 2π·d / n beyond.
 double polar_rows_spacing(const PolarRowsPlan& plan, const ChamberLayers& layers, double d);
+
+// The fronts a layered chamber about a boundary source lays, as distances
+// from its source, and the node spacing along each: its fronts meet the
+// boundary at the boundary's nodes (the boundary stage places them there,
+// chamber_size_field.h), so the layers and the edges agree.
+//   * square cells (right triangles; quads, at twice their size): one front
+//     per layer, spaced as a polar ring's cells;
+//   * equilateral triangles: one front per layer; layers too thick for one
+//     row (those polar_rows_plan splits about a face point) are laid as
+//     staggered rays (template_patterns.h): a core of kStaggeredCoreFronts
+//     even fronts inside r_1, then every layer split geometrically into
+//     steps of about kStaggeredStep, the first step past the core
+//     kStaggeredSeamStep (the seam's triangles stay >= 50°).
+struct ChamberFronts {
+  std::vector<double> radii;    // increasing, the last one r_N
+  std::vector<double> spacing;  // #radii: node spacing along each front
+  // The gap between the fronts around distance d (d in (0, r_N]): the
+  // boundary's node spacing there.
+  double gap_at(double d) const;
+};
+ChamberFronts chamber_fronts(const ChamberLayers& layers, bool square_cells);
+
+// Staggered rays (see above and template_patterns.h): with rays 15° apart,
+// zigzag strips between fronts of ratio 1.27-1.40 keep every angle >= 50°.
+inline constexpr int kStaggeredCoreFronts = 2;
+inline constexpr double kStaggeredStep = 1.36;
+inline constexpr double kStaggeredSeamStep = 1.516;
+// True when chamber_fronts lays these layers as staggered rays.
+bool staggered_fronts(const ChamberLayers& layers);
 
 }  // namespace bicameral

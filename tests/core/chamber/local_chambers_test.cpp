@@ -337,17 +337,6 @@ TEST(LocalChambers, SquareZone) {
   EXPECT_LE(reach, 5 + kSqrt3 / 4);
 }
 
-TEST(LocalChambers, OptionsNotBuiltAreRefused) {
-  SizingRequest sizing;
-  sizing.global_size = 8;
-  LocalControl c = control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5);
-  c.layer_function = LayerFunction::kFibonacci;
-  sizing.local_controls = {c};
-  auto st = prepare_surface(plate(), sizing, {}, PipelineLimits{}).status();
-  EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
-  EXPECT_NE(st.message().find("sizing.local_controls[0].layers"), std::string::npos) << st;
-}
-
 }  // namespace
 }  // namespace bicameral
 
