@@ -168,6 +168,16 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   const double alpha = probe.opening();
   if (!(alpha > 1e-6 && alpha < kTwoPi - 1e-6))
     return absl::InvalidArgumentError(absl::StrFormat("degenerate opening %g rad at the chamber's source", alpha));
+  if (laid_as_polar_rings(c)) {
+    // Graded square cells: a sector of polar rings on the layer radii,
+    // which the boundary stage put the side nodes on.
+    auto layers = chamber_layers(layer_request(c));
+    if (!layers.ok()) return layers.status();
+    const int sectors = polar_ring_sectors(alpha);
+    if (absl::Status fit = check_polar_quad_fit(*layers, alpha, sectors); !fit.ok()) return fit;
+    const ChamberRays rays(c, points, sectors);
+    return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
+  }
   if (c.triangle_shape == TriangleShape::kRight) {
     // The sector count whose cells are squarest: a cell is a rhombus of
     // angle β = α/m, scaled Jacobian sin β (a 135° corner: two sectors of
@@ -233,8 +243,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
 }  // namespace
 
 bool laid_as_polar_rings(const LocalChamber& c) {
-  return graded_layers(c.layer_function, c.end_size) && c.triangle_shape == TriangleShape::kRight &&
-         c.kind == SourceKind::kFacePoint;
+  return graded_layers(c.layer_function, c.end_size) && c.triangle_shape == TriangleShape::kRight;
 }
 
 absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,

@@ -46,8 +46,9 @@ namespace bicameral {
 // @return the template; InvalidArgument for a chamber without sides or
 //         with a degenerate opening; ResourceExhausted past
 //         kMaxTemplateTriangles or kMaxChamberLayers.
-// True for a graded chamber of right-triangle cells about a face point:
-// what a quad face lays as polar rings (polar_patterns.cpp).
+// True for a graded chamber of right-triangle cells (every graded chamber
+// of a quad face): laid as polar rings (polar_patterns.cpp), a sector of
+// them about a boundary source.
 bool laid_as_polar_rings(const LocalChamber& chamber);
 
 absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,

@@ -36,35 +36,40 @@ int add_node(const Vec2& p, ChamberTemplate& out) {
 
 absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int fronts) {
   const int m = rays.sectors();
-  if (!rays.closed() || m % 2 != 0 || fronts < 1)
-    return absl::InvalidArgumentError("polar rings need an interior chamber, an even sector count and a front");
+  if (m % 2 != 0 || fronts < 1)
+    return absl::InvalidArgumentError("polar rings need an even sector count and a front");
   if (static_cast<std::size_t>(2 * m) * fronts > kMaxTemplateTriangles)
     return absl::ResourceExhaustedError("a polar chamber template would have too many triangles");
+  // A closed chamber's ray m is ray 0; an edge-based one's rays 0 and m are
+  // its sides, whose nodes (the boundary's, on the layer radii) stay put.
+  const int rays_count = rays.closed() ? m : m + 1;
   ChamberTemplate out;
   TemplateNode center;
   center.point = rays.source();
+  center.domain_point = rays.center_point();
   out.nodes.push_back(center);
   out.center = 0;
-  std::vector<int> lower(m);
-  for (int j = 0; j < m; ++j) {
-    const Vec2 p = rays.point(j, 1);
-    lower[j] = add_node(j % 2 ? Vec2(rays.source() + kKiteTipRadius * (p - rays.source())) : p, out);
-  }
+  auto ray_node = [&](int j, int k) {
+    const bool side = !rays.closed() && (j == 0 || j == m);
+    if (side) return add_ray_node(rays, j, k, out);
+    const Vec2 p = rays.point(j, k);
+    return add_node(k == 1 && j % 2 ? Vec2(rays.source() + kKiteTipRadius * (p - rays.source())) : p, out);
+  };
+  std::vector<int> lower(rays_count);
+  for (int j = 0; j < rays_count; ++j) lower[j] = ray_node(j, 1);
+  auto at = [&](const std::vector<int>& ring, int j) { return ring[rays.closed() ? j % m : j]; };
   // The two halves of one cell, partners of each other.
   auto add_cell = [&](std::array<int, 3> first, std::array<int, 3> second, int layer) {
     const int t = static_cast<int>(out.triangles.size());
     out.triangles.push_back({first, layer, t + 1});
     out.triangles.push_back({second, layer, t});
   };
-  for (int i = 0; i < m; i += 2) {
-    const int a = lower[i], tip = lower[i + 1], b = lower[(i + 2) % m];
-    add_cell({0, a, tip}, {0, tip, b}, 1);
-  }
+  for (int i = 0; i < m; i += 2) add_cell({0, at(lower, i), at(lower, i + 1)}, {0, at(lower, i + 1), at(lower, i + 2)}, 1);
   for (int k = 2; k <= fronts; ++k) {
-    std::vector<int> upper(m);
-    for (int j = 0; j < m; ++j) upper[j] = add_node(rays.point(j, k), out);
+    std::vector<int> upper(rays_count);
+    for (int j = 0; j < rays_count; ++j) upper[j] = ray_node(j, k);
     for (int j = 0; j < m; ++j) {
-      const int a0 = lower[j], a1 = lower[(j + 1) % m], b0 = upper[j], b1 = upper[(j + 1) % m];
+      const int a0 = at(lower, j), a1 = at(lower, j + 1), b0 = at(upper, j), b1 = at(upper, j + 1);
       add_cell({a0, b0, b1}, {a0, b1, a1}, k);
     }
     lower = std::move(upper);

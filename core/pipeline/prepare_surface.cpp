@@ -41,20 +41,24 @@ absl::Status check_implemented(const SizingRequest& sizing) {
     if (c.transition_layers != 1)
       return absl::UnimplementedError(
           absl::StrFormat("%s.transition_layers is not implemented yet (quad transition rows beyond R)", path));
-    // Right-triangle lattices (every quad chamber, and triangle chambers on
-    // request) are evenly spaced: R / layer_count, or s_l.
+    // Graded quad chambers are polar rings, which fit layers that thicken
+    // about as fast as their radius. Right triangles are the halves of
+    // square cells, and a polar ring's cells are trapezoids whose halves
+    // are not right triangles (angles of 70-115 degrees), so graded layers
+    // of right triangles in a triangle face are refused.
     const bool graded = graded_layers(c.layer_function, c.chamber_end_size);
     const bool quads = sizing.element_type == ElementType::kQuad;
     if (graded && !quads && c.triangle_shape == TriangleShape::kRight)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers / size_function: graded layers are built for equilateral triangle chambers and quad "
-          "chambers, not yet for right-triangle chambers (their lattice is evenly spaced: use layers.count)",
+          "%s.layers / size_function: graded layers of right triangles cannot be laid as right triangles (the "
+          "cells of graded layers are trapezoids, whose halves have angles of 70-115 degrees); use equilateral "
+          "triangles for graded layers, or layers.count for an even right-triangle lattice",
           path));
     if (graded && quads) {
-      if (c.kind != SourceKind::kFacePoint || c.shape == ChamberShape::kSquare)
+      if (c.shape == ChamberShape::kSquare)
         return absl::UnimplementedError(absl::StrFormat(
-            "%s.layers / size_function: graded quad chambers are built about face points in a circle zone only "
-            "(polar rings), not yet at vertex or edge sources or in a square zone",
+            "%s.layers / size_function: graded quad chambers are built in a circle zone only (polar rings), not "
+            "yet in a square zone",
             path));
       auto layers = control_layers(c, sizing.element_type);
       if (!layers.ok())

@@ -232,6 +232,33 @@ TEST(QuadChambers, FibonacciOfAnyLayerCountMeetsTheTargets) {
   }
 }
 
+// About a boundary source the rings are a sector (even, 8 cells per turn in
+// proportion) whose sides are the boundary's nodes on the layer radii.
+TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
+  struct Case {
+    SourceKind kind;
+    Vec3 at;
+    std::size_t quads;
+  };
+  // Half the rings: 2 kites + 5 rings of 4 cells; a quarter: 1 kite, 2 cells.
+  for (const Case& k : {Case{SourceKind::kEdgePoint, {50, 0, 0}, 88}, Case{SourceKind::kFaceVertex, {100, 0, 0}, 44}}) {
+    LocalControl c = control(k.kind, k.at, 0.5, 10);
+    c.layer_function = LayerFunction::kFibonacci;
+    c.layer_count = 6;
+    auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+    ASSERT_EQ(m.faces.size(), 1u);
+    EXPECT_EQ(m.faces[0].quality.triangles, 0u);
+    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+    EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
+    const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+    std::printf("[quad chamber] fibonacci at a %s: %zu quads, SJ min %.3f, >= 0.9: %.3f\n",
+                k.kind == SourceKind::kEdgePoint ? "edge point" : "corner", s.quads, s.min_sj, s.share_09);
+    EXPECT_EQ(s.quads, k.quads);
+    EXPECT_GE(s.share_09, 0.95);
+    EXPECT_GE(s.min_sj, 0.75);
+  }
+}
+
 // Fibonacci and explicit-radius quad chambers anywhere on the plate and the
 // holed plate, alone or several at once, truncated by the boundary, the
 // hole and each other: every face is all quads, tiles its polygon with each
