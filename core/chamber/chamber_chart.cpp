@@ -114,19 +114,30 @@ absl::StatusOr<ChamberTemplate> build_chamber_template_in_own_chart(const LocalC
     return index[i];
   };
   if (laid.center >= 0) t.center = node_of(laid.center);
+  // The zone as the template decided it (a grid's own square), else tested here.
   std::vector<char> inside(laid.triangles.size());
+  std::vector<int> kept_as(laid.triangles.size(), -1);
   for (std::size_t i = 0; i < laid.triangles.size(); ++i) {
     const auto& n = laid.triangles[i].nodes;
-    inside[i] = in_chamber_zone(own, (laid.nodes[n[0]].point + laid.nodes[n[1]].point + laid.nodes[n[2]].point) / 3);
+    inside[i] = !laid.in_zone.empty()
+                    ? laid.in_zone[i]
+                    : in_chamber_zone(own, (laid.nodes[n[0]].point + laid.nodes[n[1]].point + laid.nodes[n[2]].point) / 3);
     if (!inside[i]) continue;
+    kept_as[i] = static_cast<int>(t.triangles.size());
     t.triangles.push_back({{node_of(n[0]), node_of(n[1]), node_of(n[2])}, laid.triangles[i].layer});
     t.in_zone.push_back(1);
   }
   for (std::size_t i = 0; i < laid.triangles.size(); ++i) {
     const auto& n = laid.triangles[i].nodes;
     if (inside[i] || index[n[0]] < 0 || index[n[1]] < 0 || index[n[2]] < 0) continue;
+    kept_as[i] = static_cast<int>(t.triangles.size());
     t.triangles.push_back({{index[n[0]], index[n[1]], index[n[2]]}, laid.triangles[i].layer});
     t.in_zone.push_back(0);
+  }
+  // Cells keep their halves together (a lone half is dropped by the advance).
+  for (std::size_t i = 0; i < laid.triangles.size(); ++i) {
+    const int partner = laid.triangles[i].partner;
+    if (kept_as[i] >= 0 && partner >= 0) t.triangles[kept_as[i]].partner = kept_as[partner];
   }
   return t;
 }

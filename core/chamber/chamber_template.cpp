@@ -139,16 +139,24 @@ absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
     return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
   }
   if (c.triangle_shape == TriangleShape::kRight || lattice) {
-    // Even spacing: s_l, or R / N when the layer count is given.
-    const double h = c.layer_count > 0 ? c.radius / c.layer_count : c.size;
+    // Even spacing: s_l, or R / N when the layer count is given (centred
+    // cells: 2R / N, N the quads' rings).
+    const double h = c.centred_cells ? 2 * c.radius / c.layer_count : c.layer_count > 0 ? c.radius / c.layer_count : c.size;
     const double span = c.radius / h;
     if (!(span < kMaxChamberLayers)) return absl::ResourceExhaustedError("the chamber has too many layers");
     std::vector<double> radii;
     const int n = static_cast<int>(std::ceil(span * 1.5)) + 2;
     for (int k = 1; k <= n; ++k) radii.push_back(k * h);
     if (c.triangle_shape == TriangleShape::kRight) {
-      const ChamberRays rays(c, 4, std::move(radii));
-      return square_grid_pattern(rays, std::min(n, static_cast<int>(std::ceil(span)) + 2), false, c.quad_cells);
+      // A square zone keeps the grid's own square: R / h cell layers (an odd
+      // ring count of quads: (N + 1) / 2 about the central cell).
+      const int square_layers =
+          c.centred_cells ? (c.layer_count + 1) / 2 : std::max(1, static_cast<int>(std::lround(span)));
+      const int fronts = std::min(n, static_cast<int>(std::ceil(span)) + 2);
+      auto t = c.centred_cells ? centred_square_grid_pattern(c, 2 * c.radius / c.layer_count, fronts)
+                               : square_grid_pattern(ChamberRays(c, 4, std::move(radii)), fronts, false, c.quad_cells);
+      if (t.ok() && c.shape == ChamberShape::kSquare) zone_by_layer(*t, square_layers);
+      return t;
     }
     const ChamberRays rays(c, 6, std::move(radii));
     return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
@@ -194,7 +202,11 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
         plan = {affine_grid_sectors(alpha), false, 1.0};
     }
     const ChamberRays rays(c, points, plan.sectors);
-    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar, c.quad_cells);
+    auto t = square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar, c.quad_cells);
+    // A square zone: the grid's own square, as far as the sides' nodes in R.
+    if (t.ok() && c.shape == ChamberShape::kSquare)
+      zone_by_layer(*t, static_cast<int>(std::min(c.side_a.size(), c.side_b.size())));
+    return t;
   }
   int best = 1;
   for (int m = 2; m <= 8; ++m)

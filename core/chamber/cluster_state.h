@@ -59,7 +59,7 @@ struct ClusterState {
   bool in_zone(int c, int t, const IdTriangle& g) const;  // template triangle t of chamber c, at g
   // The segment a→b is part of chamber c's own loop segment.
   bool own_segment(int c, int a, int b) const;
-  bool clear_of_boundary(int c, const IdTriangle& t) const;
+  bool clear_of_boundary(int c, const IdTriangle& t, const IdTriangle* partner = nullptr) const;
   // Clear of other chambers' kept triangles, and overlapping none of its own.
   bool clear_of_kept(int c, const IdTriangle& t) const;
   void keep(int c, int t);

@@ -99,6 +99,27 @@ std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segme
   return out;
 }
 
+// The face's own quad axis: the mean of its boundary segments' directions
+// modulo 90° (each as (cos 4θ, sin 4θ), weighted by length), so an
+// interior chamber's lattice lines up with the sides the residual meets.
+// A face without a dominant direction (a disc) keeps the chart's x axis.
+double principal_direction(const std::vector<std::vector<LoopNode>>& loops, const std::vector<int>& first_point,
+                           const std::vector<Vec2>& points) {
+  Vec2 sum = Vec2::Zero();
+  double length = 0;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const int n = static_cast<int>(loops[l].size());
+    for (int i = 0; i < n; ++i) {
+      const Vec2 d = points[first_point[l] + (i + 1) % n] - points[first_point[l] + i];
+      const double theta = std::atan2(d.y(), d.x());
+      sum += d.norm() * Vec2(std::cos(4 * theta), std::sin(4 * theta));
+      length += d.norm();
+    }
+  }
+  if (!(length > 0) || sum.norm() < 1e-3 * length) return 0;
+  return 0.25 * std::atan2(sum.y(), sum.x());
+}
+
 }  // namespace
 
 std::vector<LocalChamber> face_chambers(int face_index, const std::vector<std::vector<LoopNode>>& loops,
@@ -112,13 +133,23 @@ std::vector<LocalChamber> face_chambers(int face_index, const std::vector<std::v
   const auto segments = find_loop_segments(face_index, loops, boundary, vg, sizing.local_controls);
   std::vector<LocalChamber> chambers =
       segment_chambers(segments, loops, first_point, vg, sizing.local_controls, chart, points);
-  if (sizing.element_type != ElementType::kQuad) return chambers;
+  const bool quads = sizing.element_type == ElementType::kQuad;
+  const double principal = principal_direction(loops, first_point, points);
   for (LocalChamber& c : chambers) {
+    const LocalControl& control = sizing.local_controls[c.control];
+    const bool graded = graded_layers(c.layer_function, c.end_size);
+    // Quads: a square zone unless graded (polar rings) or asked otherwise.
+    if (control.shape == ChamberShape::kDefault && quads && !graded) c.shape = ChamberShape::kSquare;
+    if (control.direction.isZero() && c.kind == SourceKind::kFacePoint)
+      c.direction = Vec2(std::cos(principal), std::sin(principal));
+    if (!quads) continue;
     c.size *= kQuadTriangleFactor, c.end_size *= kQuadTriangleFactor;
     c.triangle_shape = TriangleShape::kRight, c.quad_cells = true;
-    // Even layer counts only (prepare_surface checked): a lattice layer
-    // splits into two rings of quads.
-    if (!graded_layers(c.layer_function, c.end_size)) c.layer_count /= 2;
+    if (graded) continue;
+    // A lattice layer splits into two rings of quads; an odd ring count
+    // (face points only, prepare_surface checked) centres the cells.
+    c.centred_cells = c.layer_count % 2 != 0;
+    if (!c.centred_cells) c.layer_count /= 2;
   }
   return chambers;
 }

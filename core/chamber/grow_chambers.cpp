@@ -109,7 +109,7 @@ bool ClusterState::in_zone(int c, int t, const IdTriangle& g) const {
 
 bool ClusterState::own_segment(int c, int a, int b) const { return own_[c].count(pair_key(a, b)) > 0; }
 
-bool ClusterState::clear_of_boundary(int c, const IdTriangle& t) const {
+bool ClusterState::clear_of_boundary(int c, const IdTriangle& t, const IdTriangle* partner) const {
   const double size = size_of(t);
   const Box2 box = box_of(t);
   // A segment matters within clearance × max(size, its length); long
@@ -118,7 +118,14 @@ bool ClusterState::clear_of_boundary(int c, const IdTriangle& t) const {
     const auto [a, b] = segments[s];
     const IdPoint pa{domain.points[a], a}, pb{domain.points[b], b};
     const double clearance = clearance_factor * std::max(size, (pb.p - pa.p).norm());
-    if (conflicts_with_segment(t, pa, pb, clearance, own_segment(c, a, b))) return false;
+    // A segment at a node of the triangle's cell partner touches the cell
+    // already: only crossing is checked (a diagonal passes 0.71 of a side
+    // from the cell's own boundary corner).
+    const auto in_partner = [&](int id) {
+      return partner != nullptr && std::any_of(partner->begin(), partner->end(), [&](const IdPoint& q) { return q.id == id; });
+    };
+    const bool cell_node = in_partner(a) || in_partner(b);
+    if (conflicts_with_segment(t, pa, pb, clearance, own_segment(c, a, b) || cell_node)) return false;
   }
   return true;
 }
@@ -177,7 +184,10 @@ std::vector<Proposal> proposals(const ClusterState& s, const std::vector<std::ve
       const IdTriangle g = s.triangle(ci, t);
       if (orient2d(g[0].p, g[1].p, g[2].p) != Orientation::kPositive) continue;
       if (min_angle_deg(g[0].p, g[1].p, g[2].p) < s.min_angle[c]) continue;  // never a sliver
-      if (!s.in_zone(ci, t, g) || !s.clear_of_boundary(ci, g) || !s.clear_of_kept(ci, g)) continue;
+      const int partner = s.templates[ci].triangles[t].partner;
+      const IdTriangle cell = s.triangle(ci, partner >= 0 ? partner : t);
+      if (!s.in_zone(ci, t, g) || !s.clear_of_boundary(ci, g, partner >= 0 ? &cell : nullptr) || !s.clear_of_kept(ci, g))
+        continue;
       out.push_back({ci, t, g});
     }
   }
@@ -231,7 +241,9 @@ std::vector<char> keep_connected(ClusterState& s, std::vector<Proposal>& props,
       const std::uint64_t e = pair_key(p.geometry[k].id, p.geometry[(k + 1) % 3].id);
       by_edge[e].push_back(static_cast<int>(i));
       seed = seed || edges[p.chamber].count(e) > 0;
-      seed = seed || tt.nodes[k] == s.templates[p.chamber].center;
+      // A template without a source node (centred cells) starts from its first layer.
+      const int center = s.templates[p.chamber].center;
+      seed = seed || (center >= 0 ? tt.nodes[k] == center : tt.layer == 1);
     }
     if (seed) queue.push_back(static_cast<int>(i));
   }

@@ -140,4 +140,43 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
   return out;
 }
 
+absl::StatusOr<ChamberTemplate> centred_square_grid_pattern(const LocalChamber& c, double cell, int fronts) {
+  if (!(cell > 0) || fronts < 1) return absl::InvalidArgumentError("a centred grid needs a cell size and a front");
+  if (auto st = check_budget(2 * static_cast<std::size_t>(2 * fronts + 1) * (2 * fronts + 1)); !st.ok()) return st;
+  ChamberTemplate out;
+  const Vec2 u = c.direction, v(-u.y(), u.x());
+  // Node (i, j), i, j in [-fronts, fronts], is the cell corner
+  // ((i - 1/2)·cell, (j - 1/2)·cell) along (u, v); cell (a, b), a, b in
+  // [-(fronts - 1), fronts - 1], spans nodes a..a+1, b..b+1 and is centred
+  // at (a, b)·cell, the central one on the source.
+  const int n = 2 * fronts;  // nodes per row
+  auto node = [&](int i, int j) { return (i + fronts) * (n + 1) + (j + fronts); };
+  for (int i = -fronts; i <= fronts; ++i)
+    for (int j = -fronts; j <= fronts; ++j)
+      add_free_node(c.source + ((i - 0.5) * cell) * u + ((j - 0.5) * cell) * v, out);
+  for (int a = -(fronts - 1); a <= fronts - 1; ++a)
+    for (int b = -(fronts - 1); b <= fronts - 1; ++b) {
+      // Corners of cell (a, b): nodes (a, b), (a + 1, b), (a + 1, b + 1), (a, b + 1).
+      const int p00 = node(a, b), p10 = node(a + 1, b), p11 = node(a + 1, b + 1), p01 = node(a, b + 1);
+      const int layer = std::max(std::abs(a), std::abs(b)) + 1;
+      const int first = static_cast<int>(out.triangles.size());
+      // The diagonal away from the source (either one for the central cell).
+      if ((a >= 0) == (b >= 0)) {
+        out.triangles.push_back({{p00, p10, p11}, layer, first + 1});
+        out.triangles.push_back({{p00, p11, p01}, layer, first});
+      } else {
+        out.triangles.push_back({{p00, p10, p01}, layer, first + 1});
+        out.triangles.push_back({{p10, p11, p01}, layer, first});
+      }
+    }
+  out.layers = fronts;
+  out.lattice = true;
+  return out;
+}
+
+void zone_by_layer(ChamberTemplate& t, int layers) {
+  t.in_zone.assign(t.triangles.size(), 0);
+  for (std::size_t i = 0; i < t.triangles.size(); ++i) t.in_zone[i] = t.triangles[i].layer <= layers;
+}
+
 }  // namespace bicameral

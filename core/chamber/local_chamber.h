@@ -41,6 +41,10 @@ struct LocalChamber {
   // The chamber's triangles pair into quads (a quad face): a square cell's
   // two halves are kept together or not at all.
   bool quad_cells = false;
+  // An odd count of quad rings about a face point: the lattice's cells
+  // (twice the quads) are centred on the source, whose 2 x 2 seed is the
+  // split of the central cell; layer_count is then the ring count.
+  bool centred_cells = false;
   LayerFunction layer_function = LayerFunction::kConstant;
   int layer_count = 0;              // 0 = as many as fit
   std::vector<double> layer_radii;  // kExplicit, chart units

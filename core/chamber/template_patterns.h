@@ -82,6 +82,18 @@ absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays
 // partners (TemplateTriangle::partner), for chambers that become quads.
 absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar = false,
                                                     bool paired = false);
+// An odd ring count of quads about a face point (LocalChamber::centred_cells):
+// square cells of side `cell` along the chamber's direction, the central one
+// centred on the source, layer k the ring of cells max(|a|, |b|) = k - 1;
+// each cell's halves are partners. No triangle uses the source (center = -1):
+// the quad split puts the central cell's centre, its 2 x 2 seed, there.
+absl::StatusOr<ChamberTemplate> centred_square_grid_pattern(const LocalChamber& chamber, double cell, int fronts);
+
+// A square zone over a grid of square cells: the cells of the first
+// `layers` layers (the grid's own square, which follows the sides of a
+// boundary source), as the template's in_zone.
+void zone_by_layer(ChamberTemplate& t, int layers);
+
 // sizes[k - 1]: node spacing along front k.
 absl::StatusOr<ChamberTemplate> rows_pattern(const ChamberRays& rays, const std::vector<double>& sizes, int fronts);
 

@@ -141,7 +141,7 @@ bool remove_pinches(ClusterState& s) {
 }
 
 // Drops the triangles no longer reachable (by shared edges) from the
-// triangles at each chamber's source.
+// triangles at each chamber's source (or its first layer).
 bool drop_unreachable(ClusterState& s) {
   bool changed = false;
   for (std::size_t c = 0; c < s.kept.size(); ++c) {
@@ -153,7 +153,8 @@ bool drop_unreachable(ClusterState& s) {
       const auto& tt = s.templates[c].triangles[t];
       for (int k = 0; k < 3; ++k) {
         by_edge[pair_key(s.id(ci, tt.nodes[k]), s.id(ci, tt.nodes[(k + 1) % 3]))].push_back(static_cast<int>(t));
-        if (tt.nodes[k] == s.templates[c].center) queue.push_back(static_cast<int>(t));
+        const int center = s.templates[c].center;  // -1: the first layer is the source's (centred cells)
+        if (center >= 0 ? tt.nodes[k] == center : tt.layer == 1) queue.push_back(static_cast<int>(t));
       }
     }
     std::vector<char> reached(s.kept[c].size(), 0);

@@ -67,10 +67,13 @@ absl::Status check_implemented(const SizingRequest& sizing) {
         return absl::UnimplementedError(absl::StrFormat("%s.layers / size_function: %s", path, fit.message()));
       continue;  // graded: its layer count is the layer function's, not the even count below
     }
-    if (sizing.element_type == ElementType::kQuad && c.layer_count % 2 != 0)
+    // An odd ring count centres the cells on a face point; against the
+    // boundary it would need a row of half cells (each cell splits 2 x 2).
+    if (quads && c.layer_count % 2 != 0 && c.kind != SourceKind::kFacePoint)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers.count = %d: quad chambers take an even layer count (each triangle layer of the lattice "
-          "splits into two rings of quads)",
+          "%s.layers.count = %d: quad chambers about a vertex or edge source take an even ring count (each cell "
+          "of the lattice splits into two rings of quads, and an odd count would leave a row of half cells "
+          "against the boundary); odd counts are built about face points",
           path, c.layer_count));
   }
   return absl::OkStatus();

@@ -154,10 +154,47 @@ TEST(QuadChambers, EvenLayerCount) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
   c.layer_count = 10;  // 10 rings of quads, R / 10 = s_l thick
   check("count 10", testing::sample("plate.msh"), {c});
-  c.layer_count = 7;
-  const absl::Status st = prepare_plate(c, ElementType::kQuad);
+  // About an edge source an odd ring count would leave half cells against the boundary.
+  LocalControl e = control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5);
+  e.layer_count = 7;
+  const absl::Status st = prepare_plate(e, ElementType::kQuad);
   EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers.count"), std::string::npos) << st;
+}
+
+// The square zone (the default for quads) is the square box of the paper:
+// (2N)² quads for N rings, the 2 x 2 seed along `dir`; an odd N centres the
+// cells on the source (the split of the central cell is the seed).
+TEST(QuadChambers, SquareBoxOfAnyRingCountAlongItsDirection) {
+  for (int n : {5, 7, 10}) {
+    for (const Vec3 dir : {Vec3(0, 0, 0), Vec3(1, 1, 0)}) {
+      LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
+      c.layer_count = n;
+      c.direction = dir;
+      auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+      ASSERT_EQ(m.faces.size(), 1u);
+      const FaceMesh& f = m.faces[0].mesh;
+      const QuadChamberStats s = quad_chamber_stats(f, 5.0 / n);
+      EXPECT_EQ(s.quads, static_cast<std::size_t>(4 * n * n)) << n;
+      EXPECT_GE(s.min_sj, 0.999) << n;
+      EXPECT_GE(s.share_length, 0.999) << n;
+      EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75) << n;
+      // Every chamber node inside the square of half-side R along dir, some on it;
+      // a node at the source (the seed's centre).
+      const Vec3 u = dir.isZero() ? Vec3(1, 0, 0) : dir.normalized(), v(-u.y(), u.x(), 0);
+      double far = 0, nearest = INFINITY;
+      for (std::size_t e = 0; e < f.element_count(); ++e) {
+        if (f.zones[e] != Zone::kChamber) continue;
+        for (int k = 0; k < 4; ++k) {
+          const Vec3 d = f.nodes[f.elements[4 * e + k]] - Vec3(50, 50, 0);
+          far = std::max({far, std::abs(d.dot(u)), std::abs(d.dot(v))});
+          nearest = std::min(nearest, d.norm());
+        }
+      }
+      EXPECT_NEAR(far, 5.0, 1e-9) << n;
+      EXPECT_LT(nearest, 1e-9) << n;
+    }
+  }
 }
 
 // The paper's eq. 8 case of ../shared/data/README.md: six Fibonacci layers
