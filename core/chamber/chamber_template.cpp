@@ -3,6 +3,7 @@
 #include "core/chamber/chamber_template.h"
 
 #include <cmath>
+#include <optional>
 
 #include "absl/strings/str_format.h"
 #include "core/boundary/quad_corner.h"
@@ -75,13 +76,16 @@ Vec2 ChamberRays::point(int r, int k) const {
     return source_ + radius * Vec2(std::cos(theta), std::sin(theta));
   }
   if (const auto* s = side(r)) return side_point(*s, k);
+  return point_at(static_cast<double>(r) / sectors_, k);
+}
+
+Vec2 ChamberRays::point_at(double u, int k) const {
   const Vec2 pb = side_point(chamber_->side_b, k) - source_;
   const Vec2 pa = side_point(chamber_->side_a, k) - source_;
   // Opening of this front, kept near the opening at the source when the sides curve.
   double open = ccw_angle(pb, pa);
   if (open - opening_ > M_PI) open -= kTwoPi;
   if (opening_ - open > M_PI) open += kTwoPi;
-  const double u = static_cast<double>(r) / sectors_;
   const double theta = std::atan2(pb.y(), pb.x()) + u * open;
   const double radius = (1 - u) * pb.norm() + u * pa.norm();
   return source_ + radius * Vec2(std::cos(theta), std::sin(theta));
@@ -135,16 +139,24 @@ absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
     return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
   }
   if (c.triangle_shape == TriangleShape::kRight || lattice) {
-    // Even spacing: s_l, or R / N when the layer count is given.
-    const double h = c.layer_count > 0 ? c.radius / c.layer_count : c.size;
+    // Even spacing: s_l, or R / N when the layer count is given (centred
+    // cells: 2R / N, N the quads' rings).
+    const double h = c.centred_cells ? 2 * c.radius / c.layer_count : c.layer_count > 0 ? c.radius / c.layer_count : c.size;
     const double span = c.radius / h;
     if (!(span < kMaxChamberLayers)) return absl::ResourceExhaustedError("the chamber has too many layers");
     std::vector<double> radii;
     const int n = static_cast<int>(std::ceil(span * 1.5)) + 2;
     for (int k = 1; k <= n; ++k) radii.push_back(k * h);
     if (c.triangle_shape == TriangleShape::kRight) {
-      const ChamberRays rays(c, 4, std::move(radii));
-      return square_grid_pattern(rays, std::min(n, static_cast<int>(std::ceil(span)) + 2), false, c.quad_cells);
+      // A square zone keeps the grid's own square: R / h cell layers (an odd
+      // ring count of quads: (N + 1) / 2 about the central cell).
+      const int square_layers =
+          c.centred_cells ? (c.layer_count + 1) / 2 : std::max(1, static_cast<int>(std::lround(span)));
+      const int fronts = std::min(n, static_cast<int>(std::ceil(span)) + 2);
+      auto t = c.centred_cells ? centred_square_grid_pattern(c, 2 * c.radius / c.layer_count, fronts)
+                               : square_grid_pattern(ChamberRays(c, 4, std::move(radii)), fronts, false, c.quad_cells);
+      if (t.ok() && c.shape == ChamberShape::kSquare) zone_by_layer(*t, square_layers);
+      return t;
     }
     const ChamberRays rays(c, 6, std::move(radii));
     return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
@@ -164,6 +176,16 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   const double alpha = probe.opening();
   if (!(alpha > 1e-6 && alpha < kTwoPi - 1e-6))
     return absl::InvalidArgumentError(absl::StrFormat("degenerate opening %g rad at the chamber's source", alpha));
+  if (laid_as_polar_rings(c)) {
+    // Graded square cells: a sector of polar rings on the layer radii,
+    // which the boundary stage put the side nodes on.
+    auto layers = chamber_layers(layer_request(c));
+    if (!layers.ok()) return layers.status();
+    const int sectors = polar_ring_sectors(alpha);
+    if (absl::Status fit = check_polar_quad_fit(*layers, alpha, sectors); !fit.ok()) return fit;
+    const ChamberRays rays(c, points, sectors);
+    return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
+  }
   if (c.triangle_shape == TriangleShape::kRight) {
     // The sector count whose cells are squarest: a cell is a rhombus of
     // angle β = α/m, scaled Jacobian sin β (a 135° corner: two sectors of
@@ -180,15 +202,29 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
         plan = {affine_grid_sectors(alpha), false, 1.0};
     }
     const ChamberRays rays(c, points, plan.sectors);
-    return square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar, c.quad_cells);
+    auto t = square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar, c.quad_cells);
+    // A square zone: the grid's own square, as far as the sides' nodes in R.
+    if (t.ok() && c.shape == ChamberShape::kSquare)
+      zone_by_layer(*t, static_cast<int>(std::min(c.side_a.size(), c.side_b.size())));
+    return t;
   }
   int best = 1;
   for (int m = 2; m <= 8; ++m)
     if (lattice_min_angle(alpha / m) > lattice_min_angle(alpha / best)) best = m;
-  const bool even = c.end_size <= 0;
+  const bool even = !graded_layers(c.layer_function, c.end_size);
   if (even && lattice_min_angle(alpha / best) >= 48.0 * M_PI / 180) {
     const ChamberRays rays(c, points, best);
     return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
+  }
+  // A layer function's fronts: the boundary stage put the side nodes on
+  // them (chamber_size_field.h); the spacing along each is the layers'.
+  // Layers too thick for one row each are staggered rays.
+  std::optional<ChamberFronts> layered;
+  if (c.layer_function != LayerFunction::kConstant) {
+    auto layers = chamber_layers(layer_request(c));
+    if (!layers.ok()) return layers.status();
+    if (staggered_fronts(*layers)) return staggered_rays_pattern(c, points);
+    layered = chamber_fronts(*layers, false);
   }
   // Rows: the sector count whose template scores best (share of triangles
   // with all angles >= 50°, then the worst angle).
@@ -198,12 +234,16 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   for (int m = std::max(1, m0 - 1); m <= m0 + 1; ++m) {
     const ChamberRays rays(c, points, m);
     const int fronts = rays.fronts_to_cover(c.radius);
-    // Spacing along front k: the boundary's own spacing there (the edge law).
+    // Spacing along front k: the boundary's own spacing there (the edge law),
+    // or the layers'.
     auto spacing = [&](int r, int k) {
       return (rays.point(r, k) - (k == 1 ? rays.source() : rays.point(r, k - 1))).norm();
     };
     std::vector<double> sizes;
-    for (int k = 1; k <= fronts; ++k) sizes.push_back(0.5 * (spacing(0, k) + spacing(m, k)));
+    for (int k = 1; k <= fronts; ++k)
+      sizes.push_back(layered && k <= static_cast<int>(layered->spacing.size())
+                          ? layered->spacing[k - 1]
+                          : 0.5 * (spacing(0, k) + spacing(m, k)));
     auto t = rows_pattern(rays, sizes, fronts);
     if (!t.ok()) return t.status();
     const double score = template_score(*t, c);
@@ -215,8 +255,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
 }  // namespace
 
 bool laid_as_polar_rings(const LocalChamber& c) {
-  return graded_layers(c.layer_function, c.end_size) && c.triangle_shape == TriangleShape::kRight &&
-         c.kind == SourceKind::kFacePoint;
+  return graded_layers(c.layer_function, c.end_size) && c.triangle_shape == TriangleShape::kRight;
 }
 
 absl::StatusOr<ChamberTemplate> build_chamber_template(const LocalChamber& chamber,

@@ -44,20 +44,24 @@ absl::Status check_implemented(const SizingRequest& sizing) {
     if (c.transition_layers != 1)
       return absl::UnimplementedError(
           absl::StrFormat("%s.transition_layers is not implemented yet (quad transition rows beyond R)", path));
-    // Right-triangle lattices (every quad chamber, and triangle chambers on
-    // request) are evenly spaced: R / layer_count, or s_l.
+    // Graded quad chambers are polar rings, which fit layers that thicken
+    // about as fast as their radius. Right triangles are the halves of
+    // square cells, and a polar ring's cells are trapezoids whose halves
+    // are not right triangles (angles of 70-115 degrees), so graded layers
+    // of right triangles in a triangle face are refused.
     const bool graded = graded_layers(c.layer_function, c.chamber_end_size);
     const bool quads = sizing.element_type == ElementType::kQuad;
     if (graded && !quads && c.triangle_shape == TriangleShape::kRight)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers / size_function: graded layers are built for equilateral triangle chambers and quad "
-          "chambers, not yet for right-triangle chambers (their lattice is evenly spaced: use layers.count)",
+          "%s.layers / size_function: graded layers of right triangles cannot be laid as right triangles (the "
+          "cells of graded layers are trapezoids, whose halves have angles of 70-115 degrees); use equilateral "
+          "triangles for graded layers, or layers.count for an even right-triangle lattice",
           path));
     if (graded && quads) {
-      if (c.kind != SourceKind::kFacePoint || c.shape == ChamberShape::kSquare)
+      if (c.shape == ChamberShape::kSquare)
         return absl::UnimplementedError(absl::StrFormat(
-            "%s.layers / size_function: graded quad chambers are built about face points in a circle zone only "
-            "(polar rings), not yet at vertex or edge sources or in a square zone",
+            "%s.layers / size_function: graded quad chambers are built in a circle zone only (polar rings), not "
+            "yet in a square zone",
             path));
       auto layers = control_layers(c, sizing.element_type);
       if (!layers.ok())
@@ -66,18 +70,14 @@ absl::Status check_implemented(const SizingRequest& sizing) {
         return absl::UnimplementedError(absl::StrFormat("%s.layers / size_function: %s", path, fit.message()));
       continue;  // graded: its layer count is the layer function's, not the even count below
     }
-    if (sizing.element_type == ElementType::kQuad && c.layer_count % 2 != 0)
+    // An odd ring count centres the cells on a face point; against the
+    // boundary it would need a row of half cells (each cell splits 2 x 2).
+    if (quads && c.layer_count % 2 != 0 && c.kind != SourceKind::kFacePoint)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers.count = %d: quad chambers take an even layer count (each triangle layer of the lattice "
-          "splits into two rings of quads)",
+          "%s.layers.count = %d: quad chambers about a vertex or edge source take an even ring count (each cell "
+          "of the lattice splits into two rings of quads, and an odd count would leave a row of half cells "
+          "against the boundary); odd counts are built about face points",
           path, c.layer_count));
-    const bool layered = c.layer_function != LayerFunction::kConstant || c.layer_count != 0;
-    if (layered && c.kind != SourceKind::kFacePoint)
-      return absl::UnimplementedError(absl::StrFormat(
-          "%s.layers is not implemented for vertex and edge sources yet: their layers start from the boundary "
-          "nodes, which follow the edge size law (s_l or the size function); use a face source, or "
-          "size_function for a graded chamber",
-          path));
   }
   return absl::OkStatus();
 }

@@ -154,10 +154,47 @@ TEST(QuadChambers, EvenLayerCount) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
   c.layer_count = 10;  // 10 rings of quads, R / 10 = s_l thick
   check("count 10", testing::sample("plate.msh"), {c});
-  c.layer_count = 7;
-  const absl::Status st = prepare_plate(c, ElementType::kQuad);
+  // About an edge source an odd ring count would leave half cells against the boundary.
+  LocalControl e = control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5);
+  e.layer_count = 7;
+  const absl::Status st = prepare_plate(e, ElementType::kQuad);
   EXPECT_EQ(st.code(), absl::StatusCode::kUnimplemented);
   EXPECT_NE(st.message().find("sizing.local_controls[0].layers.count"), std::string::npos) << st;
+}
+
+// The square zone (the default for quads) is the square box of the paper:
+// (2N)² quads for N rings, the 2 x 2 seed along `dir`; an odd N centres the
+// cells on the source (the split of the central cell is the seed).
+TEST(QuadChambers, SquareBoxOfAnyRingCountAlongItsDirection) {
+  for (int n : {5, 7, 10}) {
+    for (const Vec3 dir : {Vec3(0, 0, 0), Vec3(1, 1, 0)}) {
+      LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
+      c.layer_count = n;
+      c.direction = dir;
+      auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+      ASSERT_EQ(m.faces.size(), 1u);
+      const FaceMesh& f = m.faces[0].mesh;
+      const QuadChamberStats s = quad_chamber_stats(f, 5.0 / n);
+      EXPECT_EQ(s.quads, static_cast<std::size_t>(4 * n * n)) << n;
+      EXPECT_GE(s.min_sj, 0.999) << n;
+      EXPECT_GE(s.share_length, 0.999) << n;
+      EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75) << n;
+      // Every chamber node inside the square of half-side R along dir, some on it;
+      // a node at the source (the seed's centre).
+      const Vec3 u = dir.isZero() ? Vec3(1, 0, 0) : dir.normalized(), v(-u.y(), u.x(), 0);
+      double far = 0, nearest = INFINITY;
+      for (std::size_t e = 0; e < f.element_count(); ++e) {
+        if (f.zones[e] != Zone::kChamber) continue;
+        for (int k = 0; k < 4; ++k) {
+          const Vec3 d = f.nodes[f.elements[4 * e + k]] - Vec3(50, 50, 0);
+          far = std::max({far, std::abs(d.dot(u)), std::abs(d.dot(v))});
+          nearest = std::min(nearest, d.norm());
+        }
+      }
+      EXPECT_NEAR(far, 5.0, 1e-9) << n;
+      EXPECT_LT(nearest, 1e-9) << n;
+    }
+  }
 }
 
 // The paper's eq. 8 case of ../shared/data/README.md: six Fibonacci layers
@@ -229,6 +266,33 @@ TEST(QuadChambers, FibonacciOfAnyLayerCountMeetsTheTargets) {
     EXPECT_GE(s.share_09, 0.95) << n << " layers";
     EXPECT_GE(s.min_sj, 0.5) << n << " layers";
     EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75) << n << " layers";
+  }
+}
+
+// About a boundary source the rings are a sector (even, 8 cells per turn in
+// proportion) whose sides are the boundary's nodes on the layer radii.
+TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
+  struct Case {
+    SourceKind kind;
+    Vec3 at;
+    std::size_t quads;
+  };
+  // Half the rings: 2 kites + 5 rings of 4 cells; a quarter: 1 kite, 2 cells.
+  for (const Case& k : {Case{SourceKind::kEdgePoint, {50, 0, 0}, 88}, Case{SourceKind::kFaceVertex, {100, 0, 0}, 44}}) {
+    LocalControl c = control(k.kind, k.at, 0.5, 10);
+    c.layer_function = LayerFunction::kFibonacci;
+    c.layer_count = 6;
+    auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+    ASSERT_EQ(m.faces.size(), 1u);
+    EXPECT_EQ(m.faces[0].quality.triangles, 0u);
+    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+    EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
+    const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+    std::printf("[quad chamber] fibonacci at a %s: %zu quads, SJ min %.3f, >= 0.9: %.3f\n",
+                k.kind == SourceKind::kEdgePoint ? "edge point" : "corner", s.quads, s.min_sj, s.share_09);
+    EXPECT_EQ(s.quads, k.quads);
+    EXPECT_GE(s.share_09, 0.95);
+    EXPECT_GE(s.min_sj, 0.75);
   }
 }
 
