@@ -38,12 +38,14 @@ std::uint64_t global_digest(const PreparedSurface& p) {
   Digest d;
   const SizingRequest& s = p.sizing;
   d.add(s.global_size), d.add(static_cast<int>(s.element_type)), d.add(s.beta);
+  // The geometric sizes are a function of these, the surface and the globals.
+  d.add(s.curvature_segments), d.add(s.min_size);
   d.add(p.options.smoothing), d.add(p.options.feature_angle_deg);
   double largest = s.global_size;
   bool layered = false;
   for (const LocalControl& c : s.local_controls) {
     largest = std::max({largest, c.local_size, c.chamber_end_size});
-    layered = layered || has_layers(c);
+    layered = layered || has_layers(c, s.element_type);
   }
   d.add(largest), d.add(layered);
   d.add_all(p.surface.nodes);

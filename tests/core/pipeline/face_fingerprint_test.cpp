@@ -116,6 +116,27 @@ TEST(FaceFingerprint, AGlobalChangeChangesEveryFace) {
   EXPECT_EQ(face_fingerprints(*prepare(s, {}, 4)), da);
 }
 
+// The geometric sizes follow curvature_segments and min_size: a face meshed
+// at other ones must not be kept (the box is flat, so its meshes would not
+// move, but the digest cannot know that without the sizes).
+TEST(FaceFingerprint, GeometricSizingSettingsChangeEveryFace) {
+  const Surface s = box();
+  SizingRequest sizing;
+  sizing.global_size = 4;
+  const auto digests = [&](int segments, double min_size) {
+    SizingRequest r = sizing;
+    r.curvature_segments = segments;
+    r.min_size = min_size;
+    auto p = prepare_surface(s, r, {}, PipelineLimits{});
+    EXPECT_TRUE(p.ok()) << p.status();
+    return face_fingerprints(**p);
+  };
+  const auto base = digests(16, 0);
+  for (const auto& other : {digests(0, 0), digests(24, 0), digests(16, 0.5)})
+    for (std::size_t f = 0; f < base.size(); ++f) EXPECT_NE(base[f], other[f]) << "face " << f;
+  EXPECT_EQ(digests(16, 0), base);
+}
+
 TEST(FaceFingerprint, AddingAControlChangesOnlyTheFacesNearIt) {
   const Surface s = box();
   const auto before = prepare(s, {});
