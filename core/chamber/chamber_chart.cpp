@@ -56,7 +56,7 @@ absl::StatusOr<std::vector<std::unique_ptr<FaceChart>>> chamber_charts(const Sur
     const LocalChamber& c = chambers[i];
     if (scale_variation(chart, c, points) <= kScaleTolerance) continue;
     const double stretch = chart.stretch_at(c.source);
-    const double radius = (c.radius + kOwnChartMarginSizes * c.size) * stretch;
+    const double radius = (c.zone_radius() + kOwnChartMarginSizes * c.size) * stretch;
     for (double grow : {1.0, 1.2, 1.5}) {
       auto own = chart_around(surface, face, chart.to_3d(c.source), grow * radius);
       if (own.ok()) {
@@ -82,6 +82,7 @@ absl::StatusOr<ChamberTemplate> build_chamber_template_in_own_chart(const LocalC
   const double k = face_chart.stretch_at(chamber.source) / own_chart.stretch_at(own.source);
   own.radius *= k, own.size *= k, own.end_size *= k;
   for (double& r : own.layer_radii) r *= k;
+  for (double& r : own.transition_radii) r *= k;
   const Vec2 ahead = own_chart.to_2d(face_chart.to_3d(chamber.source + chamber.size * chamber.direction)) - own.source;
   if (ahead.norm() > 0) own.direction = ahead / ahead.norm();
   // Only the source and side nodes are read by the template patterns.

@@ -31,7 +31,7 @@ double template_score(const ChamberTemplate& t, const LocalChamber& c) {
   double worst = 180;
   for (const TemplateTriangle& tr : t.triangles) {
     const Vec2 &a = t.nodes[tr.nodes[0]].point, &b = t.nodes[tr.nodes[1]].point, &d = t.nodes[tr.nodes[2]].point;
-    if (((a + b + d) / 3 - c.source).norm() > c.radius) continue;
+    if (((a + b + d) / 3 - c.source).norm() > c.zone_radius()) continue;
     const double angle = min_angle_deg(a, b, d);
     ++count, good += angle >= 50, worst = std::min(worst, angle);
   }
@@ -126,14 +126,32 @@ int add_ray_node(const ChamberRays& rays, int r, int k, ChamberTemplate& out) {
 
 namespace {
 
+// The fronts out to R, then the transition rows' (chart units).
+std::vector<double> with_transition(std::vector<double> radii, const LocalChamber& c) {
+  const double rim = radii.empty() ? 0.0 : radii.back();
+  for (double r : c.transition_radii) radii.push_back(rim + (r - c.radius));
+  return radii;
+}
+
+// Grid coordinates of a lattice of spacing h: `layers` steps to the rim,
+// the transition rows', then steps as wide as the last, `count` in all.
+std::vector<double> grid_coordinates(double first, double h, int layers, const LocalChamber& c, int count) {
+  std::vector<double> x;
+  for (int k = 0; k < layers; ++k) x.push_back(first + k * h);
+  x = with_transition(std::move(x), c);
+  while (static_cast<int>(x.size()) < count) x.push_back(x.back() + (x.size() >= 2 ? x.back() - x[x.size() - 2] : h));
+  return x;
+}
+
 absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
   const bool lattice = !graded_layers(c.layer_function, c.end_size);
   if (laid_as_polar_rings(c)) {
     // Graded quad chamber: polar rings on the layer radii (prepare_surface
     // refused graded right-triangle chambers in triangle faces, and layers
-    // that polar rings do not fit).
+    // that polar rings do not fit), then the transition rows' rings.
     auto layers = chamber_layers(layer_request(c));
     if (!layers.ok()) return layers.status();
+    layers->radii = with_transition(layers->radii, c);
     if (absl::Status fit = check_polar_quad_fit(*layers); !fit.ok()) return fit;
     const ChamberRays rays(c, kPolarQuadSectors, layers->radii);
     return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
@@ -144,29 +162,35 @@ absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
     const double h = c.centred_cells ? 2 * c.radius / c.layer_count : c.layer_count > 0 ? c.radius / c.layer_count : c.size;
     const double span = c.radius / h;
     if (!(span < kMaxChamberLayers)) return absl::ResourceExhaustedError("the chamber has too many layers");
-    std::vector<double> radii;
-    const int n = static_cast<int>(std::ceil(span * 1.5)) + 2;
-    for (int k = 1; k <= n; ++k) radii.push_back(k * h);
+    const int n = static_cast<int>(std::ceil(span * 1.5)) + 2 + c.transition_rows();
     if (c.triangle_shape == TriangleShape::kRight) {
       // A square zone keeps the grid's own square: R / h cell layers (an odd
-      // ring count of quads: (N + 1) / 2 about the central cell).
+      // ring count of quads: (N + 1) / 2 about the central cell), and the
+      // transition rows.
       const int square_layers =
           c.centred_cells ? (c.layer_count + 1) / 2 : std::max(1, static_cast<int>(std::lround(span)));
-      const int fronts = std::min(n, static_cast<int>(std::ceil(span)) + 2);
-      auto t = c.centred_cells ? centred_square_grid_pattern(c, 2 * c.radius / c.layer_count, fronts)
-                               : square_grid_pattern(ChamberRays(c, 4, std::move(radii)), fronts, false, c.quad_cells);
-      if (t.ok() && c.shape == ChamberShape::kSquare) zone_by_layer(*t, square_layers);
+      const int fronts = std::min(n, static_cast<int>(std::ceil(span)) + 2 + c.transition_rows());
+      auto t = c.centred_cells
+                   ? centred_square_grid_pattern(c, grid_coordinates(0.5 * h, h, square_layers, c, fronts))
+                   : square_grid_pattern(ChamberRays(c, 4, grid_coordinates(h, h, square_layers, c, n)), fronts, false,
+                                         c.quad_cells);
+      if (t.ok() && c.shape == ChamberShape::kSquare) zone_by_layer(*t, square_layers + c.transition_rows());
       return t;
     }
+    std::vector<double> radii;
+    for (int k = 1; k <= n; ++k) radii.push_back(k * h);
     const ChamberRays rays(c, 6, std::move(radii));
-    return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
+    return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.zone_radius()));
   }
   auto layers = chamber_layers(layer_request(c));
   if (!layers.ok()) return layers.status();
   if (const auto plan = polar_rows_plan(*layers)) return polar_rows_pattern(c, *layers, *plan);
-  const int fronts = static_cast<int>(layers->radii.size());
-  const ChamberRays rays(c, 6, layers->radii);
-  return rows_pattern(rays, layers->sizes, fronts);
+  // Rows, then the transition rows' (their spacing 1.2 times their thickness, as the layers').
+  const std::vector<double> radii = with_transition(layers->radii, c);
+  std::vector<double> sizes = layers->sizes;
+  for (std::size_t k = layers->radii.size(); k < radii.size(); ++k) sizes.push_back(1.2 * (radii[k] - radii[k - 1]));
+  const ChamberRays rays(c, 6, radii);
+  return rows_pattern(rays, sizes, static_cast<int>(radii.size()));
 }
 
 absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::vector<Vec2>& points) {
@@ -202,7 +226,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
         plan = {affine_grid_sectors(alpha), false, 1.0};
     }
     const ChamberRays rays(c, points, plan.sectors);
-    auto t = square_grid_pattern(rays, rays.fronts_to_cover(c.radius), plan.polar, c.quad_cells);
+    auto t = square_grid_pattern(rays, rays.fronts_to_cover(c.zone_radius()), plan.polar, c.quad_cells);
     // A square zone: the grid's own square, as far as the sides' nodes in R.
     if (t.ok() && c.shape == ChamberShape::kSquare)
       zone_by_layer(*t, static_cast<int>(std::min(c.side_a.size(), c.side_b.size())));
@@ -214,7 +238,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   const bool even = !graded_layers(c.layer_function, c.end_size);
   if (even && lattice_min_angle(alpha / best) >= 48.0 * M_PI / 180) {
     const ChamberRays rays(c, points, best);
-    return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.radius));
+    return triangle_lattice_pattern(rays, rays.fronts_to_cover(c.zone_radius()));
   }
   // A layer function's fronts: the boundary stage put the side nodes on
   // them (chamber_size_field.h); the spacing along each is the layers'.
@@ -233,7 +257,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
   const int m0 = std::max(1, static_cast<int>(std::lround(alpha / (M_PI / 3))));
   for (int m = std::max(1, m0 - 1); m <= m0 + 1; ++m) {
     const ChamberRays rays(c, points, m);
-    const int fronts = rays.fronts_to_cover(c.radius);
+    const int fronts = rays.fronts_to_cover(c.zone_radius());
     // Spacing along front k: the boundary's own spacing there (the edge law),
     // or the layers'.
     auto spacing = [&](int r, int k) {

@@ -2,7 +2,9 @@
 #include "core/chamber/face_chambers.h"
 
 #include <cmath>
+#include <optional>
 
+#include "core/sizing/chamber_size_field.h"
 #include "core/sizing/element_sizes.h"
 
 namespace bicameral {
@@ -120,6 +122,57 @@ double principal_direction(const std::vector<std::vector<LoopNode>>& loops, cons
   return 0.25 * std::atan2(sum.y(), sum.x());
 }
 
+// The chamber as its element type lays it: a quad face's at twice its size
+// in square cells; the zone and the direction defaults.
+void finish_chamber(LocalChamber& c, const SizingRequest& sizing, double principal) {
+  const bool quads = sizing.element_type == ElementType::kQuad;
+  const LocalControl& control = sizing.local_controls[c.control];
+  const bool graded = graded_layers(c.layer_function, c.end_size);
+  // Quads: a square zone unless graded (polar rings) or asked otherwise.
+  if (control.shape == ChamberShape::kDefault && quads && !graded) c.shape = ChamberShape::kSquare;
+  if (control.direction.isZero() && c.kind == SourceKind::kFacePoint)
+    c.direction = Vec2(std::cos(principal), std::sin(principal));
+  if (!quads) return;
+  c.size *= kQuadTriangleFactor, c.end_size *= kQuadTriangleFactor;
+  c.triangle_shape = TriangleShape::kRight, c.quad_cells = true;
+  if (graded) return;
+  // A lattice layer splits into two rings of quads; an odd ring count
+  // (face points only, prepare_surface checked) centres the cells.
+  c.centred_cells = c.layer_count % 2 != 0;
+  if (!c.centred_cells) c.layer_count /= 2;
+}
+
+// Transition rows about a face point (LocalControl::transition_layers):
+// each row as thick as the control's law asks at its inner front, in the
+// chamber's units (a quad face's cells are twice its quads), and at most
+// beta times the row before; the first follows the rim's own spacing.
+void face_point_transition(LocalChamber& c, const SizingRequest& sizing, const VirtualGeometry& vg,
+                           const FaceChart& chart) {
+  const LocalControl& control = sizing.local_controls[c.control];
+  if (control.transition_layers <= 0) return;
+  const EdgeSizeLaw* law = &vg.laws[c.control];
+  std::optional<LayeredLaw> layered;
+  if (has_layers(control, sizing.element_type)) {
+    auto l = layered_law(control, vg.laws[c.control], sizing.element_type);
+    if (l.ok()) layered = *std::move(l), law = &*layered->beyond;
+  }
+  const double factor = triangle_size_factor(sizing.element_type);
+  const double stretch = chart.stretch_at(c.source);
+  const double beta = sizing.beta > 1 ? sizing.beta : 1.4;
+  // The rim's spacing: the lattice's, or the last layer's thickness.
+  double t = c.centred_cells ? 2 * c.radius / c.layer_count : c.layer_count > 0 ? c.radius / c.layer_count : c.size;
+  if (graded_layers(c.layer_function, c.end_size)) {
+    auto layers = chamber_layers(layer_request(c));
+    if (layers.ok()) t = layers->radii.size() >= 2 ? layers->radii.back() - layers->radii[layers->radii.size() - 2]
+                                                   : layers->radii.back();
+  }
+  double rho = c.radius;
+  for (int j = 0; j < control.transition_layers; ++j) {
+    t = std::min(beta * t, factor * law->size_at(rho * stretch) / stretch);
+    rho += t;
+    c.transition_radii.push_back(rho);
+  }
+}
 }  // namespace
 
 std::vector<LocalChamber> face_chambers(int face_index, const std::vector<std::vector<LoopNode>>& loops,
@@ -133,23 +186,10 @@ std::vector<LocalChamber> face_chambers(int face_index, const std::vector<std::v
   const auto segments = find_loop_segments(face_index, loops, boundary, vg, sizing.local_controls);
   std::vector<LocalChamber> chambers =
       segment_chambers(segments, loops, first_point, vg, sizing.local_controls, chart, points);
-  const bool quads = sizing.element_type == ElementType::kQuad;
   const double principal = principal_direction(loops, first_point, points);
   for (LocalChamber& c : chambers) {
-    const LocalControl& control = sizing.local_controls[c.control];
-    const bool graded = graded_layers(c.layer_function, c.end_size);
-    // Quads: a square zone unless graded (polar rings) or asked otherwise.
-    if (control.shape == ChamberShape::kDefault && quads && !graded) c.shape = ChamberShape::kSquare;
-    if (control.direction.isZero() && c.kind == SourceKind::kFacePoint)
-      c.direction = Vec2(std::cos(principal), std::sin(principal));
-    if (!quads) continue;
-    c.size *= kQuadTriangleFactor, c.end_size *= kQuadTriangleFactor;
-    c.triangle_shape = TriangleShape::kRight, c.quad_cells = true;
-    if (graded) continue;
-    // A lattice layer splits into two rings of quads; an odd ring count
-    // (face points only, prepare_surface checked) centres the cells.
-    c.centred_cells = c.layer_count % 2 != 0;
-    if (!c.centred_cells) c.layer_count /= 2;
+    finish_chamber(c, sizing, principal);
+    if (c.kind == SourceKind::kFacePoint) face_point_transition(c, sizing, vg, chart);
   }
   return chambers;
 }

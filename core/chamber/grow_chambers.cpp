@@ -96,7 +96,7 @@ bool ClusterState::uses_forbidden(int c, int t) const {
 
 bool in_chamber_zone(const LocalChamber& chamber, const Vec2& centroid) {
   const Vec2 d = centroid - chamber.source;
-  const double limit = chamber.radius * (1 + 1e-9);
+  const double limit = chamber.zone_radius() * (1 + 1e-9);
   if (chamber.shape != ChamberShape::kSquare) return d.norm() <= limit;
   const Vec2 u = chamber.direction, v(-u.y(), u.x());
   return std::abs(d.dot(u)) <= limit && std::abs(d.dot(v)) <= limit;

@@ -140,20 +140,21 @@ absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int
   return out;
 }
 
-absl::StatusOr<ChamberTemplate> centred_square_grid_pattern(const LocalChamber& c, double cell, int fronts) {
-  if (!(cell > 0) || fronts < 1) return absl::InvalidArgumentError("a centred grid needs a cell size and a front");
+absl::StatusOr<ChamberTemplate> centred_square_grid_pattern(const LocalChamber& c, const std::vector<double>& edges) {
+  const int fronts = static_cast<int>(edges.size());
+  if (fronts < 1 || !(edges[0] > 0)) return absl::InvalidArgumentError("a centred grid needs its cell edges");
   if (auto st = check_budget(2 * static_cast<std::size_t>(2 * fronts + 1) * (2 * fronts + 1)); !st.ok()) return st;
   ChamberTemplate out;
   const Vec2 u = c.direction, v(-u.y(), u.x());
-  // Node (i, j), i, j in [-fronts, fronts], is the cell corner
-  // ((i - 1/2)·cell, (j - 1/2)·cell) along (u, v); cell (a, b), a, b in
-  // [-(fronts - 1), fronts - 1], spans nodes a..a+1, b..b+1 and is centred
-  // at (a, b)·cell, the central one on the source.
+  // Node (i, j), i, j in [-fronts, fronts], is the cell corner at
+  // (x(i), x(j)) along (u, v), x(i) = edges[i - 1] for i >= 1 and
+  // -edges[-i] for i <= 0; cell (a, b), a, b in [-(fronts - 1), fronts - 1],
+  // spans nodes a..a+1, b..b+1, the central one (0, 0) about the source.
   const int n = 2 * fronts;  // nodes per row
   auto node = [&](int i, int j) { return (i + fronts) * (n + 1) + (j + fronts); };
+  auto x = [&](int i) { return i >= 1 ? edges[i - 1] : -edges[-i]; };
   for (int i = -fronts; i <= fronts; ++i)
-    for (int j = -fronts; j <= fronts; ++j)
-      add_free_node(c.source + ((i - 0.5) * cell) * u + ((j - 0.5) * cell) * v, out);
+    for (int j = -fronts; j <= fronts; ++j) add_free_node(c.source + x(i) * u + x(j) * v, out);
   for (int a = -(fronts - 1); a <= fronts - 1; ++a)
     for (int b = -(fronts - 1); b <= fronts - 1; ++b) {
       // Corners of cell (a, b): nodes (a, b), (a + 1, b), (a + 1, b + 1), (a, b + 1).

@@ -33,6 +33,13 @@ struct LocalChamber {
   int source_point = -1;
   std::vector<int> side_a, side_b;
   double radius = 0;      // R, chart units
+  // Transition rows beyond R (LocalControl::transition_layers): the radii
+  // of their outer fronts, increasing, each row at most beta times as thick
+  // as the one before (at the control's law's spacing there); the zone
+  // reaches the last. Face points only (prepare_surface).
+  std::vector<double> transition_radii;
+  double zone_radius() const { return transition_radii.empty() ? radius : transition_radii.back(); }
+  int transition_rows() const { return static_cast<int>(transition_radii.size()); }
   double size = 0;        // s_l, chart units
   double end_size = 0;    // g(R) for a linear chamber size function; 0 = constant g = s_l
   ChamberShape shape = ChamberShape::kCircle;

@@ -55,7 +55,7 @@ absl::StatusOr<ChamberTemplate> staggered_rays_pattern(const LocalChamber& c, co
   const int rays_count = 2 * std::max(1, static_cast<int>(std::lround(opening / (2 * kStaggeredRayDeg * M_PI / 180))));
   const ChamberRays rays(c, points, rays_count);
   const int core = kStaggeredCoreFronts;
-  const int fronts = std::max(core + 1, rays.fronts_to_cover(c.radius));
+  const int fronts = std::max(core + 1, rays.fronts_to_cover(c.zone_radius()));
   if (static_cast<std::size_t>(4 * rays_count) * fronts > kMaxTemplateTriangles)
     return absl::ResourceExhaustedError(
         absl::StrFormat("a chamber template would have more than %d triangles", kMaxTemplateTriangles));

@@ -299,21 +299,31 @@ absl::StatusOr<ChamberTemplate> polar_rows_pattern(const LocalChamber& chamber, 
     if (strip.score < 0) return absl::InternalError("polar rows: the hexagonal core did not zip");
     append(ring, strip, 1);
   }
-  // Rows: circles of n nodes, each at the phase whose strip scores best.
-  for (std::size_t i = 0; i < plan.rows.size(); ++i) {
+  // Rows: circles of n nodes, each at the phase whose strip scores best;
+  // then the transition rows', spaced 1.2 times their thickness.
+  std::vector<double> rows = plan.rows;
+  std::vector<int> counts(rows.size(), plan.nodes), layer_of = plan.layer;
+  const double rim = rows.empty() ? layers.radii.back() : rows.back();
+  for (double r : chamber.transition_radii) {
+    const double at = rim + (r - chamber.radius), previous = rows.empty() ? rim : rows.back();
+    rows.push_back(at);
+    counts.push_back(std::max(plan.nodes, static_cast<int>(std::lround(2 * M_PI * at / (1.2 * (at - previous))))));
+    layer_of.push_back(layer_of.empty() ? 2 : layer_of.back() + 1);
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<Vec2> best_front;
     Strip best;
     for (int ph = 0; ph < 8; ++ph) {
       std::vector<Vec2> front;
-      for (int j = 0; j < plan.nodes; ++j) {
-        const double t = theta0 + 2 * M_PI * (j + ph / 8.0) / plan.nodes;
-        front.push_back(S + plan.rows[i] * Vec2(std::cos(t), std::sin(t)));
+      for (int j = 0; j < counts[i]; ++j) {
+        const double t = theta0 + 2 * M_PI * (j + ph / 8.0) / counts[i];
+        front.push_back(S + rows[i] * Vec2(std::cos(t), std::sin(t)));
       }
       Strip strip = zip_fronts(lower, front, S);
       if (strip.score > best.score) best = std::move(strip), best_front = std::move(front);
     }
     if (best.score < 0) break;  // cannot zip further: the template ends here
-    append(best_front, best, plan.layer[i]);
+    append(best_front, best, layer_of[i]);
   }
   out.layers = out.triangles.empty() ? 0 : out.triangles.back().layer;
   return out;

@@ -83,11 +83,14 @@ absl::StatusOr<ChamberTemplate> triangle_lattice_pattern(const ChamberRays& rays
 absl::StatusOr<ChamberTemplate> square_grid_pattern(const ChamberRays& rays, int fronts, bool polar = false,
                                                     bool paired = false);
 // An odd ring count of quads about a face point (LocalChamber::centred_cells):
-// square cells of side `cell` along the chamber's direction, the central one
-// centred on the source, layer k the ring of cells max(|a|, |b|) = k - 1;
-// each cell's halves are partners. No triangle uses the source (center = -1):
-// the quad split puts the central cell's centre, its 2 x 2 seed, there.
-absl::StatusOr<ChamberTemplate> centred_square_grid_pattern(const LocalChamber& chamber, double cell, int fronts);
+// square cells along the chamber's direction, the central one centred on
+// the source, layer k the ring of cells max(|a|, |b|) = k - 1; edges[k] is
+// the distance of ring k + 1's outer side from the source (half a cell for
+// the central one). Each cell's halves are partners. No triangle uses the
+// source (center = -1): the quad split puts the central cell's centre, its
+// 2 x 2 seed, there.
+absl::StatusOr<ChamberTemplate> centred_square_grid_pattern(const LocalChamber& chamber,
+                                                            const std::vector<double>& edges);
 
 // A square zone over a grid of square cells: the cells of the first
 // `layers` layers (the grid's own square, which follows the sides of a

@@ -38,7 +38,9 @@ struct LocalControl {
   TransitionKind transition = TransitionKind::kStaged;
   StageTwoKind stage_two = StageTwoKind::kParabolic;
   TriangleShape triangle_shape = TriangleShape::kEquilateral;
-  int transition_layers = 1;
+  // Rows of the chamber beyond R, each at most beta times as thick as the
+  // one before (0: the residual's H-shock field is the only transition).
+  int transition_layers = 0;
 };
 
 struct SizingRequest {

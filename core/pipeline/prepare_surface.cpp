@@ -41,9 +41,15 @@ absl::Status check_implemented(const SizingRequest& sizing) {
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const LocalControl& c = sizing.local_controls[i];
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
-    if (c.transition_layers != 1)
-      return absl::UnimplementedError(
-          absl::StrFormat("%s.transition_layers is not implemented yet (quad transition rows beyond R)", path));
+    // Transition rows about a boundary source would take the boundary's next
+    // nodes as their sides, and those follow the edge's law beyond R, whose
+    // spacing grows up to beta per node (beta^2 per row of quad cells); the
+    // longer segments beyond also keep the rows' boundary cells out.
+    if (c.transition_layers > 0 && c.kind != SourceKind::kFacePoint)
+      return absl::UnimplementedError(absl::StrFormat(
+          "%s.transition_layers: transition rows are built about face points only; at vertex and edge sources "
+          "the boundary's spacing beyond R sets the transition",
+          path));
     // Graded quad chambers are polar rings, which fit layers that thicken
     // about as fast as their radius. Right triangles are the halves of
     // square cells, and a polar ring's cells are trapezoids whose halves
@@ -58,6 +64,12 @@ absl::Status check_implemented(const SizingRequest& sizing) {
           "triangles for graded layers, or layers.count for an even right-triangle lattice",
           path));
     if (graded && quads) {
+      if (c.transition_layers > 0)
+        return absl::UnimplementedError(absl::StrFormat(
+            "%s.transition_layers: a graded quad chamber's polar rings must thicken as fast as they widen, and a "
+            "ring beyond R grown at most beta times the last layer would be over 2.1 times as wide as thick; "
+            "its last layer is the transition",
+            path));
       if (c.shape == ChamberShape::kSquare)
         return absl::UnimplementedError(absl::StrFormat(
             "%s.layers / size_function: graded quad chambers are built in a circle zone only (polar rings), not "

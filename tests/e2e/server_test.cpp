@@ -267,7 +267,7 @@ TEST_F(ServerTest, CurvedFacesCarryFidelityAndPlanarFacesDoNot) {
   EXPECT_FALSE(planar.events.back().summary().has_fidelity());
 }
 
-TEST_F(ServerTest, QuadTransitionLayersAreUnimplementedNamingTheField) {
+TEST_F(ServerTest, GradedQuadTransitionRowsAreUnimplementedNamingTheField) {
   v1::MeshRequest r = unit_square();
   r.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_QUAD);
   v1::LocalControl* c = r.mutable_sizing()->add_local_controls();
@@ -276,7 +276,8 @@ TEST_F(ServerTest, QuadTransitionLayersAreUnimplementedNamingTheField) {
   c->mutable_location()->set_y(0.5);
   c->set_local_size(0.05);
   c->set_radius(0.2);
-  c->set_transition_layers(3);
+  c->mutable_layers()->set_function(v1::LAYER_FUNCTION_FIBONACCI);
+  c->set_transition_layers(1);
   expect_rejected(r, grpc::StatusCode::UNIMPLEMENTED, "sizing.local_controls[0].transition_layers");
 }
 
