@@ -134,7 +134,7 @@ TEST(ChamberTemplate, GradedQuadChambersAreLaidAsPolarRings) {
   EXPECT_TRUE(laid_as_polar_rings(c));
   LocalChamber edge = c;
   edge.kind = SourceKind::kEdgePoint;
-  EXPECT_FALSE(laid_as_polar_rings(edge));
+  EXPECT_TRUE(laid_as_polar_rings(edge));  // a sector of rings about a boundary source
   LocalChamber linear = interior_chamber({0, 0}, 1, 10);
   linear.triangle_shape = TriangleShape::kRight;
   linear.end_size = 3;  // a linear size function grades it too

@@ -77,9 +77,9 @@ TEST(PolarPatterns, KitesThenRingsOfPairedCellsOnTheLayerRadii) {
   EXPECT_NEAR(total, 0.5 * 8 * 36 * std::sin(M_PI / 4), 1e-9);
 }
 
-TEST(PolarPatterns, OpenRaysOddSectorsAndNoFrontAreRefused) {
+TEST(PolarPatterns, OddSectorsAndNoFrontAreRefused) {
   const LocalChamber c = interior_chamber({0, 0}, 1, 3);
-  const std::string why = "polar rings need an interior chamber, an even sector count and a front";
+  const std::string why = "polar rings need an even sector count and a front";
   auto t = polar_rings_pattern(ChamberRays(c, 7, {1, 2}), 2);
   EXPECT_EQ(t.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(t.status().message(), why);
@@ -90,9 +90,13 @@ TEST(PolarPatterns, OpenRaysOddSectorsAndNoFrontAreRefused) {
   corner.kind = SourceKind::kFaceVertex;
   corner.source_point = 0, corner.side_b = {1}, corner.side_a = {2};
   corner.size = 1, corner.radius = 1;
-  t = polar_rings_pattern(ChamberRays(corner, points, 2), 1);
+  // About a boundary source the rings are a sector between its sides: an odd
+  // sector count is refused there too, an even one is laid.
+  t = polar_rings_pattern(ChamberRays(corner, points, 3), 1);
   EXPECT_EQ(t.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(t.status().message(), why);
+  t = polar_rings_pattern(ChamberRays(corner, points, 2), 1);
+  EXPECT_TRUE(t.ok()) << t.status();
   t = polar_rings_pattern(ChamberRays(c, 8, {1, 2}), 500001);  // 16 x 500001 > 8e6
   EXPECT_EQ(t.status().code(), absl::StatusCode::kResourceExhausted);
   EXPECT_EQ(t.status().message(), "a polar chamber template would have too many triangles");
