@@ -13,7 +13,8 @@ direction (x, y, z) for quads, layers "constant" | "ramp" | "sinusoidal" |
 "parabolic" | "linear" | "geometric" (stage II), scheme "staged" |
 "immediate", triangle_shape "equilateral" | "right", end_size (the size at R:
 a linear size function across the chamber), ref (a face id for FacePoint,
-an input node index for Vertex), transition_layers (quads).
+an input node index for Vertex), transition_layers (rows of the chamber
+beyond R, 0 to 10; face points only).
 """
 
 from dataclasses import dataclass, field

@@ -41,6 +41,7 @@ export function buildRequest(part, settings, controls, extra = {}) {
       layers: { function: LAYERS[c.layers], count: c.layerCount },
       scheme: SCHEMES[c.scheme],
       stageTwoLaw: LAWS[c.law],
+      transitionLayers: c.transitionLayers ?? 0,
     })),
   };
   // Geometric sizing: N segments per full circle (0 = off), a floor (0 = none).

@@ -1,7 +1,8 @@
 // The editable list of local controls: one card per control (kind, where,
-// size, radius, zone shape, layers, law, transition, direction), delete,
-// "move" (the next click on the part places it again), and undo over every
-// change. Each card has an error line for the messages that name it.
+// size, radius, zone shape, layers, law, transition scheme and rows,
+// direction), delete, "move" (the next click on the part places it again),
+// and undo over every change. Each card has an error line for the messages
+// that name it.
 import { controlCss } from "./overlays.js";
 
 const OPTIONS = {
@@ -55,7 +56,8 @@ export class ControlList {
     } else {
       this.controls.push({
         kind: snapped.kind, location: snapped.location, normal, size: defaults.size, radius: defaults.radius,
-        shape: "default", layers: "constant", layerCount: 0, law: "parabolic", scheme: "staged", direction: [0, 0, 0],
+        shape: "default", layers: "constant", layerCount: 0, law: "parabolic", scheme: "staged", transitionLayers: 0,
+        direction: [0, 0, 0],
       });
     }
     this.render();
@@ -114,7 +116,7 @@ export class ControlList {
         <label>zone</label>${select("shape")}
         <label>layers</label><span>${select("layers")} <input data-field="layerCount" type="number" min="0" step="1" value="${c.layerCount}" style="width:48px" title="layer count (0: as many as fit)"></span>
         <label>law</label>${select("law")}
-        <label>transition</label>${select("scheme")}
+        <label>transition</label><span>${select("scheme")} <input data-field="transitionLayers" type="number" min="0" max="10" step="1" value="${c.transitionLayers ?? 0}" style="width:48px" title="transition rows of the chamber beyond R (0-10; face points only)"></span>
         <label>direction</label><input data-field="direction" value="${c.direction.map(fmt).join(", ")}" title="quad direction dx, dy, dz (0, 0, 0: the face's own)">
       </div>
       <div class="control-error"></div>`;
@@ -125,7 +127,7 @@ export class ControlList {
       const raw = ev.target.value;
       let value = raw;
       if (field === "size" || field === "radius") value = Number(raw);
-      else if (field === "layerCount") value = Math.max(0, Math.round(Number(raw)));
+      else if (field === "layerCount" || field === "transitionLayers") value = Math.max(0, Math.round(Number(raw)));
       else if (field === "location" || field === "direction") {
         value = parseVec(raw);
         if (!value) {

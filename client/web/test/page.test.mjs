@@ -158,6 +158,23 @@ test("geometric sizing reaches the request: a min size of -1 is refused naming s
   assert.equal(await page.textContent('.field-error[data-field="sizing.min_size"]'), "");
 });
 
+test("transition rows: 2 on the face point reach the request and widen the chamber", async () => {
+  await settle(page, () => page.click("#mesh"));
+  const before = (await pageSummary()).chamber;
+  const rows = '.control[data-index="0"] input[data-field="transitionLayers"]';
+  assert.equal(await page.inputValue(rows), "0");
+  await page.fill(rows, "2");
+  await settle(page, () => page.press(rows, "Enter"));
+  await settle(page, () => page.click("#mesh"));
+  const after = await pageSummary();
+  assert.equal(after.inverted, 0);
+  assert.ok(after.chamber > before, `chamber elements ${after.chamber} with 2 rows, ${before} without`);
+  const request = JSON.parse(readFileSync(await download("#dl-request", "rows.request.json"), "utf8"));
+  assert.equal(request.sizing.localControls[0].transitionLayers, 2);
+  await settle(page, () => page.click("#undo"));
+  assert.equal(await page.inputValue(rows), "0");
+});
+
 // Faces as plain arrays, to compare across page states.
 const faceArrays = () =>
   page.evaluate(() =>
