@@ -62,12 +62,37 @@ void trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec
   }
 }
 
+// Transition rows about a boundary source (triangle faces): each side goes
+// on along its loop for as many nodes as rows (the boundary's spacing
+// beyond R, which the control's law grades), while both stay nearly
+// straight; a row ends at the farther of the two sides' nodes. Sides
+// trimmed at a turn inside R get none.
+void extend_sides(LocalChamber& c, const LoopSegment& seg, int p, int loop_size, int first, int rows,
+                  const std::vector<Vec2>& points) {
+  const int n = static_cast<int>(seg.nodes.size());
+  if (rows <= 0 || n + 2 * rows >= loop_size) return;
+  if (static_cast<int>(c.side_b.size()) != n - 1 - p || static_cast<int>(c.side_a.size()) != p) return;
+  const Vec2 da = points[c.side_a[0]] - c.source, db = points[c.side_b[0]] - c.source;
+  const double limit = std::cos(kSideTurnDeg * M_PI / 180);
+  auto straight = [&](const Vec2& first_dir, int point) {
+    const Vec2 d = points[point] - c.source;
+    return first_dir.dot(d) >= limit * first_dir.norm() * d.norm();
+  };
+  for (int j = 1; j <= rows; ++j) {
+    const int pb = first + (seg.nodes.back() + j) % loop_size;
+    const int pa = first + (seg.nodes.front() - j + loop_size) % loop_size;
+    if (!straight(db, pb) || !straight(da, pa)) break;
+    c.side_b.push_back(pb), c.side_a.push_back(pa);
+    c.transition_radii.push_back(std::max((points[pa] - c.source).norm(), (points[pb] - c.source).norm()));
+  }
+}
+
 // The chambers of the loop segments, in the face chart at their own size.
 std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segments,
                                            const std::vector<std::vector<LoopNode>>& loops,
                                            const std::vector<int>& first_point, const VirtualGeometry& vg,
                                            const std::vector<LocalControl>& controls, const FaceChart& chart,
-                                           const std::vector<Vec2>& points) {
+                                           const std::vector<Vec2>& points, bool triangles) {
   std::vector<LocalChamber> out;
   for (const LoopSegment& seg : segments) {
     const LocalControl& control = controls[seg.control];
@@ -96,6 +121,8 @@ std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segme
     trim_side(c.side_a, c.source, points);
     trim_side(c.side_b, c.source, points);
     if (c.side_a.empty() || c.side_b.empty()) continue;
+    if (!seg.whole_loop && triangles)
+      extend_sides(c, seg, p, static_cast<int>(loop.size()), first_point[seg.loop], control.transition_layers, points);
     out.push_back(std::move(c));
   }
   return out;
@@ -185,7 +212,8 @@ std::vector<LocalChamber> face_chambers(int face_index, const std::vector<std::v
   for (const auto& loop : loops) first_point.push_back(next), next += static_cast<int>(loop.size());
   const auto segments = find_loop_segments(face_index, loops, boundary, vg, sizing.local_controls);
   std::vector<LocalChamber> chambers =
-      segment_chambers(segments, loops, first_point, vg, sizing.local_controls, chart, points);
+      segment_chambers(segments, loops, first_point, vg, sizing.local_controls, chart, points,
+                       sizing.element_type == ElementType::kTriangle);
   const double principal = principal_direction(loops, first_point, points);
   for (LocalChamber& c : chambers) {
     finish_chamber(c, sizing, principal);

@@ -36,7 +36,8 @@ struct LocalChamber {
   // Transition rows beyond R (LocalControl::transition_layers): the radii
   // of their outer fronts, increasing, each row at most beta times as thick
   // as the one before (at the control's law's spacing there); the zone
-  // reaches the last. Face points only (prepare_surface).
+  // reaches the last. About a boundary source (triangle faces) the sides
+  // carry the boundary's next nodes out to it.
   std::vector<double> transition_radii;
   double zone_radius() const { return transition_radii.empty() ? radius : transition_radii.back(); }
   int transition_rows() const { return static_cast<int>(transition_radii.size()); }

@@ -41,14 +41,15 @@ absl::Status check_implemented(const SizingRequest& sizing) {
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const LocalControl& c = sizing.local_controls[i];
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
-    // Transition rows about a boundary source would take the boundary's next
-    // nodes as their sides, and those follow the edge's law beyond R, whose
-    // spacing grows up to beta per node (beta^2 per row of quad cells); the
-    // longer segments beyond also keep the rows' boundary cells out.
-    if (c.transition_layers > 0 && c.kind != SourceKind::kFacePoint)
+    // Transition rows about a boundary source take the boundary's next nodes
+    // as their sides, spaced by the edge's law beyond R: up to beta per node,
+    // one row each in a triangle face, but beta^2 per row of quad cells (two
+    // nodes each), and the longer segments beyond keep the rows' boundary
+    // cells out.
+    if (c.transition_layers > 0 && c.kind != SourceKind::kFacePoint && sizing.element_type == ElementType::kQuad)
       return absl::UnimplementedError(absl::StrFormat(
-          "%s.transition_layers: transition rows are built about face points only; at vertex and edge sources "
-          "the boundary's spacing beyond R sets the transition",
+          "%s.transition_layers: quad chambers take transition rows about face points only; at vertex and edge "
+          "sources the boundary's spacing beyond R sets the transition (rows are built there in triangle faces)",
           path));
     // Graded quad chambers are polar rings, which fit layers that thicken
     // about as fast as their radius. Right triangles are the halves of

@@ -67,7 +67,7 @@ def test_quads_with_a_face_point_chamber(server):
     assert mesh.quality.summary["min_scaled_jacobian"] > 0.3
 
 
-def test_transition_rows_widen_a_quad_box_and_are_refused_at_an_edge(server):
+def test_transition_rows_widen_a_quad_box_and_are_refused_at_a_quad_edge(server):
     surface = bc.Surface.from_file(data("plate.msh"))
     with bc.Client(server.target) as client:
         box = lambda rows: client.mesh(surface, global_size=8.0, element="quad",  # noqa: E731
@@ -75,8 +75,8 @@ def test_transition_rows_widen_a_quad_box_and_are_refused_at_an_edge(server):
                                                               transition_layers=rows)])
         assert [int(box(rows).zones.sum()) for rows in (0, 1)] == [400, 576]  # 20 x 20 quads, then 24 x 24
         with pytest.raises(bc.Unimplemented) as e:
-            client.mesh(surface, global_size=8.0, controls=[bc.EdgePoint((50, 0, 0), size=0.5, radius=5.0,
-                                                                         transition_layers=1)])
+            client.mesh(surface, global_size=8.0, element="quad",
+                        controls=[bc.EdgePoint((50, 0, 0), size=0.5, radius=5.0, transition_layers=1)])
         assert e.value.field == "sizing.local_controls[0].transition_layers"
 
 

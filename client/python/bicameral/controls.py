@@ -14,7 +14,7 @@ direction (x, y, z) for quads, layers "constant" | "ramp" | "sinusoidal" |
 "immediate", triangle_shape "equilateral" | "right", end_size (the size at R:
 a linear size function across the chamber), ref (a face id for FacePoint,
 an input node index for Vertex), transition_layers (rows of the chamber
-beyond R, 0 to 10; face points only).
+beyond R, 0 to 10; not at vertex and edge sources in quad faces).
 """
 
 from dataclasses import dataclass, field

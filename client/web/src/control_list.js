@@ -116,7 +116,7 @@ export class ControlList {
         <label>zone</label>${select("shape")}
         <label>layers</label><span>${select("layers")} <input data-field="layerCount" type="number" min="0" step="1" value="${c.layerCount}" style="width:48px" title="layer count (0: as many as fit)"></span>
         <label>law</label>${select("law")}
-        <label>transition</label><span>${select("scheme")} <input data-field="transitionLayers" type="number" min="0" max="10" step="1" value="${c.transitionLayers ?? 0}" style="width:48px" title="transition rows of the chamber beyond R (0-10; face points only)"></span>
+        <label>transition</label><span>${select("scheme")} <input data-field="transitionLayers" type="number" min="0" max="10" step="1" value="${c.transitionLayers ?? 0}" style="width:48px" title="transition rows of the chamber beyond R (0-10; not at vertices and edges in quad faces)"></span>
         <label>direction</label><input data-field="direction" value="${c.direction.map(fmt).join(", ")}" title="quad direction dx, dy, dz (0, 0, 0: the face's own)">
       </div>
       <div class="control-error"></div>`;

@@ -143,9 +143,48 @@ TEST(TransitionRows, TriangleChambersKeepTheirShareAndReachPastR) {
   }
 }
 
-// Not built: rows at vertex and edge sources (the boundary's spacing beyond
-// R sets the transition there), and about graded quad chambers (polar rings).
-TEST(TransitionRows, BoundarySourcesAndGradedQuadsAreUnimplementedNamingTheField) {
+// About a boundary source in a triangle face the rows' sides are the
+// boundary's next nodes beyond R (the edge law's spacing, graded by beta):
+// the lattice at an edge point stays all equilateral, Fibonacci layers keep
+// their share, and each row adds elements and reach.
+TEST(TransitionRows, BoundarySourcesInTriangleFacesTakeTheBoundarysNextNodes) {
+  struct Case {
+    const char* name;
+    LocalControl control;
+    double share;
+  };
+  LocalControl lattice = control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 5);
+  LocalControl fibonacci = control(SourceKind::kEdgePoint, {50, 0, 0}, 0.5, 10);
+  fibonacci.layer_function = LayerFunction::kFibonacci, fibonacci.layer_count = 6;
+  LocalControl corner = control(SourceKind::kFaceVertex, {100, 0, 0}, 0.5, 5);
+  for (const Case& k : {Case{"lattice at an edge point", lattice, 1.0}, Case{"fibonacci:6 at an edge point", fibonacci, 0.95},
+                        Case{"lattice at a 90-degree corner", corner, 0.95}}) {
+    std::size_t elements = 0;
+    double reach = 0;
+    for (int rows : {0, 1, 2}) {
+      LocalControl c = k.control;
+      c.transition_layers = rows;
+      auto m = testing::run(testing::sample("plate.msh"), 8.0, {c});
+      ASSERT_EQ(m.faces.size(), 1u);
+      const FaceMesh& f = m.faces[0].mesh;
+      EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+      const auto s = testing::chamber_stats(f, c.location, [](const Vec3&) { return 0.5; });
+      std::printf("[transition rows] triangles, %s, %d rows: %s, rim ratio %.3f, face min angle %.2f\n", k.name, rows,
+                  testing::describe(s).c_str(), rim_ratio(f), m.faces[0].quality.triangle.min_angle_deg.min);
+      EXPECT_GE(s.share_50, k.share) << k.name << ", " << rows << " rows";
+      if (rows > 0) {
+        EXPECT_GT(s.elements, elements) << k.name << ", " << rows << " rows";
+        EXPECT_GT(s.reach, reach + 0.4) << k.name << ", " << rows << " rows";
+      }
+      elements = s.elements, reach = s.reach;
+    }
+  }
+}
+
+// Not built: rows about vertex and edge sources in quad faces (a row of
+// cells spans two boundary nodes, graded beta^2), and about graded quad
+// chambers (polar rings).
+TEST(TransitionRows, QuadBoundarySourcesAndGradedQuadsAreUnimplementedNamingTheField) {
   SizingRequest sizing;
   sizing.global_size = 8;
   sizing.element_type = ElementType::kQuad;
@@ -154,17 +193,14 @@ TEST(TransitionRows, BoundarySourcesAndGradedQuadsAreUnimplementedNamingTheField
   LocalControl graded = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
   graded.layer_function = LayerFunction::kFibonacci;
   graded.transition_layers = 1;
-  for (ElementType type : {ElementType::kTriangle, ElementType::kQuad})
-    for (bool is_graded : {false, true}) {
-      if (type == ElementType::kTriangle && is_graded) continue;  // graded triangle chambers take rows
-      sizing.element_type = type;
-      sizing.local_controls = {is_graded ? graded : edge};
-      auto p = prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{});
-      ASSERT_FALSE(p.ok());
-      EXPECT_EQ(p.status().code(), absl::StatusCode::kUnimplemented);
-      EXPECT_NE(p.status().message().find("sizing.local_controls[0].transition_layers"), std::string::npos)
-          << p.status();
-    }
+  for (const LocalControl& c : {edge, graded}) {
+    sizing.local_controls = {c};
+    auto p = prepare_surface(testing::sample("plate.msh"), sizing, {}, PipelineLimits{});
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.status().code(), absl::StatusCode::kUnimplemented);
+    EXPECT_NE(p.status().message().find("sizing.local_controls[0].transition_layers"), std::string::npos)
+        << p.status();
+  }
 }
 
 }  // namespace
