@@ -12,9 +12,6 @@
 namespace bicameral {
 namespace {
 
-// Pair groups: 0 is the residual's, each chamber layer has its own above it.
-constexpr int kLayersPerChamberGroup = 4096;
-
 // Whether q lies inside the loop, by its winding number (exact side tests).
 bool inside_loop(const PlanarDomain& d, const std::vector<int>& loop, const Vec2& q) {
   int w = 0;

@@ -17,6 +17,10 @@
 
 namespace bicameral {
 
+// Pair groups: 0 is the residual's, each chamber layer has its own above it
+// (1 + chamber index * kLayersPerChamberGroup + layer).
+inline constexpr int kLayersPerChamberGroup = 4096;
+
 struct LaidChambers {
   // The face's points first (the loops' nodes, in order), then the chamber
   // nodes; the chamber triangles (zone kChamber), a pair group per chamber

@@ -3,6 +3,7 @@
 # then smoothing (core/smooth).
 add_library(bicameral_front STATIC
   constrained_delaunay.cpp
+  delaunay_flips.cpp
   frontal_insertion.cpp
   mesh_planar_domain.cpp
   refine_shapes.cpp

@@ -67,6 +67,11 @@ struct MeshOptions {
   bool discretize_only = false;  // prepare the surface, mesh no face
   bool include_surface = false;  // the client wants the surface as read back
   double feature_angle_deg = 30.0;
+  // A face estimated above this many triangles is meshed in pieces, in
+  // parallel (core/pipeline/face_pieces.h). Not a request option: the
+  // default suits any thread count (the pieces never depend on it); tests
+  // lower it to cut small faces.
+  double max_piece_elements = 100000;
 };
 
 }  // namespace bicameral

@@ -18,6 +18,8 @@
 #include "core/mesh/status_macros.h"
 #include "core/pipeline/face_checks.h"
 #include "core/pipeline/face_loops.h"
+#include "core/pipeline/face_pieces.h"
+#include "core/pipeline/mesh_pieces.h"
 #include "core/quad/coarse_loops.h"
 #include "core/quad/mesh_quad_domain.h"
 #include "core/quality/measure_quality.h"
@@ -101,6 +103,44 @@ void measure_into(const PreparedSurface& prepared, const TopoFace& face, const F
   }
 }
 
+// The request's field with the geometric sizes underneath (null: none), for
+// the pieces' estimate and their chords.
+class SmallerSizeField2 final : public SizeField2 {
+ public:
+  SmallerSizeField2(const SizeField2& a, const SizeField2* b) : a_(a), b_(b) {}
+  double size_at(const Vec2& p) const override {
+    const double h = a_.size_at(p);
+    return b_ != nullptr ? std::min(h, b_->size_at(p)) : h;
+  }
+
+ private:
+  const SizeField2& a_;
+  const SizeField2* b_;
+};
+
+// Chambers and residual of one face, or of one piece of it (face_pieces.h):
+// its zoned mesh over its own points (loop nodes, embedded points) first.
+absl::StatusOr<ZonedMesh2> mesh_chambers_and_residual(const PreparedSurface& prepared, const TopoFace& face,
+                                                      const FaceChart& chart, const FaceLoops& loops,
+                                                      const std::vector<LocalChamber>& chambers,
+                                                      const ResidualSizing& residual, const FrontOptions& front,
+                                                      const CancelToken* cancel) {
+  const PlanarDomain boundary = loops.boundary();
+  LaidChambers laid;
+  if (chambers.empty()) {
+    laid = without_chambers(loops);
+  } else {
+    BICAMERAL_ASSIGN_OR_RETURN(const auto own,
+                               chamber_charts(prepared.surface, face, chart, chambers, boundary.points, cancel));
+    auto l = lay_chambers(boundary, chambers, chart, own, cancel);
+    if (!l.ok()) return on_face(face, l.status());
+    laid = *std::move(l);
+  }
+  if (absl::Status s = mesh_residual(laid.residual, residual, front, cancel, laid.mesh); !s.ok())
+    return on_face(face, s);
+  return std::move(laid.mesh);
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -140,21 +180,10 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   const PlanarDomain boundary = loops.boundary();
   BICAMERAL_RETURN_IF_ERROR(poll(cancel));
 
-  // Chamber I.
+  // Chamber I, then chamber II (the residual H-shock field, in triangle
+  // units), on the whole face or, for a large one, on each of its pieces.
   const std::vector<LocalChamber> chambers =
       face_chambers(face_index, mesh_loops, prepared.boundary, vg, sizing, *chart, boundary.points);
-  LaidChambers laid;
-  if (chambers.empty()) {
-    laid = without_chambers(loops);
-  } else {
-    BICAMERAL_ASSIGN_OR_RETURN(const auto own,
-                               chamber_charts(prepared.surface, face, *chart, chambers, boundary.points, cancel));
-    auto l = lay_chambers(boundary, chambers, *chart, own, cancel);
-    if (!l.ok()) return on_face(face, l.status());
-    laid = *std::move(l);
-  }
-
-  // Chamber II: the residual H-shock field, in triangle units.
   const ChartSizeField2 target(prepared.target_size_field(), *chart);
   const ScaledSizeField2 analytic(target, triangle_size_factor(sizing.element_type));
   const std::unique_ptr<NodeSizeField2> geometric =
@@ -164,8 +193,24 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? kFrontSmoothingPasses : 0;
   if (quads) front = right_angled_front(front);
-  ZonedMesh2& zoned = laid.mesh;
-  if (absl::Status s = mesh_residual(laid.residual, residual, front, cancel, zoned); !s.ok()) return on_face(face, s);
+  const MeshPart mesh_part = [&](const FaceLoops& part, const std::vector<LocalChamber>& part_chambers) {
+    return mesh_chambers_and_residual(prepared, face, *chart, part, part_chambers, residual, front, cancel);
+  };
+  const MeshDomains mesh_domains = [&](const std::vector<ResidualDomain>& domains, ZonedMesh2& out) {
+    return mesh_residual(domains, residual, front, cancel, out);
+  };
+  SplitOptions split;
+  split.max_piece_elements = prepared.options.max_piece_elements;
+  const SmallerSizeField2 piece_sizes(analytic, geometric.get());
+  BICAMERAL_ASSIGN_OR_RETURN(const FacePieces pieces, split_face(loops, chambers, piece_sizes, residual.cap(),
+                                                                  residual.gradient(), split, cancel));
+  absl::StatusOr<ZonedMesh2> meshed =
+      pieces.pieces.empty()
+          ? mesh_part(loops, chambers)
+          : mesh_pieces(loops, pieces, mesh_part, mesh_domains, front.right_angled() ? 0 : front.smoothing_passes,
+                        cancel);
+  if (!meshed.ok()) return meshed.status();
+  ZonedMesh2& zoned = *meshed;
   BICAMERAL_RETURN_IF_ERROR(poll(cancel));
 
   // Quads, then back to 3D.

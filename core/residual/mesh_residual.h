@@ -4,6 +4,7 @@
 // H-shock size field (residual_size_field.h), appended to the face's mesh.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -33,6 +34,10 @@ class ResidualSizing {
   // The field of one domain, from its loops' spacing (a node no loop uses
   // takes the analytic size).
   absl::StatusOr<ResidualSizeField> field_for(const PlanarDomain& d) const;
+
+  double cap() const { return cap_; }
+  // ln(beta): how fast the field may rise with distance.
+  double gradient() const { return std::log(beta_); }
 
  private:
   const SizeField2& analytic_;
