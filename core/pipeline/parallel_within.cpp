@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 namespace bicameral {
 
@@ -25,11 +26,15 @@ void parallel_within(int count, const std::function<void(int)>& body) {
     });
   for (std::thread& t : pool) t.join();
 #else
-  tbb::parallel_for(tbb::blocked_range<int>(0, count, 1),
-                    [&](const tbb::blocked_range<int>& range) {
-                      for (int i = range.begin(); i < range.end(); ++i) body(i);
-                    },
-                    tbb::simple_partitioner());
+  // Isolated: while it waits for the pieces, the face job's thread takes
+  // only this loop's items, never another face job queued in the arena.
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, count, 1),
+                      [&](const tbb::blocked_range<int>& range) {
+                        for (int i = range.begin(); i < range.end(); ++i) body(i);
+                      },
+                      tbb::simple_partitioner());
+  });
 #endif
 }
 
