@@ -43,7 +43,7 @@ std::uint64_t global_digest(const PreparedSurface& p) {
   bool layered = false;
   for (const LocalControl& c : s.local_controls) {
     largest = std::max({largest, c.local_size, c.chamber_end_size});
-    layered = layered || has_layers(c);
+    layered = layered || has_layers(c, s.element_type);
   }
   d.add(largest), d.add(layered);
   d.add_all(p.surface.nodes);
