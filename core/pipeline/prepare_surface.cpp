@@ -161,13 +161,13 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
                                                                       const CancelToken* cancel, const FaceJob* job) {
   SurfaceLimits surface_limits;
   surface_limits.max_triangles = limits.max_input_triangles;
-  BICAMERAL_RETURN_IF_ERROR(validate_surface(surface, surface_limits));
+  BICAMERAL_RETURN_IF_ERROR(validate_surface(surface, surface_limits, cancel));
   BICAMERAL_RETURN_IF_ERROR(validate_sizing(sizing));
 
   auto prepared = std::make_shared<PreparedSurface>();
   TopologyOptions topology_options;
   topology_options.feature_angle_deg = options.feature_angle_deg;
-  BICAMERAL_ASSIGN_OR_RETURN(prepared->topology, build_topology(surface, topology_options));
+  BICAMERAL_ASSIGN_OR_RETURN(prepared->topology, build_topology(surface, topology_options, cancel));
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
 
   BICAMERAL_ASSIGN_OR_RETURN(const std::vector<Polyline3> lines, edge_polylines(surface, prepared->topology));
@@ -177,6 +177,7 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   BICAMERAL_RETURN_IF_ERROR(check_implemented(sizing));
   BICAMERAL_ASSIGN_OR_RETURN(prepared->virtual_geometry,
                              build_virtual_geometry(surface, prepared->topology, lines, sizing));
+  if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   VirtualGeometry& vg = prepared->virtual_geometry;
   GeometricSizeOptions geometric;
   geometric.curvature_segments = sizing.curvature_segments;
@@ -206,6 +207,7 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   // A corner too sharp to mesh fails here, before any work.
   BICAMERAL_RETURN_IF_ERROR(check_face_corners(
       surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh));
+  if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   // discretize_only estimates what meshing every face would make.
   prepared->estimated_elements =
       estimate_elements(surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh,

@@ -234,17 +234,24 @@ absl::Status build_face_loops(const Surface& s, const std::vector<FeatureSegment
 
 }  // namespace
 
-absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options) {
+absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options,
+                                        const CancelToken* cancel) {
+  // Each stage is O(n) or a sort: polled between them.
+  const auto poll = [&] { return cancel != nullptr ? cancel->check() : absl::OkStatus(); };
   Topology topo;
   const TriangleAdjacency adj(surface);
+  BICAMERAL_RETURN_IF_ERROR(poll());
   std::vector<int> face_ids;
   topo.triangle_face = assign_faces(surface, adj, options, &face_ids);
+  BICAMERAL_RETURN_IF_ERROR(poll());
   topo.faces.resize(face_ids.size());
   for (std::size_t f = 0; f < face_ids.size(); ++f) topo.faces[f].id = face_ids[f];
   for (std::size_t t = 0; t < topo.triangle_face.size(); ++t)
     topo.faces[topo.triangle_face[t]].triangles.push_back(static_cast<int>(t));
 
+  BICAMERAL_RETURN_IF_ERROR(poll());
   const std::vector<FeatureSegment> segs = feature_segments(adj, topo.triangle_face);
+  BICAMERAL_RETURN_IF_ERROR(poll());
   std::vector<std::vector<int>> node_segs(surface.nodes.size());
   for (std::size_t i = 0; i < segs.size(); ++i) {
     node_segs[segs[i].a].push_back(static_cast<int>(i));
@@ -255,7 +262,9 @@ absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOp
   for (std::size_t n = 0; n < is_vertex.size(); ++n)
     if (node_segs[n].empty()) is_vertex[n] = false;
   std::vector<int> seg_edge;
+  BICAMERAL_RETURN_IF_ERROR(poll());
   chain_edges(segs, node_segs, is_vertex, topo, seg_edge);
+  BICAMERAL_RETURN_IF_ERROR(poll());
   BICAMERAL_RETURN_IF_ERROR(build_face_loops(surface, segs, seg_edge, topo));
   return topo;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/mesh/cancel.h"
 #include "core/mesh/surface.h"
 
 namespace bicameral {
@@ -64,7 +65,9 @@ struct TopologyOptions {
 
 // Builds the topology of a validated surface.
 // @return FailedPrecondition when a face boundary is not a set of simple
-//         loops (a face pinched at a node).
-absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options);
+//         loops (a face pinched at a node); the status of `cancel` (polled
+//         between stages, may be null).
+absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options,
+                                        const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

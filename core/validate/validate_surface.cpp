@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <cmath>
 #include <numeric>
 #include <tuple>
@@ -14,6 +15,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/sort_polling.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -86,7 +88,12 @@ absl::Status check_shape(const Surface& s, std::size_t t) {
   return absl::OkStatus();
 }
 
-absl::Status check_triangles(const Surface& s) {
+// Every 65536th item: the token's status (cancel may be null).
+absl::Status poll(const CancelToken* cancel, std::size_t i) {
+  return cancel != nullptr && (i & 65535) == 65535 ? cancel->check() : absl::OkStatus();
+}
+
+absl::Status check_triangles(const Surface& s, const CancelToken* cancel) {
   const std::size_t n = s.nodes.size();
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
     const auto& v = s.triangles[t];
@@ -105,18 +112,22 @@ absl::Status check_triangles(const Surface& s) {
       return absl::InvalidArgumentError(absl::StrCat("surface.face_ids[", t, "] = ", s.face_ids[t], " is below 1"));
     }
   }
-  for (std::size_t t = 0; t < s.triangles.size(); ++t) BICAMERAL_RETURN_IF_ERROR(check_shape(s, t));
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    BICAMERAL_RETURN_IF_ERROR(poll(cancel, t));
+    BICAMERAL_RETURN_IF_ERROR(check_shape(s, t));
+  }
   return absl::OkStatus();
 }
 
-absl::Status check_duplicates(const Surface& s) {
+absl::Status check_duplicates(const Surface& s, const CancelToken* cancel) {
   std::vector<std::pair<std::array<int, 3>, int>> keys(s.triangles.size());
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    BICAMERAL_RETURN_IF_ERROR(poll(cancel, t));
     std::array<int, 3> v = s.triangles[t];
     std::sort(v.begin(), v.end());
     keys[t] = {v, static_cast<int>(t)};
   }
-  std::sort(keys.begin(), keys.end());
+  BICAMERAL_RETURN_IF_ERROR(sort_polling(keys.begin(), keys.end(), std::less<>(), cancel));
   for (std::size_t k = 1; k < keys.size(); ++k) {
     if (keys[k].first == keys[k - 1].first) {
       return absl::InvalidArgumentError(absl::StrCat(tri(keys[k].second), " has the same nodes as ",
@@ -154,7 +165,7 @@ absl::Status check_edge_group(const Surface& s, const std::vector<EdgeUse>& e, s
   return absl::OkStatus();
 }
 
-absl::Status check_edges(const Surface& s) {
+absl::Status check_edges(const Surface& s, const CancelToken* cancel) {
   std::vector<EdgeUse> edges;
   edges.reserve(3 * s.triangles.size());
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {
@@ -164,7 +175,7 @@ absl::Status check_edges(const Surface& s) {
       edges.push_back({face, std::min(a, b), std::max(a, b), static_cast<int>(t), a < b});
     }
   }
-  std::sort(edges.begin(), edges.end());
+  BICAMERAL_RETURN_IF_ERROR(sort_polling(edges.begin(), edges.end(), std::less<>(), cancel));
   std::size_t begin = 0;
   for (std::size_t k = 1; k <= edges.size(); ++k) {
     const bool same = k < edges.size() && edges[k].face == edges[begin].face && edges[k].lo == edges[begin].lo &&
@@ -176,7 +187,7 @@ absl::Status check_edges(const Surface& s) {
   return absl::OkStatus();
 }
 
-absl::Status check_coincident_nodes(const Surface& s) {
+absl::Status check_coincident_nodes(const Surface& s, const CancelToken* cancel) {
   std::vector<int> used;
   std::vector<bool> is_used(s.nodes.size(), false);
   for (const auto& t : s.triangles) {
@@ -186,7 +197,8 @@ absl::Status check_coincident_nodes(const Surface& s) {
     if (is_used[i]) used.push_back(static_cast<int>(i));
   }
   const auto key = [&](int i) { return std::make_tuple(s.nodes[i].x(), s.nodes[i].y(), s.nodes[i].z(), i); };
-  std::sort(used.begin(), used.end(), [&](int a, int b) { return key(a) < key(b); });
+  BICAMERAL_RETURN_IF_ERROR(
+      sort_polling(used.begin(), used.end(), [&](int a, int b) { return key(a) < key(b); }, cancel));
   for (std::size_t k = 1; k < used.size(); ++k) {
     const Vec3& p = s.nodes[used[k]];
     if (p == s.nodes[used[k - 1]]) {
@@ -199,13 +211,13 @@ absl::Status check_coincident_nodes(const Surface& s) {
 
 }  // namespace
 
-absl::Status validate_surface(const Surface& s, const SurfaceLimits& limits) {
+absl::Status validate_surface(const Surface& s, const SurfaceLimits& limits, const CancelToken* cancel) {
   BICAMERAL_RETURN_IF_ERROR(check_sizes(s, limits));
   BICAMERAL_RETURN_IF_ERROR(check_nodes_and_hints(s));
-  BICAMERAL_RETURN_IF_ERROR(check_triangles(s));
-  BICAMERAL_RETURN_IF_ERROR(check_duplicates(s));
-  BICAMERAL_RETURN_IF_ERROR(check_edges(s));
-  return check_coincident_nodes(s);
+  BICAMERAL_RETURN_IF_ERROR(check_triangles(s, cancel));
+  BICAMERAL_RETURN_IF_ERROR(check_duplicates(s, cancel));
+  BICAMERAL_RETURN_IF_ERROR(check_edges(s, cancel));
+  return check_coincident_nodes(s, cancel);
 }
 
 }  // namespace bicameral

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "absl/status/status.h"
+#include "core/mesh/cancel.h"
 #include "core/mesh/surface.h"
 
 namespace bicameral {
@@ -37,7 +38,7 @@ struct SurfaceLimits {
 //     * two used nodes with exactly the same coordinates.
 // Without face ids the whole surface counts as one face for orientation,
 // but 3+ triangles on an edge are accepted (faces are not known yet).
-// O(n log n) time.
-absl::Status validate_surface(const Surface& s, const SurfaceLimits& limits);
+// O(n log n) time; polls `cancel` (may be null) and returns its status.
+absl::Status validate_surface(const Surface& s, const SurfaceLimits& limits, const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral
