@@ -32,7 +32,8 @@ std::vector<int> min_segments_per_edge(const Topology& topology, bool even) {
 // the node on each virtual vertex.
 absl::StatusOr<std::vector<double>> place_edge_nodes(double length, const EdgeSizeProfile& profile,
                                                      int min_segments, bool even, int max_segments,
-                                                     std::vector<std::size_t>& virtual_nodes) {
+                                                     std::vector<std::size_t>& virtual_nodes,
+                                                     const CancelToken* cancel) {
   const std::vector<double> cuts = sub_edge_cuts(length, profile);
   const int pieces = static_cast<int>(cuts.size()) - 1;
   std::vector<double> arc = {0.0};
@@ -43,6 +44,7 @@ absl::StatusOr<std::vector<double>> place_edge_nodes(double length, const EdgeSi
     // Spread the edge's minimum over its pieces.
     opt.min_segments = std::max(1, (min_segments + pieces - 1) / pieces);
     opt.max_segments = max_segments;
+    opt.cancel = cancel;
     for (double k : profile.kinks)
       if (k > a && k < b) opt.breakpoints.push_back(k - a);
     BICAMERAL_ASSIGN_OR_RETURN(std::vector<double> local,
@@ -87,7 +89,7 @@ absl::StatusOr<BoundaryDiscretization> discretize_boundary(const Surface& surfac
           absl::StrFormat("the boundary needs more than %d nodes (the node limit)", options.max_nodes));
     EdgeDiscretization& d = out.edges[e];
     auto arc = place_edge_nodes(line.length(), profiles[e], min_segments[e], options.even_segments, budget,
-                                d.virtual_vertex_nodes);
+                                d.virtual_vertex_nodes, cancel);
     if (!arc.ok())
       return absl::Status(arc.status().code(), absl::StrFormat("edge %d: %s", e, arc.status().message()));
     d.arc = std::move(*arc);

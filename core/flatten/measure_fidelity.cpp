@@ -21,7 +21,13 @@ std::pair<double, double> singular_values(const Eigen::Matrix2d& m) {
   return {q + r, std::abs(q - r)};
 }
 
-void measure_distances(const Surface& surface, const TopoFace& face, const FaceMesh& mesh, ChartFidelity& out) {
+// True once the token has fired, checked every 1024th item (cancel may be null).
+bool stopped(const CancelToken* cancel, std::size_t i) {
+  return cancel != nullptr && (i & 1023) == 0 && !cancel->check().ok();
+}
+
+void measure_distances(const Surface& surface, const TopoFace& face, const FaceMesh& mesh, ChartFidelity& out,
+                       const CancelToken* cancel) {
   // The face's own nodes, renumbered: the grid copies only those.
   std::vector<int> input_nodes;
   for (int t : face.triangles)
@@ -43,7 +49,10 @@ void measure_distances(const Surface& surface, const TopoFace& face, const FaceM
   if (mesh.nodes.empty() || input.empty()) return;
 
   const TriangleGrid3 input_grid(points, std::move(input));
-  for (const Vec3& p : mesh.nodes) out.max_node_distance = std::max(out.max_node_distance, input_grid.nearest(p).distance);
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    if (stopped(cancel, i)) return;
+    out.max_node_distance = std::max(out.max_node_distance, input_grid.nearest(mesh.nodes[i]).distance);
+  }
 
   std::vector<std::array<int, 3>> output;
   const int k = mesh.nodes_per_element();
@@ -54,8 +63,10 @@ void measure_distances(const Surface& surface, const TopoFace& face, const FaceM
   }
   if (!output.empty()) {
     const TriangleGrid3 output_grid(mesh.nodes, std::move(output));
-    for (const Vec3& p : points)
-      out.max_vertex_distance = std::max(out.max_vertex_distance, output_grid.nearest(p).distance);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (stopped(cancel, i)) return;
+      out.max_vertex_distance = std::max(out.max_vertex_distance, output_grid.nearest(points[i]).distance);
+    }
   }
   if (out.bounding_box_diagonal > 0) {
     out.max_node_distance_relative = out.max_node_distance / out.bounding_box_diagonal;
@@ -63,13 +74,15 @@ void measure_distances(const Surface& surface, const TopoFace& face, const FaceM
   }
 }
 
-void measure_distortion(const Surface& surface, const TopoFace& face, const FaceChart& chart, ChartFidelity& out) {
+void measure_distortion(const Surface& surface, const TopoFace& face, const FaceChart& chart, ChartFidelity& out,
+                        const CancelToken* cancel) {
   struct Sample {
     double area3, area2, angle;
   };
   std::vector<Sample> samples;
   double total3 = 0, total2 = 0;
   for (int t : face.triangles) {
+    if (stopped(cancel, out.triangles)) return;
     const auto& tri = surface.triangles[t];
     const Vec3 &a = surface.nodes[tri[0]], &b = surface.nodes[tri[1]], &c = surface.nodes[tri[2]];
     const Vec2 qa = chart.to_2d(a), qb = chart.to_2d(b), qc = chart.to_2d(c);
@@ -106,10 +119,10 @@ void measure_distortion(const Surface& surface, const TopoFace& face, const Face
 }  // namespace
 
 ChartFidelity measure_fidelity(const Surface& surface, const TopoFace& face, const FaceMesh& mesh,
-                               const FaceChart& chart) {
+                               const FaceChart& chart, const CancelToken* cancel) {
   ChartFidelity out;
-  measure_distances(surface, face, mesh, out);
-  measure_distortion(surface, face, chart, out);
+  measure_distances(surface, face, mesh, out, cancel);
+  measure_distortion(surface, face, chart, out, cancel);
   return out;
 }
 

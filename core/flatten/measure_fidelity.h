@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "core/flatten/face_chart.h"
+#include "core/mesh/cancel.h"
 #include "core/mesh/face_mesh.h"
 #include "core/mesh/surface.h"
 #include "core/topology/topology.h"
@@ -48,8 +49,10 @@ struct ChartFidelity {
 // @param[in] mesh     the face's output mesh (triangles, or quads split in two)
 // @param[in] chart    the chart the face was meshed in
 // @return the statistics; zero distances for an empty mesh. O((n + m) log)
-//         with a 3D grid over each triangle set.
+//         with a 3D grid over each triangle set. Polls `cancel` (may be
+//         null): once it has fired the statistics are partial, and the
+//         caller is to check the token.
 ChartFidelity measure_fidelity(const Surface& surface, const TopoFace& face, const FaceMesh& mesh,
-                               const FaceChart& chart);
+                               const FaceChart& chart, const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

@@ -97,7 +97,7 @@ void measure_into(const PreparedSurface& prepared, const TopoFace& face, const F
   if (cancel != nullptr && !cancel->check().ok()) return;
   if (!chart.planar()) {
     result.curved = true;
-    result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, chart);
+    result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, chart, cancel);
   }
 }
 

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/mesh/status_macros.h"
+
 namespace bicameral {
 
 // The better of (a b x c | c d i a) and (b x c d | d i a b).
@@ -89,7 +91,8 @@ bool try_swap(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, 
   return true;
 }
 
-void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double min_angle) {
+absl::Status swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double min_angle,
+                                  const CancelToken* cancel) {
   const int n = static_cast<int>(m.points.size());
   for (int i = 0; i < n; ++i) {
     // A free node with 5 or more quads averages under 72° per corner; a fixed
@@ -115,15 +118,18 @@ void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, QuadInci
         }
       }
       if (q1 < 0) break;
+      if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
       if (!try_swap(m, fixed, inc, q1, q2, i)) break;
     }
   }
+  return absl::OkStatus();
 }
 
 // One try per quad at most: a try re-optimizes six nodes twice, and where
 // most quads are bad (a strip one quad wide) a try per edge costs a hundred
 // times the usual time.
-void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double threshold) {
+absl::Status swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double threshold,
+                            const CancelToken* cancel) {
   std::size_t tries = m.quads.size();
   auto all_fixed = [&](int q) {
     for (int v : m.quads[q])
@@ -143,11 +149,13 @@ void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence&
       if (other < 0 || all_fixed(other)) continue;
       const auto keeps = [&](int v) { return inc.quads[v].size() >= (fixed[v] ? 2u : 4u); };
       if (!keeps(u) || !keeps(x)) continue;
-      if (tries == 0) return;
+      if (tries == 0) return absl::OkStatus();
       --tries;
+      if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
       if (try_swap(m, fixed, inc, q, other, u)) break;
     }
   }
+  return absl::OkStatus();
 }
 
 }  // namespace bicameral

@@ -8,6 +8,8 @@
 
 #include <vector>
 
+#include "absl/status/status.h"
+#include "core/mesh/cancel.h"
 #include "core/quad/quad_incidence.h"
 
 namespace bicameral {
@@ -22,12 +24,16 @@ bool try_swap(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, 
 // 90° corner two quads get 45° each. A swap of two of its quads whose
 // corners there are below min_angle (degrees) takes one quad away from it.
 // Bounded: each node is visited once, with at most 6 swaps.
-void swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double min_angle);
+// Both swap passes poll `cancel` (may be null) before each try and return
+// its status.
+absl::Status swap_crowded_corners(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double min_angle,
+                                  const CancelToken* cancel = nullptr);
 
 // Any quad still below `threshold` in scaled Jacobian: a swap across each of
 // its edges shared with another quad is tried. Chamber quads (all nodes
 // fixed) keep theirs; a free node keeps at least 3 quads. Bounded: one sweep
 // over the quads, and as many tries as there are quads.
-void swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double threshold);
+absl::Status swap_bad_edges(QuadMesh2& m, const std::vector<bool>& fixed, QuadIncidence& inc, double threshold,
+                            const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

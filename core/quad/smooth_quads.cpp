@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
+#include "core/mesh/status_macros.h"
 #include "core/quad/quad_swaps.h"
 
 namespace bicameral {
@@ -40,8 +41,8 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
   std::vector<char> active(n, 1);
   for (int pass = 0; pass < passes; ++pass) {
     if (pass > 0 && (pass == swap_pass || pass == 2 * swap_pass)) {
-      swap_crowded_corners(m, fixed, inc, 50.0);
-      swap_bad_edges(m, fixed, inc, kGoodEnough);
+      BICAMERAL_RETURN_IF_ERROR(swap_crowded_corners(m, fixed, inc, 50.0, cancel));
+      BICAMERAL_RETURN_IF_ERROR(swap_bad_edges(m, fixed, inc, kGoodEnough, cancel));
       link();
       std::fill(active.begin(), active.end(), 1);
     }

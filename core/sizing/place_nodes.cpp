@@ -200,6 +200,9 @@ absl::StatusOr<std::vector<double>> place_nodes(double length, const std::functi
   nodes.push_back(0.0);
   std::size_t leaf = 0;
   for (long long k = 1; k < n; ++k) {
+    if (options.cancel != nullptr && (k & 4095) == 0) {
+      if (absl::Status s = options.cancel->check(); !s.ok()) return s;
+    }
     const double target = total * static_cast<double>(k) / static_cast<double>(n);
     // Targets increase, so the leaf pointer only moves forward.
     while (leaf + 1 < leaves.size() && cumulative[leaf + 1] <= target) ++leaf;

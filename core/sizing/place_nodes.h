@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/mesh/cancel.h"
 
 namespace bicameral {
 
@@ -25,6 +26,8 @@ struct NodePlacementOptions {
   std::vector<double> breakpoints;
   // Budget: more segments than this is ResourceExhausted. >= min_segments.
   int max_segments = 10'000'000;
+  // Polled while nodes are placed (millions on a long edge); may be null.
+  const CancelToken* cancel = nullptr;
 };
 
 // Places nodes on a curve of arc length `length` for the size h(s).

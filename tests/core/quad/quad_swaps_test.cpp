@@ -103,7 +103,7 @@ TEST(QuadSwaps, CrowdedCornersAreOpenedAndTheWorstQuadImproves) {
   ASSERT_EQ(inc.quads[kLastCorner].size(), 2u);
   const double before = worst(k.mesh);
   const int crowded = crowded_corners(k.mesh, k.fixed);
-  swap_crowded_corners(k.mesh, k.fixed, inc, 50.0);
+  ASSERT_TRUE(swap_crowded_corners(k.mesh, k.fixed, inc, 50.0).ok());
   std::printf("[quad swaps] crowded corners %d -> %d, worst SJ %.3f -> %.3f\n", crowded,
               crowded_corners(k.mesh, k.fixed), before, worst(k.mesh));
   EXPECT_EQ(inc.quads[kFirstCorner].size(), 1u);
@@ -140,7 +140,7 @@ TEST(QuadSwaps, BadEdgeSwapsNeverRankTheQuadsWorse) {
   Kites k = diagonal_kites();
   QuadIncidence inc = incidence(k.mesh);
   const double before = worst(k.mesh);
-  swap_bad_edges(k.mesh, k.fixed, inc, 0.8);
+  ASSERT_TRUE(swap_bad_edges(k.mesh, k.fixed, inc, 0.8).ok());
   expect_valid_square(k.mesh);
   EXPECT_GE(worst(k.mesh), before);
 }
