@@ -23,3 +23,8 @@ bicameral_fuzzer(NAME fuzz_validate CORPUS validate LIBS bicameral_validate)
 bicameral_fuzzer(NAME fuzz_mesh_face CORPUS mesh_face LIBS bicameral_pipeline)
 bicameral_fuzzer(NAME fuzz_face_job CORPUS face_job LIBS bicameral_pipeline)
 bicameral_fuzzer(NAME fuzz_curved_face CORPUS curved_face LIBS bicameral_pipeline)
+# The whole request path from raw bytes (parse, convert, prepare, mesh),
+# under a deadline: needs the wire API (BICAMERAL_WITH_API).
+if(TARGET bicameral_api)
+  bicameral_fuzzer(NAME fuzz_request CORPUS request LIBS bicameral_api)
+endif()
