@@ -146,19 +146,30 @@ std::vector<BoundarySegment> face_boundary(const Surface& s, const TopoFace& fac
   return out;
 }
 
-// A uniform grid of cells of side `cell` over segment bounding boxes.
+// A uniform grid of cells of side `cell` over segment bounding boxes. A
+// segment far longer than the cell fills a million cells: the token is
+// polled as cells fill, and status() is its status.
 class SegmentGrid {
  public:
-  SegmentGrid(const Surface& s, const std::vector<BoundarySegment>& segs, double cell) : cell_(cell) {
+  SegmentGrid(const Surface& s, const std::vector<BoundarySegment>& segs, double cell, const CancelToken* cancel)
+      : cell_(cell) {
+    std::size_t filled = 0;
     for (std::size_t i = 0; i < segs.size(); ++i) {
       const Vec3 lo = s.nodes[segs[i].a].cwiseMin(s.nodes[segs[i].b]);
       const Vec3 hi = s.nodes[segs[i].a].cwiseMax(s.nodes[segs[i].b]);
       const auto c0 = key_of(lo), c1 = key_of(hi);
       for (long long x = c0[0]; x <= c1[0]; ++x)
         for (long long y = c0[1]; y <= c1[1]; ++y)
-          for (long long z = c0[2]; z <= c1[2]; ++z) cells_[pack({x, y, z})].push_back(static_cast<int>(i));
+          for (long long z = c0[2]; z <= c1[2]; ++z) {
+            if (cancel != nullptr && (++filled & 65535) == 0) {
+              status_ = cancel->check();
+              if (!status_.ok()) return;
+            }
+            cells_[pack({x, y, z})].push_back(static_cast<int>(i));
+          }
     }
   }
+  const absl::Status& status() const { return status_; }
   template <class Visit>
   void around(const Vec3& p, double radius, Visit&& visit) const {
     const auto c0 = key_of(p - Vec3::Constant(radius)), c1 = key_of(p + Vec3::Constant(radius));
@@ -182,6 +193,7 @@ class SegmentGrid {
   }
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+  absl::Status status_;
 };
 
 // Where each boundary node of a face lies along its loop: the loop and the
@@ -241,7 +253,8 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
     const LoopPlace places = loop_places(s, segs);
     std::unordered_map<int, Vec3> inward;
     for (const BoundarySegment& seg : segs) inward[seg.a] += seg.inward, inward[seg.b] += seg.inward;
-    const SegmentGrid grid(s, segs, cap);
+    const SegmentGrid grid(s, segs, cap, cancel);
+    BICAMERAL_RETURN_IF_ERROR(grid.status());
     std::vector<int> nodes;
     for (const auto& [node, dir] : inward) nodes.push_back(node);
     std::sort(nodes.begin(), nodes.end());
