@@ -102,7 +102,12 @@ bool MesherService::wait_idle(std::chrono::milliseconds bound) {
 
 absl::Status MesherService::cancellation(const grpc::ServerContext& context) const {
   const auto now = std::chrono::system_clock::now();
-  if (context.deadline() <= now) return absl::DeadlineExceededError("the call's deadline passed");
+  // The server's deadline runs from when the headers arrived, the client's
+  // from when it sent them: the client gives up (and cancels) first, by the
+  // transit and scheduling delay. A cancel that close to the deadline is the
+  // deadline's.
+  constexpr auto kDeadlineSkew = std::chrono::milliseconds(200);
+  if (context.deadline() <= now + kDeadlineSkew) return absl::DeadlineExceededError("the call's deadline passed");
   if (stats_.draining && now.time_since_epoch().count() >= cancel_at_)
     return absl::CancelledError("the call was cancelled by the server's shutdown (its --grace_seconds ran out)");
   return absl::CancelledError("the call was cancelled by the client");
