@@ -171,7 +171,9 @@ TEST(Deadline, SigtermEndsALongFaceJobWithinTheGracePeriodAndASecond) {
   testing::ServerProcess server({"--grace_seconds", "2"});
   ASSERT_GT(server.port(), 0);
   std::thread call([&] { mesh(server.address(), flipped_plate_hole(true), 0); });
-  for (int i = 0; i < 500 && stats(server.address()).running_faces() == 0; ++i)
+  // SIGTERM once the face job runs (prepare_surface alone takes 5 s and more
+  // on a loaded machine; a call still in it is not cancelled by the drain).
+  for (int i = 0; i < 3000 && stats(server.address()).running_faces() == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const auto start = Clock::now();
   const int status = server.stop(std::chrono::milliseconds(30000));
