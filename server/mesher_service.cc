@@ -2,8 +2,11 @@
 #include "server/mesher_service.h"
 
 #include <chrono>
+#include <condition_variable>
 #include <deque>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include <grpcpp/support/method_handler.h>
 #include <spdlog/spdlog.h>
@@ -144,6 +147,35 @@ grpc::Status MesherService::mesh_surface(grpc::ServerContext* context, MeshStrea
   return to_grpc_status(status);
 }
 
+absl::StatusOr<std::shared_ptr<const PreparedSurface>> MesherService::prepare_watched(grpc::ServerContext& context,
+                                                                                      CoreRequest& core,
+                                                                                      CancelToken& cancel) {
+  // prepare_surface runs on the handler's thread, which cannot also watch
+  // the call: a watcher passes the client's cancel (and the shutdown's, which
+  // cancels the call when the grace runs out) to the token its stages poll.
+  std::mutex mutex;
+  std::condition_variable done_cv;
+  bool done = false;
+  std::thread watcher([&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!done_cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; }))
+      if (context.IsCancelled()) {
+        cancel.cancel();
+        return;
+      }
+  });
+  auto prepared = prepare_surface(std::move(core.surface), std::move(core.sizing), core.options, limits_.pipeline,
+                                  &cancel, core.face_job ? &*core.face_job : nullptr);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    done = true;
+  }
+  done_cv.notify_one();
+  watcher.join();
+  if (!prepared.ok() && context.IsCancelled()) return cancellation(context);
+  return prepared;
+}
+
 absl::Status MesherService::mesh(grpc::ServerContext* context, MeshStream* stream, std::string* job_id,
                                  std::chrono::steady_clock::time_point start) {
   // Nothing of the message is read until the caller is known and admitted.
@@ -172,9 +204,7 @@ absl::Status MesherService::mesh(grpc::ServerContext* context, MeshStream* strea
 
   auto state = std::make_shared<CallState>(deadline_of(*context), std::move(*ticket));
   const bool face_job = core.face_job.has_value();
-  BICAMERAL_ASSIGN_OR_RETURN(state->prepared,
-                             prepare_surface(std::move(core.surface), std::move(core.sizing), core.options,
-                                             limits_.pipeline, &state->cancel, face_job ? &*core.face_job : nullptr));
+  BICAMERAL_ASSIGN_OR_RETURN(state->prepared, prepare_watched(*context, core, state->cancel));
   const auto& topo = state->prepared->topology;
   const int faces = static_cast<int>(state->prepared->faces_to_mesh.size());
   if (auto st = state->ticket.add_faces(faces); !st.ok()) {

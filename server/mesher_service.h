@@ -25,6 +25,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "api/convert.h"
 #include "api/request_limits.h"
 #include "bicameral/v1/mesher.grpc.pb.h"
 #include "core/pipeline/prepare_surface.h"
@@ -73,6 +74,10 @@ class MesherService final : public v1::Mesher::Service {
   void enqueue_faces(const std::shared_ptr<CallState>& state);
   // Why a cancelled call ended: its deadline, the shutdown or the client.
   absl::Status cancellation(const grpc::ServerContext& context) const;
+  // prepare_surface for the call, stopped by the call's cancel as its face
+  // jobs are (through `cancel`); the cause's status when cancelled.
+  absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_watched(grpc::ServerContext& context,
+                                                                         CoreRequest& core, CancelToken& cancel);
   std::string next_job_id() { return "job-" + std::to_string(next_job_.fetch_add(1)); }
 
   // The face workers: `workers_` TBB worker threads, all of them free to join

@@ -184,6 +184,43 @@ TEST(Deadline, SigtermEndsALongFaceJobWithinTheGracePeriodAndASecond) {
   EXPECT_LE(took, 2.0 + 1.0 * kSlowdown);
 }
 
+TEST(Deadline, AClientCancelStopsACallStillPreparingItsSurface) {
+  testing::ServerProcess server;
+  ASSERT_GT(server.port(), 0);
+  const v1::MeshRequest arm = flipped_plate_hole(true);  // seconds of prepare_surface (1 M edge nodes)
+  auto stub = v1::Mesher::NewStub(channel_to(server.address()));
+  grpc::ClientContext context;
+  grpc::Status status;
+  std::thread call([&] {
+    auto reader = stub->MeshSurface(&context, arm);
+    v1::MeshEvent event;
+    while (reader->Read(&event)) {
+    }
+    status = reader->Finish();
+  });
+  for (int i = 0; i < 1000 && stats(server.address()).active_calls() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const v1::ServerStats admitted = stats(server.address());
+  EXPECT_EQ(admitted.running_faces() + admitted.queued_faces(), 0u) << "not cancelled while preparing";
+  const auto start = Clock::now();
+  context.TryCancel();
+  call.join();
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::CANCELLED);
+  double stopped = -1;
+  while (seconds_since(start) < 30) {
+    const v1::ServerStats s = stats(server.address());
+    if (s.active_calls() == 0 && s.running_faces() + s.queued_faces() == 0) {
+      stopped = seconds_since(start);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::printf("cancelled while preparing: the call's slot was free %.2f s after the cancel\n", stopped);
+  EXPECT_GE(stopped, 0);
+  EXPECT_LE(stopped, 1.0 * kSlowdown);
+  EXPECT_EQ(stats(server.address()).faces_meshed(), 0u);
+}
+
 // A 56 MB request: a surface file of 56 MB (never read: the call must be
 // refused before its bytes are).
 v1::MeshRequest large_request() {
