@@ -273,6 +273,13 @@ absl::StatusOr<ZonedMesh2> mesh_pieces(const FaceLoops& loops, const FacePieces&
   const int count = static_cast<int>(pieces.pieces.size());
   std::vector<absl::StatusOr<ZonedMesh2>> meshes(count, absl::UnknownError("not meshed"));
   parallel_within(count, [&](int i) {
+    // Once cancelled, a piece not yet begun is skipped rather than begun.
+    if (cancel != nullptr) {
+      if (absl::Status s = cancel->check(); !s.ok()) {
+        meshes[i] = s;
+        return;
+      }
+    }
     meshes[i] = mesh_part(pieces.pieces[i].loops, pieces.pieces[i].chambers);
   });
   for (const auto& m : meshes)
