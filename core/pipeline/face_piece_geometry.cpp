@@ -9,15 +9,36 @@
 namespace bicameral {
 namespace {
 
-// The x of every crossing of the row y = c by the loops, sorted: the spans
-// between pairs are inside (outer loop and holes alike, by parity).
-std::vector<double> row_spans(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& loops, int axis,
-                              double c) {
-  std::vector<double> x;
-  for (const auto& loop : loops)
-    for (const Crossing& k : line_crossings(points, loop, axis, c)) x.push_back(k.coord);
-  std::sort(x.begin(), x.end());
-  return x;
+// The x of every crossing of the rows y_j = y0 + (j + 0.5) cell, j0 <= j <= j1,
+// by the loops, each row sorted: the spans between pairs are inside (outer
+// loop and holes alike, by parity). One pass over the segments, each adding
+// itself to the rows it spans: the per-row scan cost rows x segments, a
+// large share of the cutting on a face of millions of elements. Crossing
+// test and x are line_crossings', so both agree on every row.
+std::vector<std::vector<double>> row_spans(const std::vector<Vec2>& points, const std::vector<std::vector<int>>& loops,
+                                           double y0, double cell, int j0, int j1) {
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(std::max(0, j1 - j0 + 1)));
+  if (rows.empty()) return rows;
+  auto row_y = [&](int j) { return y0 + (j + 0.5) * cell; };
+  for (const auto& loop : loops) {
+    const std::size_t n = loop.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2& p = points[loop[i]];
+      const Vec2& q = points[loop[(i + 1) % n]];
+      const double ylo = std::min(p.y(), q.y()), yhi = std::max(p.y(), q.y());
+      // Rows near [ylo, yhi] by rounding, then the exact test of line_crossings.
+      const int first = std::max(j0, static_cast<int>(std::floor((ylo - y0) / cell - 0.5)) - 1);
+      const int last = std::min(j1, static_cast<int>(std::ceil((yhi - y0) / cell - 0.5)) + 1);
+      for (int j = first; j <= last; ++j) {
+        const double c = row_y(j);
+        if ((p.y() < c) == (q.y() < c)) continue;
+        const double t = (c - p.y()) / (q.y() - p.y());
+        rows[static_cast<std::size_t>(j - j0)].push_back(p.x() + t * (q.x() - p.x()));
+      }
+    }
+  }
+  for (auto& x : rows) std::sort(x.begin(), x.end());
+  return rows;
 }
 
 constexpr double kTriangleArea = 0.4330127018922193;  // sqrt(3) / 4
@@ -50,9 +71,10 @@ DensityGrid density_grid(const std::vector<Vec2>& points, const std::vector<std:
   g.nx = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / g.cell)));
   g.ny = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / g.cell)));
   g.weight.assign(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
+  const std::vector<std::vector<double>> spans = row_spans(points, loops, lo.y(), g.cell, 0, g.ny - 1);
   for (int j = 0; j < g.ny; ++j) {
     const double y = lo.y() + (j + 0.5) * g.cell;
-    const std::vector<double> x = row_spans(points, loops, 1, y);
+    const std::vector<double>& x = spans[static_cast<std::size_t>(j)];
     for (std::size_t s = 0; s + 1 < x.size(); s += 2) {
       const int i0 = std::max(0, static_cast<int>(std::ceil((x[s] - lo.x()) / g.cell - 0.5)));
       const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((x[s + 1] - lo.x()) / g.cell - 0.5)));
@@ -76,9 +98,9 @@ Profile part_profile(const DensityGrid& g, const std::vector<Vec2>& points, cons
   std::vector<double> along(out.axis == 0 ? g.nx : g.ny, 0.0);
   const int j0 = std::max(0, static_cast<int>(std::floor((lo.y() - g.lo.y()) / g.cell)));
   const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil((hi.y() - g.lo.y()) / g.cell)));
+  const std::vector<std::vector<double>> spans = row_spans(points, loops, g.lo.y(), g.cell, j0, j1);
   for (int j = j0; j <= j1; ++j) {
-    const double y = g.lo.y() + (j + 0.5) * g.cell;
-    const std::vector<double> x = row_spans(points, loops, 1, y);
+    const std::vector<double>& x = spans[static_cast<std::size_t>(j - j0)];
     for (std::size_t s = 0; s + 1 < x.size(); s += 2) {
       const int i0 = std::max(0, static_cast<int>(std::ceil((x[s] - g.lo.x()) / g.cell - 0.5)));
       const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((x[s + 1] - g.lo.x()) / g.cell - 0.5)));

@@ -103,6 +103,7 @@ class Splitter {
         const int m = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
         const double c = profile.balanced + m * step;
         if (!(c > profile.lo && c < profile.hi)) continue;
+        if (cancel_ != nullptr && !(status_ = cancel_->check()).ok()) return std::nullopt;
         std::optional<std::vector<Chord>> chords = line_chords(part, axis, c);
         if (!chords) continue;
         const std::size_t first_new = points_.size();
@@ -111,6 +112,7 @@ class Splitter {
           if (parts) return parts;
         }
         points_.resize(first_new), spacing_.resize(first_new);
+        if (!status_.ok()) return std::nullopt;
       }
     }
     return std::nullopt;
@@ -201,8 +203,12 @@ class Splitter {
         return value;
       };
       NodePlacementOptions options;
+      options.cancel = cancel_;
       auto at = place_nodes(length, h, options);
-      if (!at.ok()) return false;
+      if (!at.ok()) {
+        if (absl::IsCancelled(at.status()) || absl::IsDeadlineExceeded(at.status())) status_ = at.status();
+        return false;
+      }
       const std::vector<double>& s = *at;
       chord.interior.clear();
       for (std::size_t k = 1; k + 1 < s.size(); ++k) {

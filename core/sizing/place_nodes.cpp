@@ -29,11 +29,15 @@ constexpr int kMaxNewtonSteps = 100;
 
 // Calls h, remembers the first value that is not finite and > 0 and
 // substitutes 1 so the numerics stay finite until the error is reported.
+// Polls the cancel token by evaluations, not by nodes: one h may cost
+// thousands of operations (the face pieces' chord field), so a count of
+// nodes would leave seconds between polls under a sanitizer.
 class CheckedSize {
  public:
-  explicit CheckedSize(const std::function<double(double)>& h) : h_(h) {}
+  CheckedSize(const std::function<double(double)>& h, const CancelToken* cancel) : h_(h), cancel_(cancel) {}
   double operator()(double s) {
     ++evaluations_;
+    if (cancel_ != nullptr && (evaluations_ & 511) == 0 && status_.ok()) status_ = cancel_->check();
     const double v = h_(s);
     if (std::isfinite(v) && v > 0.0) return v;
     if (status_.ok()) {
@@ -47,6 +51,7 @@ class CheckedSize {
 
  private:
   const std::function<double(double)>& h_;
+  const CancelToken* cancel_;
   absl::Status status_;
   long long evaluations_ = 0;
 };
@@ -182,7 +187,7 @@ double invert_in_leaf(CheckedSize& h, const Leaf& leaf, double target) {
 absl::StatusOr<std::vector<double>> place_nodes(double length, const std::function<double(double)>& h,
                                                 const NodePlacementOptions& options) {
   if (absl::Status s = check_options(length, h, options); !s.ok()) return s;
-  CheckedSize size(h);
+  CheckedSize size(h, options.cancel);
   std::vector<Leaf> leaves;
   const std::vector<double> ends = piece_ends(length, options.breakpoints);
   for (std::size_t i = 0; i + 1 < ends.size(); ++i) integrate_piece(size, ends[i], ends[i + 1], leaves);
@@ -200,9 +205,7 @@ absl::StatusOr<std::vector<double>> place_nodes(double length, const std::functi
   nodes.push_back(0.0);
   std::size_t leaf = 0;
   for (long long k = 1; k < n; ++k) {
-    if (options.cancel != nullptr && (k & 4095) == 0) {
-      if (absl::Status s = options.cancel->check(); !s.ok()) return s;
-    }
+    if ((k & 255) == 0 && !size.status().ok()) return size.status();
     const double target = total * static_cast<double>(k) / static_cast<double>(n);
     // Targets increase, so the leaf pointer only moves forward.
     while (leaf + 1 < leaves.size() && cumulative[leaf + 1] <= target) ++leaf;

@@ -29,14 +29,7 @@ namespace {
 using ::testing::HasSubstr;
 using Clock = std::chrono::steady_clock;
 
-// Under a sanitizer (the tsan preset runs these tests) every loop runs 5-15
-// times slower and every allocation costs more: the time and memory bounds
-// below are Release targets, scaled there.
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-constexpr double kSlowdown = 10;
-#else
-constexpr double kSlowdown = 1;
-#endif
+using testing::kSlowdown;
 
 std::string data(const std::string& name) { return std::string(BICAMERAL_TEST_DATA) + "/" + name; }
 

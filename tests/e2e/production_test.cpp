@@ -48,13 +48,17 @@ grpc::Status mesh(std::shared_ptr<grpc::Channel> channel, const v1::MeshRequest&
   return reader->Finish();
 }
 
-v1::ServerStats stats(const std::string& address) {
-  auto stub = v1::Mesher::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));
+v1::ServerStats stats(v1::Mesher::Stub& stub) {
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
   v1::ServerStats out;
-  EXPECT_TRUE(stub->GetStats(&context, v1::StatsRequest(), &out).ok());
+  EXPECT_TRUE(stub.GetStats(&context, v1::StatsRequest(), &out).ok());
   return out;
+}
+
+v1::ServerStats stats(const std::string& address) {
+  auto stub = v1::Mesher::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));
+  return stats(*stub);
 }
 
 // A CA, a server certificate for localhost/127.0.0.1 and a client
@@ -201,6 +205,9 @@ TEST(Concurrency, TheServerRunsAsManyFaceJobsAtOnceAsItHasThreads) {
   }
 }
 
+// End to end: the client's cancel to a free worker, seen through GetStats.
+// The mesher's own share is MeshFaceCancel's (tests/core/pipeline); under a
+// sanitizer the gRPC calls around it dominate, so the bound scales there.
 TEST(Cancellation, StopsTheCallsFacesWithin100Milliseconds) {
   testing::ServerProcess server;
   ASSERT_GT(server.port(), 0);
@@ -215,15 +222,16 @@ TEST(Cancellation, StopsTheCallsFacesWithin100Milliseconds) {
     ASSERT_TRUE(event.has_accepted());
     // Cancel once the face job runs (bounded wait: a worker may take a while
     // to pick it up on a loaded machine or under a sanitizer).
-    for (int i = 0; i < 1000 && stats(server.address()).running_faces() == 0; ++i)
+    for (int i = 0; i < 1000 && stats(*stub).running_faces() == 0; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    ASSERT_EQ(stats(server.address()).running_faces(), 1u);
+    ASSERT_EQ(stats(*stub).running_faces(), 1u);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));  // well into the mesher
     const auto cancelled_at = std::chrono::steady_clock::now();
     context.TryCancel();
-    // Poll the server until the call is gone and its face job has stopped.
+    // Poll the server until the call is gone and its face job has stopped,
+    // on the open channel: a new channel per poll costs tens of ms under TSan.
     for (int i = 0; i < 2000; ++i) {
-      const v1::ServerStats s = stats(server.address());
+      const v1::ServerStats s = stats(*stub);
       if (s.active_calls() == 0 && s.running_faces() == 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -236,8 +244,8 @@ TEST(Cancellation, StopsTheCallsFacesWithin100Milliseconds) {
   std::sort(latencies.begin(), latencies.end());
   std::printf("cancellation latency, ms: %.1f %.1f %.1f (median %.1f)\n", latencies[0], latencies[1], latencies[2],
               latencies[1]);
-  EXPECT_LT(latencies[1], 100.0);
-  EXPECT_EQ(stats(server.address()).calls_cancelled(), 3u);
+  EXPECT_LT(latencies[1], 100.0 * testing::kSlowdown);
+  EXPECT_EQ(stats(*stub).calls_cancelled(), 3u);
 }
 
 // The bounded load test: a mix of parts and bad requests, first within the

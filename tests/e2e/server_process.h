@@ -17,6 +17,17 @@
 
 namespace bicameral::testing {
 
+// Under a sanitizer (the tsan preset runs these tests) every loop runs 5-15
+// times slower and every allocation costs more, gRPC's own calls included
+// (a GetStats took 100 ms under TSan on an idle server just after a
+// cancelled call): the time and memory bounds of the tests are Release
+// targets, scaled there.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr double kSlowdown = 10;
+#else
+constexpr double kSlowdown = 1;
+#endif
+
 // The server binary under test: $BICAMERAL_SERVER_UNDER_TEST when set (to run
 // the probes against another build, e.g. the one before a fix), else the one
 // built with the tests.
