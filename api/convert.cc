@@ -171,6 +171,7 @@ absl::StatusOr<SizingRequest> sizing_from_proto(const v1::SizingRequest& in) {
     default: return bad("sizing.element_type must be ELEMENT_TYPE_TRIANGLE or ELEMENT_TYPE_QUAD");
   }
   s.beta = in.beta() == 0 ? 1.4 : in.beta();
+  s.small_feature_tolerance = in.small_feature_tolerance();
   for (int i = 0; i < in.local_controls_size(); ++i) {
     auto c = control_from_proto(in.local_controls(i), absl::StrFormat("sizing.local_controls[%d]", i));
     if (!c.ok()) return c.status();
@@ -269,11 +270,11 @@ void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out
 void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_id, v1::Accepted* out) {
   const Topology& topo = prepared.topology;
   out->set_job_id(job_id);
-  out->set_face_count(static_cast<std::uint32_t>(topo.faces.size()));
+  out->set_face_count(static_cast<std::uint32_t>(prepared.group_of_face_id.size()));
   out->set_edge_count(static_cast<std::uint32_t>(topo.edges.size()));
   out->set_vertex_count(static_cast<std::uint32_t>(topo.vertices.size()));
   out->set_boundary_node_count(static_cast<std::uint64_t>(prepared.boundary.node_count));
-  out->set_faces_to_mesh(static_cast<std::uint32_t>(prepared.faces_to_mesh.size()));
+  out->set_faces_to_mesh(static_cast<std::uint32_t>(prepared.face_ids_to_mesh.size()));
   if (!prepared.options.include_edge_discretization) return;
   for (std::size_t e = 0; e < topo.edges.size(); ++e) {
     const EdgeDiscretization& d = prepared.boundary.edges[e];

@@ -27,7 +27,7 @@ struct CallState {
   CancelToken cancel;
   std::mutex mutex;
   std::condition_variable ready;
-  std::deque<absl::StatusOr<FaceResult>> done;  // finished, not yet written
+  std::deque<absl::StatusOr<FaceResult>> done;  // finished faces (or a job's error), not yet written
   int pending = 0;                                // jobs queued or running
 
   explicit CallState(CancelToken::Clock::time_point deadline) : cancel(deadline) {}
@@ -40,14 +40,14 @@ CancelToken::Clock::time_point deadline_of(const grpc::ServerContext& context) {
   return CancelToken::Clock::now() + std::min<std::chrono::system_clock::duration>(remaining, cap);
 }
 
-// One face job: mesh it, never let an exception reach the pool thread.
-absl::StatusOr<FaceResult> run_face(const CallState& state, int face) {
+// One job: mesh a face group, never let an exception reach the pool thread.
+absl::StatusOr<std::vector<FaceResult>> run_group(const CallState& state, int group) {
   try {
-    return mesh_face(*state.prepared, face, &state.cancel);
+    return mesh_group(*state.prepared, group, &state.cancel);
   } catch (const std::bad_alloc&) {
-    return absl::ResourceExhaustedError(absl::StrFormat("face index %d: out of memory", face));
+    return absl::ResourceExhaustedError(absl::StrFormat("face group %d: out of memory", group));
   } catch (const std::exception& e) {  // a library threw: fail this call, keep serving
-    return absl::InternalError(absl::StrFormat("face index %d: %s", face, e.what()));
+    return absl::InternalError(absl::StrFormat("face group %d: %s", group, e.what()));
   }
 }
 
@@ -110,14 +110,14 @@ grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshReq
   if (!prepared.ok()) return to_grpc_status(prepared.status());
   state->prepared = *prepared;
   const auto& topo = state->prepared->topology;
-  const std::vector<int>& to_mesh = state->prepared->faces_to_mesh;
-  const int faces = static_cast<int>(to_mesh.size());
+  const std::vector<int>& to_mesh = state->prepared->groups_to_mesh;
+  const int faces = static_cast<int>(state->prepared->face_ids_to_mesh.size());
   if (auto st = ticket->add_faces(faces); !st.ok()) {
     ++stats_.calls_rejected;
     return to_grpc_status(st);
   }
   spdlog::info("[{}] accepted: {} triangles, {} of {} faces{}, {} edges, about {} elements", job_id,
-               state->prepared->surface.triangles.size(), faces, topo.faces.size(),
+               state->prepared->surface.triangles.size(), faces, state->prepared->group_of_face_id.size(),
                face_job ? " (face job)" : "", topo.edges.size(), state->prepared->estimated_elements);
 
   v1::MeshEvent event;
@@ -128,18 +128,22 @@ grpc::Status MesherService::mesh(grpc::ServerContext* context, const v1::MeshReq
   accepted->mutable_limits()->set_max_message_bytes(limits_.max_message_bytes);
   if (!writer->Write(event)) return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
 
-  state->pending = faces;
-  stats_.queued_faces += faces;
+  state->pending = static_cast<int>(to_mesh.size());
+  stats_.queued_faces += static_cast<int>(to_mesh.size());
   tsan_release(state.get());  // the call's state, as the jobs will read it (tsan_handoff.h)
-  for (int f : to_mesh) {
-    pool_.enqueue([state, f, stats = &stats_] {
+  for (int g : to_mesh) {
+    pool_.enqueue([state, g, stats = &stats_] {
       tsan_acquire(state.get());
       --stats->queued_faces;
       ++stats->running_faces;
-      absl::StatusOr<FaceResult> result = run_face(*state, f);
+      absl::StatusOr<std::vector<FaceResult>> result = run_group(*state, g);
       --stats->running_faces;
       std::lock_guard<std::mutex> lock(state->mutex);
-      state->done.push_back(std::move(result));
+      if (result.ok()) {
+        for (FaceResult& face : *result) state->done.push_back(std::move(face));
+      } else {
+        state->done.push_back(result.status());
+      }
       --state->pending;
       state->ready.notify_one();
     });

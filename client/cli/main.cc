@@ -40,7 +40,7 @@ struct MeshArgs {
   std::string png, svg, view, image_size, line, json;  // pictures (render_mesh.h, plot_size.h)
   double bin = 0;
   bool embedded = false, no_smoothing = false, statistics_only = false;
-  double global_size = 0, beta = 0, feature_angle = 0, deadline = 0;
+  double global_size = 0, beta = 0, feature_angle = 0, deadline = 0, small_feature_tolerance = 0;
   std::vector<std::string> locals;
   int threads = 0, fan_out = 0;
   std::string tls_ca, tls_cert, tls_key, token_file;
@@ -63,6 +63,7 @@ absl::StatusOr<bicameral::v1::MeshRequest> build_request(const MeshArgs& a, CLI:
   auto* sizing = request.mutable_sizing();
   if (mesh.count("--global-size")) sizing->set_global_size(a.global_size);
   if (mesh.count("--beta")) sizing->set_beta(a.beta);
+  if (mesh.count("--small-feature-tolerance")) sizing->set_small_feature_tolerance(a.small_feature_tolerance);
   if (mesh.count("--element"))
     sizing->set_element_type(a.element == "quad" ? bicameral::v1::ELEMENT_TYPE_QUAD : bicameral::v1::ELEMENT_TYPE_TRIANGLE);
   else if (sizing->element_type() == bicameral::v1::ELEMENT_TYPE_UNSPECIFIED)
@@ -246,7 +247,11 @@ int main(int argc, char** argv) {
   mesh->add_option("--obj", a.obj, "also write OBJ");
   mesh->add_option("--report", a.report, "write the quality report (JSON)");
   mesh->add_option("--edge-plot", a.edge_plot, "draw size law vs node spacing of the controlled edges (SVG)");
-  mesh->add_option("--feature-angle", a.feature_angle, "face split angle for untagged input, degrees");
+  mesh->add_option("--feature-angle", a.feature_angle,
+                   "crease angle, degrees (default 30): creases split untagged input into faces and are kept as "
+                   "edges inside tagged faces");
+  mesh->add_option("--small-feature-tolerance", a.small_feature_tolerance,
+                   "mesh faces narrower than this as one face with a neighbour (default 0: off)");
   mesh->add_option("--threads", a.threads, "embedded: worker threads; fan-out: measuring threads (0 = one per core)");
   mesh->add_option("--deadline", a.deadline, "remote: call deadline, seconds (0 = none)");
   mesh->add_option("--request-id", a.request_id, "id for the server's logs");
@@ -273,7 +278,9 @@ int main(int argc, char** argv) {
   plot->add_option("--beta", p.beta, "H-shock gradation bound (> 1; default 1.4)");
   plot->add_option("--local", p.locals, "local control KIND@X,Y,Z:size=S,radius=R[,...] (repeatable)");
   plot->add_option("--request", p.request_file, "MeshRequest in protobuf JSON; flags override it");
-  plot->add_option("--feature-angle", p.feature_angle, "face split angle for untagged input, degrees");
+  plot->add_option("--feature-angle", p.feature_angle, "crease angle, degrees (default 30)");
+  plot->add_option("--small-feature-tolerance", p.small_feature_tolerance,
+                   "mesh faces narrower than this as one face with a neighbour (default 0: off)");
   plot->add_option("--threads", p.threads, "worker threads (0 = one per core)");
   plot->add_flag("--no-smoothing", p.no_smoothing, "skip the final smoothing");
   bicameral::LoadOptions load;

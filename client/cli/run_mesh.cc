@@ -208,21 +208,24 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   v1::Accepted accepted;
   accepted_to_proto(p, job_id, &accepted);
 
-  // Shares of about equal area, largest first: the largest faces start
-  // first and the small ones fill in, over four shares per call in flight.
-  const std::vector<int>& faces = p.faces_to_mesh;
-  std::vector<double> area(p.topology.faces.size(), 0.0);
-  for (int f : faces) area[f] = face_area(p.surface, p.topology.faces[f]);
-  std::vector<int> by_area = faces;
+  // Shares of about equal area, largest first: the largest face groups
+  // start first and the small ones fill in, over four shares per call in
+  // flight. A group (the faces meshed as one, mesh_group.h) stays in one share.
+  const std::vector<int>& groups = p.groups_to_mesh;
+  const std::size_t faces = p.face_ids_to_mesh.size();
+  std::vector<double> area(p.topology.groups.size(), 0.0);
+  for (int g : groups)
+    for (int f : p.topology.groups[g].faces) area[g] += face_area(p.surface, p.topology.faces[f]);
+  std::vector<int> by_area = groups;
   std::stable_sort(by_area.begin(), by_area.end(), [&](int a, int b) { return area[a] > area[b]; });
-  const std::size_t share_count = std::min<std::size_t>(faces.size(), 4 * static_cast<std::size_t>(calls));
+  const std::size_t share_count = std::min<std::size_t>(groups.size(), 4 * static_cast<std::size_t>(calls));
   std::vector<std::vector<int>> shares(share_count);
   std::vector<double> share_area(share_count, 0.0);
-  for (int f : by_area) {
+  for (int g : by_area) {
     const std::size_t k = static_cast<std::size_t>(
         std::min_element(share_area.begin(), share_area.end()) - share_area.begin());
-    shares[k].push_back(p.topology.faces[f].id);
-    share_area[k] += area[f];
+    for (int id : p.topology.groups[g].face_ids) shares[k].push_back(id);
+    share_area[k] += area[g];
   }
 
   std::vector<std::shared_ptr<grpc::Channel>> channels;
@@ -261,7 +264,7 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
         std::lock_guard<std::mutex> lock(mutex);
         mesh_seconds[stats.face_id()] = stats.mesh_seconds();
         received.push_back(std::move(face));
-        if (progress) progress(++done, static_cast<int>(faces.size()));
+        if (progress) progress(++done, static_cast<int>(faces));
         return absl::OkStatus();
       };
       absl::Status st = read_stream(server, *stub, context, call_request, on_face, nullptr, nullptr, nullptr);
@@ -277,21 +280,19 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   for (int w = 0; w < calls; ++w) workers.emplace_back(worker, w);
   for (std::thread& t : workers) t.join();
   if (!first_error.ok()) return first_error;
-  if (received.size() != faces.size())
-    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces.size()));
+  if (received.size() != faces)
+    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces));
 
   // Measured here, exactly as one server measures its faces, so that the
   // summary (merged percentiles, conformity across shared edges) is the
   // single-server one.
   std::sort(received.begin(), received.end(), [](const FaceMesh& a, const FaceMesh& b) { return a.face_id < b.face_id; });
-  absl::flat_hash_map<int, int> index_of_id;
-  for (int f : faces) index_of_id[p.topology.faces[f].id] = f;
   std::vector<absl::StatusOr<FaceResult>> measured(received.size(), absl::UnknownError("not measured"));
   parallel_for_each(static_cast<int>(received.size()), threads, [&](int i) {
-    const auto it = index_of_id.find(received[i].face_id);
-    measured[i] = it == index_of_id.end()
-                      ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", received[i].face_id))
-                      : measure_face(p, it->second, std::move(received[i]));
+    const int id = received[i].face_id;
+    measured[i] = !std::binary_search(p.face_ids_to_mesh.begin(), p.face_ids_to_mesh.end(), id)
+                      ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", id))
+                      : measure_face(p, std::move(received[i]));
   });
   MeshOutcome out;
   out.accepted = accepted;
@@ -321,7 +322,7 @@ absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int th
   const std::string job_id = request.request_id().empty() ? "embedded" : request.request_id();
   accepted_to_proto(p, job_id, &out.accepted);
   SummaryBuilder summary(p.boundary.node_count);
-  const int total = static_cast<int>(p.topology.faces.size());
+  const int total = static_cast<int>(p.face_ids_to_mesh.size());
   absl::Status st = mesh_all_faces(p, threads, nullptr, [&](FaceResult&& face) {
     summary.add(face);
     v1::FaceMesh stats;

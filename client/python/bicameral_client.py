@@ -2,7 +2,8 @@
 """Bicameral Python client: mesh a surface through a bicameral-server.
 
     bicameral_client.py mesh INPUT --server HOST:PORT --global-size S
-                        [--element tri|quad] [--beta B] [--statistics-only]
+                        [--element tri|quad] [--beta B] [--small-feature-tolerance T]
+                        [--statistics-only]
                         [--obj OUT.obj] [--json OUT.json] [--timeout SEC]
                         [--round-robin] [--quiet]
     bicameral_client.py health --server HOST:PORT [--service NAME] [--timeout SEC]
@@ -390,7 +391,8 @@ def cmd_mesh(args):
         request_id=args.request_id,
         surface=pb.Surface(coordinates=surface.coordinates, triangles=surface.triangles,
                            face_ids=surface.face_ids, corner_nodes=surface.corner_nodes),
-        sizing=pb.SizingRequest(global_size=args.global_size, element_type=element, beta=args.beta),
+        sizing=pb.SizingRequest(global_size=args.global_size, element_type=element, beta=args.beta,
+                                small_feature_tolerance=args.small_feature_tolerance),
         options=pb.MeshOptions(statistics_only=args.statistics_only))
     say = (lambda *a: None) if args.quiet else print
     say("%s: %d nodes, %d triangles, %d tagged faces" % (
@@ -522,6 +524,8 @@ def main(argv=None):
     m.add_argument("--global-size", type=float, required=True, help="global element size s_g")
     m.add_argument("--element", choices=("tri", "quad"), default="tri")
     m.add_argument("--beta", type=float, default=0.0, help="H-shock bound (0: the server's default)")
+    m.add_argument("--small-feature-tolerance", type=float, default=0.0,
+                   help="mesh faces narrower than this as one face with a neighbour (0: off)")
     m.add_argument("--statistics-only", action="store_true", help="ask for statistics only, no mesh arrays")
     m.add_argument("--request-id", default="", help="id for the server's logs")
     m.add_argument("--obj", help="write the assembled mesh as OBJ")

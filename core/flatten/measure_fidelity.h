@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "core/flatten/face_chart.h"
 #include "core/mesh/face_mesh.h"
@@ -51,5 +52,23 @@ struct ChartFidelity {
 //         with a 3D grid over each triangle set.
 ChartFidelity measure_fidelity(const Surface& surface, const TopoFace& face, const FaceMesh& mesh,
                                const FaceChart& chart);
+
+// Some of a face's input triangles and the chart they were meshed in.
+struct ChartPart {
+  const FaceChart* chart = nullptr;
+  const std::vector<int>* triangles = nullptr;  // indices into Surface::triangles
+};
+
+// The same figures for one output face meshed over several charts (a face
+// cut into pieces, split at creases, or merged with a narrow neighbour).
+// @param[in] face_triangles  the output face's input triangles (the diagonal's box)
+// @param[in] reference       every input triangle the mesh was made over: output
+//                            nodes are measured against these
+// @param[in] measured_nodes  the input nodes measured against the mesh
+// @param[in] charts          the face's triangles in each chart; distortion is
+//                            summed over them (area ratios per chart)
+ChartFidelity measure_fidelity(const Surface& surface, const std::vector<int>& face_triangles,
+                               const std::vector<int>& reference, const std::vector<int>& measured_nodes,
+                               const FaceMesh& mesh, const std::vector<ChartPart>& charts);
 
 }  // namespace bicameral

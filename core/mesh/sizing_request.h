@@ -45,6 +45,9 @@ struct SizingRequest {
   ElementType element_type = ElementType::kTriangle;
   double beta = 1.4;       // H-shock bound
   std::vector<LocalControl> local_controls;
+  // Faces narrower than this are meshed as one face with a neighbour
+  // (virtual topology); 0 = off.
+  double small_feature_tolerance = 0;
 };
 
 struct MeshOptions {

@@ -1,7 +1,9 @@
 # The pipeline: the whole-surface stages once per request (prepare_surface),
-# then one job per face (mesh_face) calling the stages in the paper's order.
-add_library(bicameral_pipeline STATIC prepare_surface.cpp face_loops.cpp mesh_face.cpp mesh_surface.cpp)
+# then one job per face group (mesh_group: mesh_face on each face, calling the
+# stages in the paper's order, then the group's faces sewn and split by id).
+add_library(bicameral_pipeline STATIC prepare_surface.cpp face_loops.cpp mesh_face.cpp mesh_group.cpp mesh_surface.cpp
+                                      sew_pieces.cpp smooth_seams.cpp)
 target_link_libraries(bicameral_pipeline PUBLIC
   bicameral_mesh bicameral_validate bicameral_topology bicameral_sizing bicameral_boundary
   bicameral_flatten bicameral_front bicameral_chamber bicameral_residual bicameral_quad bicameral_quality TBB::tbb
-  absl::str_format)
+  absl::str_format absl::flat_hash_map absl::flat_hash_set)

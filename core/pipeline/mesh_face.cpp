@@ -64,6 +64,12 @@ std::vector<NodeOrigin> node_origins(const FaceLoops& loops, const ZonedMesh2& z
   return origins;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
 // Quality against the size the face was meshed for, fidelity for a curved face.
 void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result) {
   const SizeField3& target = prepared.target_size_field();
@@ -76,25 +82,7 @@ void measure_into(const PreparedSurface& prepared, const TopoFace& face, const F
   }
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
-
-absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, int face_index, FaceMesh mesh) {
-  const auto start = std::chrono::steady_clock::now();
-  const TopoFace& face = prepared.topology.faces.at(face_index);
-  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
-  FaceResult result;
-  result.mesh = std::move(mesh);
-  measure_into(prepared, face, *chart, result);
-  result.seconds = seconds_since(start);
-  return result;
-}
-
-absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
-  const auto start = std::chrono::steady_clock::now();
+absl::StatusOr<MeshedFace> mesh_face_only(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   const TopoFace& face = prepared.topology.faces.at(face_index);
   const SizingRequest& sizing = prepared.sizing;
@@ -103,7 +91,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
 
   // The chart and the loops: a quad face is meshed as triangles on every
   // other boundary node (coarse_loops.h).
-  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
+  BICAMERAL_ASSIGN_OR_RETURN(std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
   BICAMERAL_ASSIGN_OR_RETURN(const auto node_loops, face_loop_nodes(face, prepared.boundary));
   CoarseLoops coarse;
   if (quads) {
@@ -156,10 +144,18 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     for (const auto& t : zoned.mesh.triangles) planar.elements.insert(planar.elements.end(), t.begin(), t.end());
     planar.zones = std::move(zoned.zones);
   }
+  MeshedFace out;
+  out.mesh = map_back(face.id, std::move(planar), *chart, static_cast<std::int64_t>(face_index + 1) << kFaceIdShift);
+  out.chart = std::move(chart);
+  return out;
+}
+
+absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
+  const auto start = std::chrono::steady_clock::now();
+  BICAMERAL_ASSIGN_OR_RETURN(MeshedFace meshed, mesh_face_only(prepared, face_index, cancel));
   FaceResult result;
-  result.mesh = map_back(face.id, std::move(planar), *chart,
-                         static_cast<std::int64_t>(face_index + 1) << kFaceIdShift);
-  measure_into(prepared, face, *chart, result);
+  result.mesh = std::move(meshed.mesh);
+  measure_into(prepared, prepared.topology.faces[face_index], *meshed.chart, result);
   result.seconds = seconds_since(start);
   return result;
 }

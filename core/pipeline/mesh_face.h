@@ -4,7 +4,10 @@
 // Jobs of different faces are independent and may run concurrently.
 #pragma once
 
+#include <memory>
+
 #include "absl/status/statusor.h"
+#include "core/flatten/face_chart.h"
 #include "core/flatten/measure_fidelity.h"
 #include "core/mesh/face_mesh.h"
 #include "core/pipeline/prepare_surface.h"
@@ -20,6 +23,9 @@ struct FaceResult {
   bool curved = false;
   ChartFidelity fidelity;
   double seconds = 0;  // wall time of this face's job
+  // Split from one mesh with other faces (a face merged with a narrow
+  // neighbour): interior nodes along the split are in both.
+  bool shares_interior_nodes = false;
 };
 
 // Global ids of a face's interior nodes: (face index + 1) << kFaceIdShift
@@ -27,6 +33,8 @@ struct FaceResult {
 // between jobs. Boundary nodes have ids below BoundaryDiscretization::node_count.
 inline constexpr int kFaceIdShift = 36;
 
+// One face of the topology (a whole CAD face, or one piece of a cut,
+// creased or merged one: mesh_group.h makes the output faces of those).
 // @param[in] face_index  index into prepared.topology.faces
 // @return the face mesh; FailedPrecondition naming the face for a closed,
 //         handled, multi-piece or pinched face (or any other unmeshable face),
@@ -35,10 +43,15 @@ inline constexpr int kFaceIdShift = 36;
 absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index,
                                      const CancelToken* cancel = nullptr);
 
-// The statistics mesh_face gives a face's mesh (quality against the size
-// field, fidelity when the face is curved), for a mesh made elsewhere: a
-// client assembling a fan-out over replicas measures every face exactly as
-// a single server would have. FaceResult::seconds is this measurement's.
-absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, int face_index, FaceMesh mesh);
+// mesh_face without the measuring: the mesh and the chart it was made in.
+struct MeshedFace {
+  FaceMesh mesh;
+  std::unique_ptr<FaceChart> chart;
+};
+absl::StatusOr<MeshedFace> mesh_face_only(const PreparedSurface& prepared, int face_index,
+                                          const CancelToken* cancel = nullptr);
+
+// The statistics of one topology face's mesh, as mesh_face gives them.
+void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result);
 
 }  // namespace bicameral

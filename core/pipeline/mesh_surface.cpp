@@ -20,8 +20,11 @@ namespace bicameral {
 void SummaryBuilder::add(const FaceResult& face) {
   ++summary_.faces;
   summary_.elements += face.mesh.element_count();
-  for (std::int64_t id : face.mesh.node_ids)
-    if (id >= boundary_nodes_) ++interior_nodes_;
+  for (std::int64_t id : face.mesh.node_ids) {
+    if (id < boundary_nodes_) continue;
+    if (face.shares_interior_nodes) shared_ids_.push_back(id);
+    else ++interior_nodes_;
+  }
   qualities_.emplace_back(face.mesh.face_id, face.quality);
   if (face.curved) {
     ChartFidelity& w = summary_.fidelity;
@@ -50,7 +53,10 @@ SurfaceSummary SummaryBuilder::finish(double wall_seconds) const {
   for (const auto& q : qualities_) order.push_back(&q);
   std::sort(order.begin(), order.end(), [](const auto* a, const auto* b) { return a->first < b->first; });
   for (const auto* q : order) merge_into(out.quality, q->second);
-  out.nodes = static_cast<std::uint64_t>(boundary_nodes_) + interior_nodes_;
+  std::vector<std::int64_t> shared = shared_ids_;
+  std::sort(shared.begin(), shared.end());
+  const auto distinct = std::unique(shared.begin(), shared.end()) - shared.begin();
+  out.nodes = static_cast<std::uint64_t>(boundary_nodes_) + interior_nodes_ + static_cast<std::uint64_t>(distinct);
   out.wall_seconds = wall_seconds;
   return out;
 }
@@ -86,15 +92,16 @@ absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const 
   std::mutex mutex;  // guards first_error and serializes on_face
   absl::Status first_error;
   std::atomic<bool> failed{false};
-  parallel_for_each(static_cast<int>(prepared.faces_to_mesh.size()), threads, [&](int k) {
+  parallel_for_each(static_cast<int>(prepared.groups_to_mesh.size()), threads, [&](int k) {
     if (failed.load()) return;
-    absl::StatusOr<FaceResult> result = mesh_face(prepared, prepared.faces_to_mesh[k], cancel);
+    absl::StatusOr<std::vector<FaceResult>> result = mesh_group(prepared, prepared.groups_to_mesh[k], cancel);
     std::lock_guard<std::mutex> lock(mutex);
     if (!result.ok()) {
       if (!failed.exchange(true)) first_error = result.status();
       return;
     }
-    if (!failed.load()) on_face(std::move(*result));
+    if (failed.load()) return;
+    for (FaceResult& face : *result) on_face(std::move(face));
   });
   return first_error;
 }

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "absl/status/status.h"
-#include "core/pipeline/mesh_face.h"
+#include "core/pipeline/mesh_group.h"
 
 namespace bicameral {
 
@@ -37,6 +37,7 @@ class SummaryBuilder {
   std::int64_t boundary_nodes_;
   SurfaceSummary summary_;
   std::uint64_t interior_nodes_ = 0;
+  std::vector<std::int64_t> shared_ids_;  // of faces that share interior nodes, counted once at finish
   std::vector<std::pair<int, QualityStats>> qualities_;  // by face id, merged at finish
 };
 
@@ -45,9 +46,10 @@ class SummaryBuilder {
 // concurrently: they synchronize what they share themselves.
 void parallel_for_each(int count, int threads, const std::function<void(int)>& body);
 
-// Meshes prepared.faces_to_mesh with up to `threads` workers (0 = all cores), calling
-// on_face (serialized: never concurrently) as each face finishes. After the
-// first failing face no new face starts; its status is returned.
+// Meshes prepared.groups_to_mesh with up to `threads` workers (0 = all
+// cores), calling on_face (serialized: never concurrently) for each output
+// face as its group finishes. After the first failing group no new group
+// starts; its status is returned.
 absl::Status mesh_all_faces(const PreparedSurface& prepared, int threads, const CancelToken* cancel,
                             const std::function<void(FaceResult&&)>& on_face);
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "absl/container/flat_hash_map.h"
 #include "absl/strings/str_format.h"
 #include "core/boundary/build_virtual_geometry.h"
 #include "core/boundary/discretize_boundary.h"
@@ -79,9 +78,10 @@ absl::Status check_implemented(const SizingRequest& sizing) {
   return absl::OkStatus();
 }
 
-double faces_area(const Surface& s, const Topology& topology, const std::vector<int>& faces) {
+double groups_area(const Surface& s, const Topology& topology, const std::vector<int>& groups) {
   double area = 0;
-  for (int f : faces) area += face_area(s, topology.faces[f]);
+  for (int g : groups)
+    for (int f : topology.groups[g].faces) area += face_area(s, topology.faces[f]);
   return area;
 }
 
@@ -106,29 +106,53 @@ std::uint64_t estimate_elements(double area, const SizingRequest& sizing, const 
   return estimate > 1e18 ? std::uint64_t{1000000000000000000} : static_cast<std::uint64_t>(std::ceil(estimate));
 }
 
-// The faces a face job names, as topology indices in increasing order.
-absl::StatusOr<std::vector<int>> faces_of_job(const Topology& topology, const FaceJob& job) {
+// The faces a face job names, checked against the surface's face ids.
+absl::Status check_job_faces(const std::vector<std::pair<int, int>>& group_of_id, const FaceJob& job) {
   if (job.face_ids.empty()) return absl::InvalidArgumentError("face_job.face_ids is empty: name the faces to mesh");
-  absl::flat_hash_map<int, int> index_of_id;
-  for (std::size_t f = 0; f < topology.faces.size(); ++f) index_of_id[topology.faces[f].id] = static_cast<int>(f);
-  std::vector<int> faces;
-  std::vector<bool> taken(topology.faces.size(), false);
+  std::vector<bool> taken(group_of_id.size(), false);
   for (std::size_t k = 0; k < job.face_ids.size(); ++k) {
-    const auto it = index_of_id.find(job.face_ids[k]);
-    if (it == index_of_id.end())
+    const auto it = std::lower_bound(group_of_id.begin(), group_of_id.end(), std::make_pair(job.face_ids[k], -1));
+    if (it == group_of_id.end() || it->first != job.face_ids[k])
       return absl::InvalidArgumentError(
           absl::StrFormat("face_job.face_ids[%d] = %d: the surface has no such face", k, job.face_ids[k]));
-    if (taken[it->second])
+    const std::size_t i = static_cast<std::size_t>(it - group_of_id.begin());
+    if (taken[i])
       return absl::InvalidArgumentError(
           absl::StrFormat("face_job.face_ids[%d] = %d: the face is named twice", k, job.face_ids[k]));
-    taken[it->second] = true;
-    faces.push_back(it->second);
+    taken[i] = true;
   }
-  std::sort(faces.begin(), faces.end());
-  return faces;
+  return absl::OkStatus();
+}
+
+std::vector<std::pair<int, int>> index_face_ids(const Topology& topo) {
+  std::vector<std::pair<int, int>> out;
+  for (std::size_t g = 0; g < topo.groups.size(); ++g)
+    for (int id : topo.groups[g].face_ids) out.emplace_back(id, static_cast<int>(g));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The face ids and groups a request meshes: all, or a face job's (its
+// faces' groups, and only its faces as output).
+void choose_faces(const FaceJob* job, bool discretize_only, PreparedSurface& p) {
+  if (job) {
+    p.face_ids_to_mesh = job->face_ids;
+  } else if (!discretize_only) {
+    for (const auto& [id, g] : p.group_of_face_id) p.face_ids_to_mesh.push_back(id);
+  }
+  std::sort(p.face_ids_to_mesh.begin(), p.face_ids_to_mesh.end());
+  for (int id : p.face_ids_to_mesh) p.groups_to_mesh.push_back(group_of_face_id(p, id));
+  std::sort(p.groups_to_mesh.begin(), p.groups_to_mesh.end());
+  p.groups_to_mesh.erase(std::unique(p.groups_to_mesh.begin(), p.groups_to_mesh.end()), p.groups_to_mesh.end());
 }
 
 }  // namespace
+
+int group_of_face_id(const PreparedSurface& prepared, int face_id) {
+  const auto& ids = prepared.group_of_face_id;
+  const auto it = std::lower_bound(ids.begin(), ids.end(), std::make_pair(face_id, -1));
+  return it != ids.end() && it->first == face_id ? it->second : -1;
+}
 
 double face_area(const Surface& surface, const TopoFace& face) {
   double area = 0;
@@ -152,7 +176,8 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   auto prepared = std::make_shared<PreparedSurface>();
   TopologyOptions topology_options;
   topology_options.feature_angle_deg = options.feature_angle_deg;
-  BICAMERAL_ASSIGN_OR_RETURN(prepared->topology, build_topology(surface, topology_options));
+  topology_options.small_feature_tolerance = sizing.small_feature_tolerance;
+  BICAMERAL_ASSIGN_OR_RETURN(prepared->topology, build_cut_topology(&surface, topology_options));
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
 
   BICAMERAL_ASSIGN_OR_RETURN(const std::vector<Polyline3> lines, edge_polylines(surface, prepared->topology));
@@ -165,16 +190,14 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   BICAMERAL_ASSIGN_OR_RETURN(prepared->chamber_size_field,
                              ChamberSizeField::create(sizing, vg.laws, source_positions));
 
-  std::vector<int> all_faces(prepared->topology.faces.size());
-  std::iota(all_faces.begin(), all_faces.end(), 0);
-  if (job) {
-    BICAMERAL_ASSIGN_OR_RETURN(prepared->faces_to_mesh, faces_of_job(prepared->topology, *job));
-  } else if (!options.discretize_only) {
-    prepared->faces_to_mesh = all_faces;
-  }
+  prepared->group_of_face_id = index_face_ids(prepared->topology);
+  if (job) BICAMERAL_RETURN_IF_ERROR(check_job_faces(prepared->group_of_face_id, *job));
+  choose_faces(job, options.discretize_only, *prepared);
+  std::vector<int> all_groups(prepared->topology.groups.size());
+  std::iota(all_groups.begin(), all_groups.end(), 0);
   // discretize_only estimates what meshing every face would make.
   prepared->estimated_elements = estimate_elements(
-      faces_area(surface, prepared->topology, options.discretize_only ? all_faces : prepared->faces_to_mesh),
+      groups_area(surface, prepared->topology, options.discretize_only ? all_groups : prepared->groups_to_mesh),
       sizing, vg);
   const std::uint64_t budget = options.element_budget > 0
                                    ? std::min<std::uint64_t>(options.element_budget, limits.max_output_elements)

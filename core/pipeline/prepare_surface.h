@@ -26,21 +26,27 @@ struct PipelineLimits {
 // Scale-out: one share of a surface spread over several replicas. Faces
 // meshed from the same given boundary conform wherever they were meshed.
 struct FaceJob {
-  std::vector<int> face_ids;        // CAD ids of the faces to mesh
+  std::vector<int> face_ids;        // CAD ids of the faces to mesh (their groups are meshed whole)
   BoundaryDiscretization boundary;  // of every edge of the whole surface
 };
 
 struct PreparedSurface {
+  // The validated input; where a closed face was cut (build_cut_topology),
+  // the input with that face's triangles split along the cuts.
   Surface surface;
   SizingRequest sizing;
   MeshOptions options;
   Topology topology;
   VirtualGeometry virtual_geometry;
   BoundaryDiscretization boundary;
-  // Indices into topology.faces of the faces this request meshes, in
-  // increasing order: every face, those of a face job, or none
-  // (options.discretize_only).
-  std::vector<int> faces_to_mesh;
+  // Indices into topology.groups of the groups this request meshes, in
+  // increasing order: every group, those holding a face job's faces, or
+  // none (options.discretize_only). One job each (mesh_group.h).
+  std::vector<int> groups_to_mesh;
+  // The CAD face ids this request outputs, increasing: one FaceMesh each.
+  std::vector<int> face_ids_to_mesh;
+  // (CAD face id, index into topology.groups) of every face id, by id.
+  std::vector<std::pair<int, int>> group_of_face_id;
   // The size at any point of the surface, from the controls' laws.
   std::shared_ptr<const SourceSizeField> size_field;
   // The same laws continued from the layered chambers' own spacing
@@ -57,6 +63,9 @@ struct PreparedSurface {
 
 // Area of a face's input triangles.
 double face_area(const Surface& surface, const TopoFace& face);
+
+// Index into topology.groups of the group that makes the output face `face_id`; -1 if none.
+int group_of_face_id(const PreparedSurface& prepared, int face_id);
 
 // Validates the request and runs the whole-surface stages (topology,
 // virtual geometry: sources, soft points, edge size laws; edge

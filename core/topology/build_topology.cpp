@@ -1,14 +1,20 @@
 // File: build_topology.cpp
-// Faces from tags (or feature angle), feature segments where a face ends,
-// vertices where segments stop continuing smoothly, edges as chains of
-// segments between vertices, and the oriented boundary loops of each face.
+// Faces from tags (or feature angle) split at creases, cut where they do not
+// flatten and merged where they are narrow; feature segments where a face
+// ends, vertices where segments stop continuing smoothly, edges as chains of
+// segments between vertices, the oriented boundary loops of each face, and
+// the groups of faces that make one output face each.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <unordered_map>
 
 #include "absl/strings/str_format.h"
 #include "core/mesh/status_macros.h"
+#include "core/topology/cut_closed_faces.h"
+#include "core/topology/face_regions.h"
+#include "core/topology/merge_narrow_faces.h"
 #include "core/topology/topology.h"
 #include "core/topology/triangle_adjacency.h"
 
@@ -17,64 +23,23 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 triangle_normal(const Surface& s, int t) {
-  const auto& tri = s.triangles[t];
-  return (s.nodes[tri[1]] - s.nodes[tri[0]]).cross(s.nodes[tri[2]] - s.nodes[tri[0]]).normalized();
-}
-
-// Face index of each triangle. With tags: one face per distinct id. Without:
-// flood fill across manifold edges whose dihedral angle is small.
-std::vector<int> assign_faces(const Surface& s, const TriangleAdjacency& adj,
-                              const TopologyOptions& options, std::vector<int>* face_ids) {
-  const int nt = static_cast<int>(s.triangles.size());
-  std::vector<int> face(nt, -1);
-  if (!s.face_ids.empty()) {
-    std::unordered_map<int, int> index_of;
-    for (int t = 0; t < nt; ++t) {
-      auto [it, inserted] = index_of.emplace(s.face_ids[t], static_cast<int>(face_ids->size()));
-      if (inserted) face_ids->push_back(s.face_ids[t]);
-      face[t] = it->second;
-    }
-    return face;
-  }
-  const double cos_limit = std::cos(options.feature_angle_deg * kPi / 180.0);
-  std::vector<int> stack;
-  for (int seed = 0; seed < nt; ++seed) {
-    if (face[seed] >= 0) continue;
-    const int f = static_cast<int>(face_ids->size());
-    face_ids->push_back(f + 1);
-    face[seed] = f;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const int t = stack.back();
-      stack.pop_back();
-      const Vec3 n = triangle_normal(s, t);
-      for (int k = 0; k < 3; ++k) {
-        const int u = adj.manifold_neighbor(t, k);
-        if (u < 0 || face[u] >= 0) continue;
-        if (n.dot(triangle_normal(s, u)) < cos_limit) continue;
-        face[u] = f;
-        stack.push_back(u);
-      }
-    }
-  }
-  return face;
-}
-
 // An undirected segment of the surface on which at least one face ends.
 struct FeatureSegment {
   int a = -1, b = -1;      // node indices, a < b
   std::vector<int> faces;  // sorted face indices that end here
+  bool seam = false;       // on a cut of a closed face
 };
 
-std::vector<FeatureSegment> feature_segments(const TriangleAdjacency& adj, const std::vector<int>& face) {
+std::vector<FeatureSegment> feature_segments(const TriangleAdjacency& adj, const std::vector<int>& face,
+                                             const std::vector<bool>& seam) {
   std::vector<FeatureSegment> out;
-  for (const auto& edge : adj.edges()) {
+  for (std::size_t e = 0; e < adj.edges().size(); ++e) {
+    const auto& edge = adj.edges()[e];
     // A face ends on this edge when it uses it exactly once.
     std::vector<int> users;
     for (const auto& use : edge.uses) users.push_back(face[use.triangle]);
     std::sort(users.begin(), users.end());
-    FeatureSegment seg{edge.a, edge.b, {}};
+    FeatureSegment seg{edge.a, edge.b, {}, !seam.empty() && seam[e]};
     for (std::size_t i = 0; i < users.size();) {
       std::size_t j = i;
       while (j < users.size() && users[j] == users[i]) ++j;
@@ -87,12 +52,14 @@ std::vector<FeatureSegment> feature_segments(const TriangleAdjacency& adj, const
 }
 
 // Nodes where an edge must end: CAD hints, branch points, changes of the
-// bounding faces, and sharp turns of the boundary.
+// bounding faces, and sharp turns of the boundary. A hint on an edge that a
+// merge removed (`vanished`) is not kept: its node is a vertex only where
+// the boundary still branches or turns there.
 std::vector<bool> find_vertex_nodes(const Surface& s, const std::vector<FeatureSegment>& segs,
-                                    const std::vector<std::vector<int>>& node_segs,
+                                    const std::vector<std::vector<int>>& node_segs, const std::vector<bool>& vanished,
                                     const TopologyOptions& options) {
   std::vector<bool> is_vertex(s.nodes.size(), false);
-  for (int n : s.corner_hints) is_vertex[n] = true;
+  for (int n : s.corner_hints) is_vertex[n] = !vanished[n];
   const double cos_corner = std::cos(options.corner_angle_deg * kPi / 180.0);
   for (std::size_t n = 0; n < node_segs.size(); ++n) {
     const auto& incident = node_segs[n];
@@ -103,10 +70,11 @@ std::vector<bool> find_vertex_nodes(const Surface& s, const std::vector<FeatureS
     }
     const FeatureSegment& s0 = segs[incident[0]];
     const FeatureSegment& s1 = segs[incident[1]];
-    if (s0.faces != s1.faces) {
+    if (s0.faces != s1.faces || s0.seam != s1.seam) {
       is_vertex[n] = true;
       continue;
     }
+    if (s0.seam) continue;  // a cut has no corners of its own: its kinks are the input's tessellation
     const int p = s0.a == static_cast<int>(n) ? s0.b : s0.a;
     const int q = s1.a == static_cast<int>(n) ? s1.b : s1.a;
     const Vec3 d_in = (s.nodes[n] - s.nodes[p]).normalized();
@@ -132,6 +100,7 @@ void chain_edges(const std::vector<FeatureSegment>& segs, const std::vector<std:
   auto walk = [&](int start_node, int first_seg) {
     TopoEdge edge;
     edge.faces = segs[first_seg].faces;
+    edge.seam = segs[first_seg].seam;
     edge.nodes.push_back(start_node);
     const int e = static_cast<int>(topo.edges.size());
     int node = start_node, seg = first_seg;
@@ -232,32 +201,162 @@ absl::Status build_face_loops(const Surface& s, const std::vector<FeatureSegment
   return absl::OkStatus();
 }
 
-}  // namespace
+// The faces of the merged regions, in order of their first triangle; a
+// merged face takes the id of its largest region.
+void make_faces(const Surface& surface, const FaceRegions& regions, const std::vector<int>& set_of_region,
+                Topology& topo) {
+  const std::size_t nt = surface.triangles.size();
+  std::vector<double> area(regions.count(), 0.0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& tri = surface.triangles[t];
+    area[regions.region_of_triangle[t]] +=
+        (surface.nodes[tri[1]] - surface.nodes[tri[0]]).cross(surface.nodes[tri[2]] - surface.nodes[tri[0]]).norm();
+  }
+  std::vector<int> face_of_set(regions.count(), -1), largest(regions.count(), -1);
+  for (std::size_t r = 0; r < regions.count(); ++r) {
+    int& l = largest[set_of_region[r]];
+    if (l < 0 || area[r] > area[l]) l = static_cast<int>(r);
+  }
+  topo.triangle_face.assign(nt, -1);
+  topo.triangle_face_id.assign(nt, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const int r = regions.region_of_triangle[t], set = set_of_region[r];
+    if (face_of_set[set] < 0) {
+      face_of_set[set] = static_cast<int>(topo.faces.size());
+      topo.faces.emplace_back();
+      topo.faces.back().id = regions.region_id[largest[set]];
+    }
+    topo.triangle_face[t] = face_of_set[set];
+    topo.triangle_face_id[t] = regions.region_id[r];
+    topo.faces[face_of_set[set]].triangles.push_back(static_cast<int>(t));
+  }
+}
 
-absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options) {
+// Faces that share a CAD face id are one group: they make one output face.
+void make_groups(Topology& topo) {
+  const int nf = static_cast<int>(topo.faces.size());
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::unordered_map<int, int> first_face_of_id;
+  std::vector<std::vector<int>> ids(nf);
+  for (std::size_t t = 0; t < topo.triangle_face.size(); ++t) {
+    const int f = topo.triangle_face[t], id = topo.triangle_face_id[t];
+    auto [it, inserted] = first_face_of_id.emplace(id, f);
+    const int a = root(f), b = root(it->second);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    ids[f].push_back(id);
+  }
+  std::vector<int> group_of_root(nf, -1);
+  topo.face_group.assign(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    int& g = group_of_root[root(f)];
+    if (g < 0) {
+      g = static_cast<int>(topo.groups.size());
+      topo.groups.emplace_back();
+    }
+    topo.face_group[f] = g;
+    FaceGroup& group = topo.groups[g];
+    group.faces.push_back(f);
+    group.face_ids.insert(group.face_ids.end(), ids[f].begin(), ids[f].end());
+  }
+  for (FaceGroup& group : topo.groups) {
+    std::sort(group.face_ids.begin(), group.face_ids.end());
+    group.face_ids.erase(std::unique(group.face_ids.begin(), group.face_ids.end()), group.face_ids.end());
+  }
+}
+
+// Everything after the regions: merges, faces, edges, vertices, loops, groups.
+absl::StatusOr<Topology> build_from_regions(const Surface& surface, const TriangleAdjacency& adj,
+                                            const FaceRegions& regions, const std::vector<bool>& seam,
+                                            const TopologyOptions& options) {
   Topology topo;
-  const TriangleAdjacency adj(surface);
-  std::vector<int> face_ids;
-  topo.triangle_face = assign_faces(surface, adj, options, &face_ids);
-  topo.faces.resize(face_ids.size());
-  for (std::size_t f = 0; f < face_ids.size(); ++f) topo.faces[f].id = face_ids[f];
-  for (std::size_t t = 0; t < topo.triangle_face.size(); ++t)
-    topo.faces[topo.triangle_face[t]].triangles.push_back(static_cast<int>(t));
-
-  const std::vector<FeatureSegment> segs = feature_segments(adj, topo.triangle_face);
+  make_faces(surface, regions, merge_narrow_regions(surface, adj, regions, options.small_feature_tolerance), topo);
+  const std::vector<FeatureSegment> segs = feature_segments(adj, topo.triangle_face, seam);
   std::vector<std::vector<int>> node_segs(surface.nodes.size());
   for (std::size_t i = 0; i < segs.size(); ++i) {
     node_segs[segs[i].a].push_back(static_cast<int>(i));
     node_segs[segs[i].b].push_back(static_cast<int>(i));
   }
-  std::vector<bool> is_vertex = find_vertex_nodes(surface, segs, node_segs, options);
+  // Nodes of edges between two CAD faces that a merge made one face.
+  std::vector<bool> vanished(surface.nodes.size(), false);
+  for (const auto& edge : adj.edges()) {
+    if (edge.uses.size() != 2) continue;
+    const int t = edge.uses[0].triangle, u = edge.uses[1].triangle;
+    if (topo.triangle_face[t] == topo.triangle_face[u] && topo.triangle_face_id[t] != topo.triangle_face_id[u])
+      vanished[edge.a] = vanished[edge.b] = true;
+  }
+  std::vector<bool> is_vertex = find_vertex_nodes(surface, segs, node_segs, vanished, options);
   // Hints that lie on no face boundary are not vertices of any edge.
   for (std::size_t n = 0; n < is_vertex.size(); ++n)
     if (node_segs[n].empty()) is_vertex[n] = false;
   std::vector<int> seg_edge;
   chain_edges(segs, node_segs, is_vertex, topo, seg_edge);
   BICAMERAL_RETURN_IF_ERROR(build_face_loops(surface, segs, seg_edge, topo));
+  make_groups(topo);
   return topo;
+}
+
+// Cuts in all: enough for a surface of genus 8, and a bound on the work.
+constexpr int kMaxCuts = 16;
+
+// Per adjacency edge: whether it runs along one of the cuts' node pairs.
+std::vector<bool> seam_flags(const TriangleAdjacency& adj, std::vector<std::pair<int, int>> seams) {
+  for (auto& [a, b] : seams)
+    if (a > b) std::swap(a, b);
+  std::sort(seams.begin(), seams.end());
+  std::vector<bool> out(adj.edges().size(), false);
+  for (std::size_t e = 0; e < out.size(); ++e)
+    out[e] = std::binary_search(seams.begin(), seams.end(), std::make_pair(adj.edges()[e].a, adj.edges()[e].b));
+  return out;
+}
+
+// The first region that does not flatten but a cut could help, or -1.
+int region_to_cut(const Surface& s, const TriangleAdjacency& adj, const FaceRegions& regions) {
+  const auto members = region_triangles(regions.region_of_triangle, regions.count());
+  for (std::size_t r = 0; r < members.size(); ++r)
+    if (region_shape(s, adj, members[r]).needs_cut()) return static_cast<int>(r);
+  return -1;
+}
+
+}  // namespace
+
+absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options) {
+  const TriangleAdjacency adj(surface);
+  const FaceRegions regions = face_regions(surface, adj, crease_edges(surface, adj, options.feature_angle_deg), {});
+  return build_from_regions(surface, adj, regions, {}, options);
+}
+
+absl::StatusOr<Topology> build_cut_topology(Surface* surface, const TopologyOptions& options) {
+  auto adj = std::make_unique<TriangleAdjacency>(*surface);
+  FaceRegions regions = face_regions(*surface, *adj, crease_edges(*surface, *adj, options.feature_angle_deg), {});
+  int r = region_to_cut(*surface, *adj, regions);
+  if (r < 0) return build_from_regions(*surface, *adj, regions, {}, options);
+
+  Surface cut = *surface;
+  if (cut.face_ids.empty()) {
+    // The pieces keep the id their face was found with.
+    cut.face_ids.resize(cut.triangles.size());
+    for (std::size_t t = 0; t < cut.triangles.size(); ++t) cut.face_ids[t] = regions.region_id[regions.region_of_triangle[t]];
+  }
+  std::vector<std::pair<int, int>> seams;
+  std::vector<bool> seam;
+  for (int cuts = 0; r >= 0 && cuts < kMaxCuts; ++cuts) {
+    const PlaneCut plane = cut_region(cut, region_triangles(regions.region_of_triangle, regions.count())[r], seams);
+    adj = std::make_unique<TriangleAdjacency>(cut);
+    for (const auto& edge : adj->edges())
+      if (edge.uses.size() == 2 && plane.side[edge.uses[0].triangle] * plane.side[edge.uses[1].triangle] < 0)
+        seams.emplace_back(edge.a, edge.b);
+    seam = seam_flags(*adj, seams);
+    regions = face_regions(cut, *adj, crease_edges(cut, *adj, options.feature_angle_deg), seam);
+    if (plane.positive == 0 || plane.negative == 0) break;  // the plane missed: leave the face to be refused
+    r = region_to_cut(cut, *adj, regions);
+  }
+  *surface = std::move(cut);
+  return build_from_regions(*surface, *adj, regions, seam, options);
 }
 
 }  // namespace bicameral

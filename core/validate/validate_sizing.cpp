@@ -66,6 +66,10 @@ absl::Status validate_sizing(const SizingRequest& sizing) {
   if (!std::isfinite(sizing.beta) || sizing.beta <= 1.0 || sizing.beta > 10.0)
     return absl::InvalidArgumentError(
         absl::StrFormat("sizing.beta must be in (1, 10] (got %g); 0 in the request means the default 1.4", sizing.beta));
+  if (!std::isfinite(sizing.small_feature_tolerance) || sizing.small_feature_tolerance < 0)
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "sizing.small_feature_tolerance must be a finite number >= 0 (got %g); 0 turns it off",
+        sizing.small_feature_tolerance));
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
     if (auto st = validate_control(sizing.local_controls[i], path, sizing.global_size); !st.ok()) return st;

@@ -1,15 +1,17 @@
 // libFuzzer: the per-face pipeline on curved faces, where each chamber may
 // be laid in a chart of its own (core/flatten/local_chart.h,
 // core/chamber/chamber_chart.h). The bytes pick a surface built in code (a
-// cylinder, a capped or split one, a spherical cap, a bumpy grid, optionally
-// holed), its tessellation size, the element type and up to three controls
+// cylinder, a capped or split one, a spherical cap, a bumpy grid, a closed
+// sphere or torus cut into pieces, a sheet with creases or a coarse fillet
+// under one tag, optionally holed), its tessellation size, the element type and up to three controls
 // placed at, on the edge through, or near input nodes. Any accepted input
 // must mesh or fail with a status; a mesh must have no inverted element and
 // only finite nodes.
 #include <cmath>
 
-#include "core/pipeline/mesh_face.h"
+#include "core/pipeline/mesh_group.h"
 #include "tests/core/flatten/test_surfaces.h"
+#include "tests/core/topology/test_sheets.h"
 #include "tests/fuzz/fuzz_input.h"
 
 namespace {
@@ -30,13 +32,31 @@ Surface surface_from(bicameral::fuzz::Bytes& in, double* area) {
   *area = area_bound(r, h);
   const double edge = std::max(0.25 + 0.125 * (in.next() % 16), edge_for(*area, kInputTriangles));
   Surface s;
-  switch (in.next() % 6) {
+  switch (in.next() % 10) {
     case 0: s = bicameral::test::cylinder(r, h, edge); break;
     case 1: s = bicameral::test::cylinder(r, h, edge, 2 + in.next() % 3); break;
     case 2: s = bicameral::test::capped_cylinder(r, h, edge); break;
     case 3: s = bicameral::test::sphere_zone(r, 0.2 + 0.1 * (in.next() % 12), edge); break;
     case 4: s = bicameral::test::sphere_zone(r, 1.0 + 0.1 * (in.next() % 10), edge, 0.1 + 0.05 * (in.next() % 8)); break;
-    default: s = bicameral::test::bumpy_grid(4 + in.next() % 20, 0.05 * (in.next() % 8), 0.5 * (in.next() % 12)); break;
+    case 5: s = bicameral::test::bumpy_grid(4 + in.next() % 20, 0.05 * (in.next() % 8), 0.5 * (in.next() % 12)); break;
+    case 6: s = bicameral::test::sphere_zone(r, M_PI, edge); break;
+    case 7: {
+      const double b = std::max(1.0, r / (2 + in.next() % 4));
+      *area = 4 * M_PI * M_PI * r * b;
+      const double e = std::max(edge, edge_for(*area, kInputTriangles));
+      s = bicameral::test::torus(r, b, bicameral::test::ring_count(2 * M_PI * r, e),
+                                 bicameral::test::ring_count(2 * M_PI * b, e));
+      break;
+    }
+    case 8:
+      *area = 60 * 75;
+      s = bicameral::test::bent_sheet(std::max(edge, edge_for(*area, kInputTriangles)));
+      break;
+    default:
+      *area = 40 * 50;
+      s = bicameral::test::coarse_fillet_sheet(1 + in.next() % 8, 2 + in.next() % 2,
+                                               std::max(edge, edge_for(*area, kInputTriangles)));
+      break;
   }
   if (in.next() % 4 == 0 && !s.nodes.empty()) {
     const Vec3 centre = s.nodes[in.next() % s.nodes.size()];
@@ -71,12 +91,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_output_elements = 2 * kOutputElements;  // chambers add theirs; more is refused before meshing
   auto prepared = bicameral::prepare_surface(std::move(surface), std::move(sizing), {}, limits);
   if (!prepared.ok()) return 0;
-  for (int f = 0; f < static_cast<int>((*prepared)->topology.faces.size()); ++f) {
-    auto face = bicameral::mesh_face(**prepared, f);
-    if (!face.ok()) continue;
-    if (face->quality.inverted != 0) __builtin_trap();
-    for (const Vec3& p : face->mesh.nodes)
-      if (!p.allFinite()) __builtin_trap();
+  for (int g : (*prepared)->groups_to_mesh) {
+    auto faces = bicameral::mesh_group(**prepared, g);
+    if (!faces.ok()) continue;
+    for (const auto& face : *faces) {
+      if (face.quality.inverted != 0) __builtin_trap();
+      for (const Vec3& p : face.mesh.nodes)
+        if (!p.allFinite()) __builtin_trap();
+    }
   }
   return 0;
 }

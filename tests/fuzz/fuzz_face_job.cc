@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/pipeline/mesh_face.h"
+#include "core/pipeline/mesh_group.h"
 #include "tests/fuzz/fuzz_input.h"
 
 namespace {
@@ -85,9 +85,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_output_elements = 20000;
   auto prepared = bicameral::prepare_surface(folded_plates(), sizing(), {}, limits, nullptr, &job);
   if (!prepared.ok()) return 0;
-  for (int f : (*prepared)->faces_to_mesh) {
-    auto face = bicameral::mesh_face(**prepared, f);
-    if (face.ok() && face->quality.inverted != 0) __builtin_trap();
+  for (int g : (*prepared)->groups_to_mesh) {
+    auto faces = bicameral::mesh_group(**prepared, g);
+    if (!faces.ok()) continue;
+    for (const auto& face : *faces)
+      if (face.quality.inverted != 0) __builtin_trap();
   }
   return 0;
 }

@@ -401,15 +401,22 @@ TEST(CurvedFaces, SphericalCapWithTwoHolesIsValid) {
   EXPECT_GE(run.faces[0].result.quality.triangle.min_angle_deg.min, 25.0);
 }
 
-TEST(CurvedFaces, ClosedSphereIsRejectedNamingTheFace) {
+TEST(CurvedFaces, AClosedSphereIsMeshedInPiecesThatFlatten) {
+  // The flattening refuses a closed face (flatten_face_test); the pipeline
+  // cuts it first (core/topology/cut_closed_faces.h), so every face it
+  // meshes has a chart.
   SizingRequest sizing;
   sizing.global_size = 2;
   auto prepared = prepare_surface(test::sphere_zone(10, M_PI, 1.0), sizing, {}, PipelineLimits{});
   ASSERT_TRUE(prepared.ok()) << prepared.status();
-  auto face = mesh_face(**prepared, 0);
-  EXPECT_EQ(face.status().code(), absl::StatusCode::kFailedPrecondition) << face.status();
-  EXPECT_NE(face.status().message().find("face 1"), std::string::npos) << face.status();
-  EXPECT_NE(face.status().message().find("closed"), std::string::npos) << face.status();
+  ASSERT_EQ((*prepared)->topology.faces.size(), 2u);
+  for (int f = 0; f < 2; ++f) {
+    auto face = mesh_face(**prepared, f);
+    ASSERT_TRUE(face.ok()) << face.status();
+    EXPECT_TRUE(face->curved);
+    EXPECT_EQ(face->mesh.face_id, 1);
+    EXPECT_EQ(face->quality.inverted, 0u);
+  }
 }
 
 // Found by fuzz_curved_face: a face point on a cylinder's rim (z = h) was

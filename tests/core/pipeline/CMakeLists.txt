@@ -1,1 +1,1 @@
-bicameral_test(NAME bicameral_pipeline_test SOURCES mesh_surface_test.cpp face_job_test.cpp LIBS bicameral_pipeline bicameral_io)
+bicameral_test(NAME bicameral_pipeline_test SOURCES mesh_surface_test.cpp face_job_test.cpp face_groups_test.cpp LIBS bicameral_pipeline bicameral_io)

@@ -66,14 +66,16 @@ void expect_jobs_remesh_the_whole(ElementType element) {
   for (const auto& share : shares) {
     auto job = prepare_job(c, job_of(c, share));
     ASSERT_TRUE(job.ok()) << job.status();
-    ASSERT_EQ((*job)->faces_to_mesh.size(), share.size());
-    for (int f : (*job)->faces_to_mesh) {
-      auto from_job = mesh_face(**job, f);
-      auto from_whole = mesh_face(*c.whole, f);
+    ASSERT_EQ((*job)->face_ids_to_mesh.size(), share.size());
+    for (int g : (*job)->groups_to_mesh) {
+      auto from_job = mesh_group(**job, g);
+      auto from_whole = mesh_group(*c.whole, g);
       ASSERT_TRUE(from_job.ok()) << from_job.status();
       ASSERT_TRUE(from_whole.ok()) << from_whole.status();
-      expect_same_mesh(from_job->mesh, from_whole->mesh);
-      chamber_elements += from_job->quality.chamber_elements;
+      ASSERT_EQ(from_job->size(), 1u);
+      ASSERT_EQ(from_whole->size(), 1u);
+      expect_same_mesh(from_job->front().mesh, from_whole->front().mesh);
+      chamber_elements += from_job->front().quality.chamber_elements;
       ++meshed;
     }
   }
@@ -93,7 +95,8 @@ TEST(FaceJob, DiscretizeOnlyMeshesNoFaceButKeepsTheBoundary) {
   options.discretize_only = true;
   auto p = prepare_surface(c.surface, c.sizing, options, PipelineLimits{});
   ASSERT_TRUE(p.ok()) << p.status();
-  EXPECT_TRUE((*p)->faces_to_mesh.empty());
+  EXPECT_TRUE((*p)->face_ids_to_mesh.empty());
+  EXPECT_TRUE((*p)->groups_to_mesh.empty());
   EXPECT_EQ((*p)->boundary.node_count, c.whole->boundary.node_count);
   EXPECT_EQ((*p)->estimated_elements, c.whole->estimated_elements);
   bool called = false;
@@ -177,10 +180,12 @@ TEST(FaceJob, MeasureFaceGivesTheStatisticsMeshFaceGaveInAnyOrder) {
   SummaryBuilder direct(c.whole->boundary.node_count), remeasured(c.whole->boundary.node_count),
       reversed(c.whole->boundary.node_count);
   std::vector<FaceResult> results;
-  for (int f : c.whole->faces_to_mesh) {
-    auto meshed = mesh_face(*c.whole, f);
-    ASSERT_TRUE(meshed.ok()) << meshed.status();
-    auto measured = measure_face(*c.whole, f, meshed->mesh);
+  for (int g : c.whole->groups_to_mesh) {
+    auto group = mesh_group(*c.whole, g);
+    ASSERT_TRUE(group.ok()) << group.status();
+    ASSERT_EQ(group->size(), 1u);
+    FaceResult* meshed = &group->front();
+    auto measured = measure_face(*c.whole, meshed->mesh);
     ASSERT_TRUE(measured.ok()) << measured.status();
     EXPECT_EQ(measured->quality.elements, meshed->quality.elements);
     EXPECT_EQ(measured->quality.chamber_elements, meshed->quality.chamber_elements);
@@ -190,7 +195,7 @@ TEST(FaceJob, MeasureFaceGivesTheStatisticsMeshFaceGaveInAnyOrder) {
     EXPECT_EQ(measured->quality.chamber.conforming, meshed->quality.chamber.conforming);
     direct.add(*meshed);
     remeasured.add(*measured);
-    results.push_back(*std::move(meshed));
+    results.push_back(std::move(*meshed));
   }
   // Faces finish in any order (threads, replicas): the summary must not care,
   // down to the last bit of its means.

@@ -1,1 +1,2 @@
-bicameral_test(NAME bicameral_topology_test SOURCES build_topology_test.cpp LIBS bicameral_topology)
+bicameral_test(NAME bicameral_topology_test SOURCES build_topology_test.cpp face_regions_test.cpp
+  LIBS bicameral_topology bicameral_io)

@@ -1,0 +1,215 @@
+// File: mesh_group.cpp
+// A group's pieces meshed with mesh_face_only, sewn, the cut nodes smoothed
+// across the cuts, split by CAD face id and measured against the group's
+// input triangles.
+#include "core/pipeline/mesh_group.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "absl/container/flat_hash_set.h"
+#include "absl/strings/str_format.h"
+#include "core/flatten/triangle_grid3.h"
+#include "core/mesh/status_macros.h"
+#include "core/pipeline/sew_pieces.h"
+#include "core/pipeline/smooth_seams.h"
+#include "core/quality/measure_quality.h"
+
+namespace bicameral {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool single(const FaceGroup& group) { return group.faces.size() == 1 && group.face_ids.size() == 1; }
+
+// The group's input triangles, for normals, projection and face ids.
+struct GroupSurface {
+  std::vector<int> triangles;  // indices into the surface's triangles, increasing
+  std::unique_ptr<TriangleGrid3> grid;
+  std::vector<Vec3> normals;  // of each triangle
+  std::vector<int> face_ids;  // CAD face id of each triangle
+
+  int face_at(const Vec3& p) const {
+    const int t = grid->nearest(p).triangle;
+    return t < 0 ? -1 : face_ids[t];
+  }
+};
+
+GroupSurface group_surface(const PreparedSurface& prepared, const FaceGroup& group) {
+  const Surface& s = prepared.surface;
+  GroupSurface out;
+  for (int f : group.faces) {
+    const auto& t = prepared.topology.faces[f].triangles;
+    out.triangles.insert(out.triangles.end(), t.begin(), t.end());
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  std::vector<int> nodes;
+  for (int t : out.triangles) nodes.insert(nodes.end(), s.triangles[t].begin(), s.triangles[t].end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::vector<Vec3> points;
+  for (int n : nodes) points.push_back(s.nodes[n]);
+  std::vector<std::array<int, 3>> local;
+  for (int t : out.triangles) {
+    std::array<int, 3> tri;
+    for (int k = 0; k < 3; ++k)
+      tri[k] = static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), s.triangles[t][k]) - nodes.begin());
+    local.push_back(tri);
+    const Vec3 &a = s.nodes[s.triangles[t][0]], &b = s.nodes[s.triangles[t][1]], &c = s.nodes[s.triangles[t][2]];
+    out.normals.push_back((b - a).cross(c - a).normalized());
+    out.face_ids.push_back(prepared.topology.triangle_face_id[t]);
+  }
+  out.grid = std::make_unique<TriangleGrid3>(std::move(points), std::move(local));
+  return out;
+}
+
+// Quality against the size field and, when any of its charts is curved,
+// fidelity against the group's input: the face's own input nodes are
+// measured, except those it shares with another face of the group (on an
+// edge a merge removed, where the mesh no longer follows the input).
+FaceResult measure_output_face(const PreparedSurface& prepared, const FaceGroup& group, const GroupSurface& gs,
+                               const std::vector<const FaceChart*>& charts, FaceMesh mesh) {
+  const Surface& s = prepared.surface;
+  const Topology& topo = prepared.topology;
+  const int id = mesh.face_id;
+  FaceResult result;
+  result.mesh = std::move(mesh);
+  result.shares_interior_nodes = group.face_ids.size() > 1;
+  const SizeField3& target = prepared.target_size_field();
+  result.quality = measure_quality(
+      result.mesh, [&](const Vec3& p) { return target.size_at(p); },
+      [&](const Vec3& p) {
+        const int t = gs.grid->nearest(p).triangle;
+        return t < 0 ? Vec3::UnitZ() : gs.normals[t];
+      });
+  std::vector<std::vector<int>> own(group.faces.size());
+  std::vector<int> face_triangles;
+  for (std::size_t i = 0; i < group.faces.size(); ++i)
+    for (int t : topo.faces[group.faces[i]].triangles)
+      if (topo.triangle_face_id[t] == id) own[i].push_back(t), face_triangles.push_back(t);
+  std::vector<ChartPart> parts;
+  for (std::size_t i = 0; i < group.faces.size(); ++i)
+    if (!own[i].empty()) {
+      result.curved = result.curved || !charts[i]->planar();
+      parts.push_back({charts[i], &own[i]});
+    }
+  if (!result.curved) return result;
+  std::sort(face_triangles.begin(), face_triangles.end());
+  absl::flat_hash_set<int> others;
+  for (int t : gs.triangles)
+    if (topo.triangle_face_id[t] != id) others.insert(s.triangles[t].begin(), s.triangles[t].end());
+  std::vector<int> measured;
+  for (int t : face_triangles)
+    for (int n : s.triangles[t])
+      if (!others.contains(n)) measured.push_back(n);
+  std::sort(measured.begin(), measured.end());
+  measured.erase(std::unique(measured.begin(), measured.end()), measured.end());
+  result.fidelity = measure_fidelity(s, face_triangles, gs.triangles, measured, result.mesh, parts);
+  return result;
+}
+
+// Per node of the sewn mesh: on a cut (only on seam edges), and free to move
+// (those and their neighbours off the boundary, outside chambers).
+void seam_nodes(const PreparedSurface& prepared, const FaceGroup& group, const FaceMesh& mesh,
+                std::vector<char>& seam, std::vector<char>& movable) {
+  const Topology& topo = prepared.topology;
+  absl::flat_hash_set<std::int64_t> on_seam, on_edge;
+  for (int f : group.faces)
+    for (const FaceLoop& loop : topo.faces[f].loops)
+      for (const EdgeUse& use : loop.uses) {
+        const auto& ids = prepared.boundary.edges[use.edge].node_ids;
+        (topo.edges[use.edge].seam ? on_seam : on_edge).insert(ids.begin(), ids.end());
+      }
+  seam.assign(mesh.nodes.size(), 0);
+  movable.assign(mesh.nodes.size(), 0);
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+    seam[n] = on_seam.contains(mesh.node_ids[n]) && !on_edge.contains(mesh.node_ids[n]);
+  const int k = mesh.nodes_per_element();
+  std::vector<char> in_chamber(mesh.nodes.size(), 0);
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+    bool at_seam = false;
+    for (int i = 0; i < k; ++i) at_seam = at_seam || seam[mesh.elements[e * k + i]];
+    for (int i = 0; i < k; ++i) {
+      const int n = mesh.elements[e * k + i];
+      if (mesh.zones[e] != Zone::kResidual) in_chamber[n] = 1;
+      if (at_seam && (seam[n] || mesh.node_ids[n] >= prepared.boundary.node_count)) movable[n] = 1;
+    }
+  }
+  for (std::size_t n = 0; n < movable.size(); ++n) movable[n] = movable[n] && !in_chamber[n];
+}
+
+std::vector<int> wanted_ids(const PreparedSurface& prepared, const FaceGroup& group) {
+  std::vector<int> out;
+  for (int id : group.face_ids)
+    if (std::binary_search(prepared.face_ids_to_mesh.begin(), prepared.face_ids_to_mesh.end(), id)) out.push_back(id);
+  return out;
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<FaceResult>> mesh_group(const PreparedSurface& prepared, int group_index,
+                                                   const CancelToken* cancel) {
+  const FaceGroup& group = prepared.topology.groups.at(group_index);
+  std::vector<FaceResult> out;
+  if (single(group)) {
+    BICAMERAL_ASSIGN_OR_RETURN(FaceResult face, mesh_face(prepared, group.faces[0], cancel));
+    out.push_back(std::move(face));
+    return out;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<FaceMesh> pieces;
+  std::vector<std::unique_ptr<FaceChart>> owned;
+  std::vector<const FaceChart*> charts;
+  for (int f : group.faces) {
+    BICAMERAL_ASSIGN_OR_RETURN(MeshedFace piece, mesh_face_only(prepared, f, cancel));
+    pieces.push_back(std::move(piece.mesh));
+    charts.push_back(piece.chart.get());
+    owned.push_back(std::move(piece.chart));
+  }
+  const GroupSurface gs = group_surface(prepared, group);
+  FaceMesh sewn = sew_meshes(pieces, group.face_ids.front());
+  std::vector<char> seam, movable;
+  seam_nodes(prepared, group, sewn, seam, movable);
+  if (prepared.options.smoothing && std::find(seam.begin(), seam.end(), 1) != seam.end())
+    smooth_seams(sewn, movable, seam, SeamSurface{gs.grid.get(), &gs.normals});
+  const std::vector<int> ids = wanted_ids(prepared, group);
+  std::vector<FaceMesh> faces;
+  if (group.face_ids.size() == 1) {
+    faces.push_back(std::move(sewn));
+  } else {
+    faces = split_by_face(sewn, ids, [&](const Vec3& p) { return gs.face_at(p); });
+  }
+  const double seconds = seconds_since(start);
+  for (FaceMesh& face : faces) {
+    out.push_back(measure_output_face(prepared, group, gs, charts, std::move(face)));
+    out.back().seconds = seconds;
+  }
+  return out;
+}
+
+absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, FaceMesh mesh) {
+  const auto start = std::chrono::steady_clock::now();
+  const int g = group_of_face_id(prepared, mesh.face_id);
+  if (g < 0) return absl::InvalidArgumentError(absl::StrFormat("face %d: the surface has no such face", mesh.face_id));
+  const FaceGroup& group = prepared.topology.groups[g];
+  std::vector<std::unique_ptr<FaceChart>> owned;
+  std::vector<const FaceChart*> charts;
+  for (int f : group.faces) {
+    BICAMERAL_ASSIGN_OR_RETURN(std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, prepared.topology.faces[f]));
+    charts.push_back(chart.get());
+    owned.push_back(std::move(chart));
+  }
+  FaceResult result;
+  if (single(group)) {
+    result.mesh = std::move(mesh);
+    measure_into(prepared, prepared.topology.faces[group.faces[0]], *charts[0], result);
+  } else {
+    result = measure_output_face(prepared, group, group_surface(prepared, group), charts, std::move(mesh));
+  }
+  result.seconds = seconds_since(start);
+  return result;
+}
+
+}  // namespace bicameral
