@@ -177,6 +177,8 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   TopologyOptions topology_options;
   topology_options.feature_angle_deg = options.feature_angle_deg;
   topology_options.small_feature_tolerance = sizing.small_feature_tolerance;
+  for (const LocalControl& c : sizing.local_controls)
+    topology_options.cut_clearance.push_back({c.location, c.radius + c.local_size});
   BICAMERAL_ASSIGN_OR_RETURN(prepared->topology, build_cut_topology(&surface, topology_options));
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
 

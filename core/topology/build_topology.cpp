@@ -345,7 +345,8 @@ absl::StatusOr<Topology> build_cut_topology(Surface* surface, const TopologyOpti
   std::vector<std::pair<int, int>> seams;
   std::vector<bool> seam;
   for (int cuts = 0; r >= 0 && cuts < kMaxCuts; ++cuts) {
-    const PlaneCut plane = cut_region(cut, region_triangles(regions.region_of_triangle, regions.count())[r], seams);
+    const PlaneCut plane = cut_region(cut, region_triangles(regions.region_of_triangle, regions.count())[r], seams,
+                                      options.cut_clearance);
     adj = std::make_unique<TriangleAdjacency>(cut);
     for (const auto& edge : adj->edges())
       if (edge.uses.size() == 2 && plane.side[edge.uses[0].triangle] * plane.side[edge.uses[1].triangle] < 0)

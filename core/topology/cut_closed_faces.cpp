@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "absl/container/flat_hash_map.h"
 
@@ -23,13 +24,20 @@ struct Plane {
   Vec3 normal = Vec3::UnitX();
 };
 
-// Of the three planes through the area centroid across the principal axes,
-// the one with the largest signed area of the region's triangles projected
-// on it from each side: for a closed surface, twice the area of the solid's
-// cross-section. That plane leaves pieces that are graphs over it (a torus
-// is cut along its equator into two flat rings, an ellipsoid across its
-// shortest axis), which flatten with the least distortion.
-Plane cut_plane(const Surface& s, const std::vector<int>& region) {
+// A principal axis of a region and how well a cut across it flattens.
+struct Axis {
+  Vec3 direction = Vec3::UnitX();
+  double score = 0;          // projected area, below
+  double lo = 0, hi = 0;     // the region's extent along it, from the centroid
+};
+
+// The principal axes through the area centroid, each scored by the signed
+// area of the region's triangles projected on its plane from each side: for
+// a closed surface, twice the area of the solid's cross-section. The best
+// plane leaves pieces that are graphs over it (a torus is cut along its
+// equator into two flat rings, an ellipsoid across its shortest axis), which
+// flatten with the least distortion. Best first; ties: the longer axis.
+std::vector<Axis> principal_axes(const Surface& s, const std::vector<int>& region, Vec3& centroid) {
   double area = 0;
   Vec3 first = Vec3::Zero();
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
@@ -37,29 +45,67 @@ Plane cut_plane(const Surface& s, const std::vector<int>& region) {
     const auto& tri = s.triangles[t];
     const Vec3 &a = s.nodes[tri[0]], &b = s.nodes[tri[1]], &c = s.nodes[tri[2]];
     const double w = 0.5 * (b - a).cross(c - a).norm();
-    const Vec3 centroid = (a + b + c) / 3.0;
+    const Vec3 mid = (a + b + c) / 3.0;
     area += w;
-    first += w * centroid;
-    second += w * centroid * centroid.transpose();
+    first += w * mid;
+    second += w * mid * mid.transpose();
   }
-  Plane plane;
-  if (!(area > 0)) return plane;
-  plane.point = first / area;
-  const Eigen::Matrix3d covariance = second / area - plane.point * plane.point.transpose();
+  std::vector<Axis> axes;
+  if (!(area > 0)) return axes;
+  centroid = first / area;
+  const Eigen::Matrix3d covariance = second / area - centroid * centroid.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  double best = -1;
-  for (int k = 2; k >= 0; --k) {  // longest axis first: it wins ties
-    const Vec3 axis = solver.eigenvectors().col(k).normalized();
-    double projected = 0;
+  for (int k = 2; k >= 0; --k) {  // eigenvalues increase: the longest axis first
+    Axis axis;
+    axis.direction = solver.eigenvectors().col(k).normalized();
     for (int t : region) {
       const auto& tri = s.triangles[t];
       const Vec3 &a = s.nodes[tri[0]], &b = s.nodes[tri[1]], &c = s.nodes[tri[2]];
-      const double side = ((a + b + c) / 3.0 - plane.point).dot(axis);
-      projected += 0.5 * (b - a).cross(c - a).dot(axis) * (side >= 0 ? 1.0 : -1.0);
+      const double side = ((a + b + c) / 3.0 - centroid).dot(axis.direction);
+      axis.score += 0.5 * (b - a).cross(c - a).dot(axis.direction) * (side >= 0 ? 1.0 : -1.0);
+      for (const Vec3* p : {&a, &b, &c}) {
+        const double d = (*p - centroid).dot(axis.direction);
+        axis.lo = std::min(axis.lo, d), axis.hi = std::max(axis.hi, d);
+      }
     }
-    if (projected > best * (1 + 1e-6)) best = projected, plane.normal = axis;
+    axes.push_back(axis);
   }
-  return plane;
+  std::stable_sort(axes.begin(), axes.end(), [](const Axis& x, const Axis& y) { return x.score > y.score * (1 + 1e-6); });
+  return axes;
+}
+
+// The plane: the best axis, or one scoring at least 80% of it, through the
+// centroid or moved along the axis by up to 30% of the region's extent, so
+// that it keeps clear of every control near the region (a chamber then lies
+// in one piece); failing that, the plane with the most clearance.
+Plane cut_plane(const Surface& s, const std::vector<int>& region, const std::vector<CutClearance>& clearance) {
+  Plane plane;
+  const std::vector<Axis> axes = principal_axes(s, region, plane.point);
+  if (axes.empty()) return plane;
+  plane.normal = axes.front().direction;
+  Eigen::AlignedBox3d box;
+  for (int t : region)
+    for (int n : s.triangles[t]) box.extend(s.nodes[n]);
+  std::vector<const CutClearance*> near;
+  for (const CutClearance& c : clearance)
+    if (box.exteriorDistance(c.point) <= c.radius) near.push_back(&c);
+  if (near.empty()) return plane;
+  constexpr int kSteps = 18;  // offsets of 30% / 18 of the extent
+  double best = -std::numeric_limits<double>::infinity();
+  Plane best_plane = plane;
+  for (const Axis& axis : axes) {
+    if (axis.score < 0.8 * axes.front().score) break;
+    const double step = 0.3 * (axis.hi - axis.lo) / kSteps;
+    for (int k = 0; k <= 2 * kSteps; ++k) {
+      const double offset = (k % 2 ? 1 : -1) * step * ((k + 1) / 2);  // 0, +1, -1, +2, ...
+      double margin = std::numeric_limits<double>::infinity();
+      for (const CutClearance* c : near)
+        margin = std::min(margin, std::abs((c->point - plane.point).dot(axis.direction) - offset) - c->radius);
+      if (margin >= 0) return Plane{plane.point + offset * axis.direction, axis.direction};
+      if (margin > best) best = margin, best_plane = Plane{plane.point + offset * axis.direction, axis.direction};
+    }
+  }
+  return best_plane;
 }
 
 std::uint64_t pair_key(int a, int b) {
@@ -121,8 +167,9 @@ void split_region_triangle(std::size_t t, const std::array<int, 3>& tri, const i
 
 }  // namespace
 
-PlaneCut cut_region(Surface& s, const std::vector<int>& region, std::vector<std::pair<int, int>>& seams) {
-  const Plane plane = cut_plane(s, region);
+PlaneCut cut_region(Surface& s, const std::vector<int>& region, std::vector<std::pair<int, int>>& seams,
+                    const std::vector<CutClearance>& clearance) {
+  const Plane plane = cut_plane(s, region, clearance);
   const std::size_t nt = s.triangles.size();
   std::vector<char> in(nt, 0);
   for (int t : region) in[t] = 1;

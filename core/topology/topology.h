@@ -82,6 +82,13 @@ struct Topology {
   std::vector<int> face_group;
 };
 
+// A point the cuts of closed faces keep clear of where they can (a local
+// control's source, by its radius of influence and size).
+struct CutClearance {
+  Vec3 point = Vec3::Zero();
+  double radius = 0;
+};
+
 struct TopologyOptions {
   // An edge inside a face (or, without face ids, anywhere) whose dihedral
   // angle exceeds this is a crease that splits the face, unless it is one
@@ -91,6 +98,8 @@ struct TopologyOptions {
   double corner_angle_deg = 30.0;
   // Faces narrower than this are merged into a neighbour (0: never).
   double small_feature_tolerance = 0.0;
+  // build_cut_topology: where the cuts keep away from.
+  std::vector<CutClearance> cut_clearance;
 };
 
 // Builds the topology of a validated surface. A face that cannot be

@@ -205,6 +205,29 @@ TEST(ClosedFaces, TheCorpusSphereAndTorusAndAnUntaggedSphereAreCut) {
   EXPECT_EQ(soup.face_ids.size(), soup.triangles.size());
 }
 
+TEST(ClosedFaces, TheCutKeepsClearOfAControlOnItsPath) {
+  // A control where the plain cut would run moves the plane off it, so its
+  // chamber lies in one piece.
+  Surface plain = read_cad("sphere.msh");
+  auto first = build_cut_topology(&plain, {});
+  ASSERT_TRUE(first.ok());
+  ASSERT_FALSE(first->edges.empty());
+  const Vec3 on_cut = plain.nodes[first->edges[0].nodes[first->edges[0].nodes.size() / 2]];
+  Surface s = read_cad("sphere.msh");
+  TopologyOptions options;
+  options.cut_clearance.push_back({on_cut, 2.5});
+  auto topo = build_cut_topology(&s, options);
+  ASSERT_TRUE(topo.ok());
+  ASSERT_EQ(topo->groups.size(), 1u);
+  double nearest = 1e9;
+  for (const TopoEdge& e : topo->edges) {
+    EXPECT_TRUE(e.seam);
+    for (int n : e.nodes) nearest = std::min(nearest, (s.nodes[n] - on_cut).norm());
+  }
+  EXPECT_GE(nearest, 2.5 - 0.3);  // a node snapped within 15% of an input edge may stand nearer
+  for (const TopoFace& f : topo->faces) EXPECT_TRUE(region_shape(s, TriangleAdjacency(s), f.triangles).flattens());
+}
+
 TEST(ClosedFaces, AClosedSurfaceOfSeveralFacesIsNotCut) {
   auto box = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/box.msh");
   ASSERT_TRUE(box.ok());
