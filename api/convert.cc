@@ -286,6 +286,7 @@ void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_i
     for (auto n : d.virtual_vertex_nodes) edge->add_virtual_vertex_nodes(static_cast<std::uint32_t>(n));
     for (int c : prepared.virtual_geometry.edge_controls[e]) edge->add_controls(static_cast<std::uint32_t>(c));
     for (int f : topo.edges[e].faces) edge->add_face_ids(topo.faces[f].id);
+    edge->set_seam(topo.edges[e].seam);
     for (const Vec3& p : d.points) edge->add_coordinates(p.x()), edge->add_coordinates(p.y()), edge->add_coordinates(p.z());
   }
 }

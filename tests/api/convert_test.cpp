@@ -102,6 +102,36 @@ TEST(RequestFromProto, CarriesSurfaceSizingOptionsAndFaceJob) {
   EXPECT_EQ(core->face_job->face_ids, std::vector<int>{1});
 }
 
+TEST(RequestFromProto, CarriesTheSmallFeatureTolerance) {
+  v1::MeshRequest r = plate_request_as_file();
+  r.mutable_sizing()->set_small_feature_tolerance(0.5);
+  auto core = request_from_proto(r);
+  ASSERT_TRUE(core.ok()) << core.status();
+  EXPECT_EQ(core->sizing.small_feature_tolerance, 0.5);
+}
+
+TEST(AcceptedToProto, CountsOutputFacesAndFlagsTheCutsOfAClosedFace) {
+  auto sphere = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/sphere.msh");
+  ASSERT_TRUE(sphere.ok()) << sphere.status();
+  SizingRequest sizing;
+  sizing.global_size = 4;
+  MeshOptions options;
+  options.include_edge_discretization = true;
+  auto prepared = prepare_surface(*sphere, sizing, options, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  v1::Accepted accepted;
+  accepted_to_proto(**prepared, "job", &accepted);
+  EXPECT_EQ(accepted.face_count(), 1u);  // two pieces, one output face
+  EXPECT_EQ(accepted.faces_to_mesh(), 1u);
+  ASSERT_GT(accepted.edges_size(), 0);
+  for (const auto& edge : accepted.edges()) {
+    EXPECT_TRUE(edge.seam());
+    ASSERT_EQ(edge.face_ids_size(), 2);
+    EXPECT_EQ(edge.face_ids(0), 1);
+    EXPECT_EQ(edge.face_ids(1), 1);
+  }
+}
+
 TEST(RequestFromProto, TheFirstBadPartIsReportedByItsPath) {
   v1::MeshRequest r = plate_request_as_file();
   r.mutable_sizing()->set_element_type(v1::ELEMENT_TYPE_UNSPECIFIED);
