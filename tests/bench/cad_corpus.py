@@ -4,13 +4,14 @@ triangles and quads, meshed by our CLI (embedded) and by Gmsh 4.8 in the same
 run, both measured by one tool against the same input tessellation.
 
     /usr/bin/python3 tests/bench/cad_corpus.py [--parts REGEX] [--elements tri,quad]
-        [--curvature 16] [--gmsh-route cad|discrete] [--out DIR] [--json F]
+        [--curvature 16] [--gmsh-route cad|discrete] [--small-feature-tolerance T] [--out DIR] [--json F]
 
 Needs build/release with bicameral and bicameral_bench_measure and Debian's
 python3-gmsh (scripts/install-deps.sh --bench). Parts and sizes: cad_common.py.
 
 Ours: `bicameral mesh PART --embedded --global-size S --element E`, plus
-`--curvature-segments N` when the CLI lists it in --help (said above the table).
+`--curvature-segments N` when the CLI lists it in --help (said above the table)
+and `--small-feature-tolerance T` when given (ours only: Gmsh has no such option).
 Gmsh: gmsh_cad_case.py: Frontal-Delaunay (Mesh.Algorithm 6),
 Mesh.MeshSizeMax = s_g, Mesh.MeshSizeFromCurvature = N, quads by Blossom
 full-quad recombination (Algorithm 8 segfaults in this build). By default on
@@ -82,6 +83,8 @@ def one_case(part, element, args, curvature_flag, notes):
     sizing = ["--global-size", repr(part["sg"]), "--element", element]
     if curvature_flag:
         sizing += ["--curvature-segments", str(args.curvature)]
+    if args.small_feature_tolerance > 0:
+        sizing += ["--small-feature-tolerance", repr(args.small_feature_tolerance)]
     lines = []
     for who in ("ours", "gmsh"):
         mesh = os.path.join(args.out, "%s.%s.msh" % (tag, who))
@@ -123,6 +126,7 @@ def main():
     ap.add_argument("--elements", default="tri,quad")
     ap.add_argument("--curvature", type=int, default=16, help="N: segments per full circle (ours and Gmsh)")
     ap.add_argument("--gmsh-route", choices=["cad", "discrete"], default="cad")
+    ap.add_argument("--small-feature-tolerance", type=float, default=0, help="ours only: merge faces narrower than this")
     ap.add_argument("--timeout", type=int, default=600, help="seconds per mesher run")
     ap.add_argument("--out", default=os.path.join(bc.ROOT, "out", "cad_corpus"))
     ap.add_argument("--json", default="", help="also write every figure to this file")
@@ -139,9 +143,11 @@ def main():
             rec, case_lines = one_case(part, element, args, curvature_flag, notes)
             records.append(rec)
             lines += case_lines
-    print("issue 20 corpus: ours (bicameral mesh --embedded%s) beside Gmsh %s (%s route, Frontal-Delaunay, "
+    print("issue 20 corpus: ours (bicameral mesh --embedded%s%s) beside Gmsh %s (%s route, Frontal-Delaunay, "
           "MeshSizeFromCurvature %d, MeshSizeMax s_g)" % (
-              " --curvature-segments %d" % args.curvature if curvature_flag else "", gmsh_version(),
+              " --curvature-segments %d" % args.curvature if curvature_flag else "",
+              " --small-feature-tolerance %g" % args.small_feature_tolerance if args.small_feature_tolerance > 0 else "",
+              gmsh_version(),
               args.gmsh_route, args.curvature))
     if not curvature_flag:
         print("note: this CLI does not accept --curvature-segments (not in `bicameral mesh --help`): ours ran "

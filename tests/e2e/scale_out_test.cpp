@@ -107,6 +107,14 @@ TEST_F(ThreeReplicas, CurvedFaceAndBracketAreIdentical) {
   expect_identical("bracket", data("l_bracket.msh") + " --global-size 4 --element tri", addresses());
 }
 
+TEST_F(ThreeReplicas, SewnAndMergedFacesAreIdentical) {
+  // One output face from two cut pieces (a group goes to one replica whole),
+  // and a narrow strip meshed with its neighbour and split back by id.
+  expect_identical("sphere", data("cad/sphere.msh") + " --global-size 4 --element quad", addresses());
+  expect_identical("narrow", data("cad/narrow_faces.msh") + " --global-size 4 --element tri --small-feature-tolerance 0.5",
+                   addresses());
+}
+
 TEST_F(ThreeReplicas, StatisticsOnlyFanOutHasTheSingleServersSummary) {
   // --statistics-only writes no mesh (-o gets an empty one): only the
   // summaries are compared, and the fan-out must still measure real faces.

@@ -5,6 +5,7 @@
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -193,6 +194,39 @@ TEST_F(ServerTest, UnspecifiedElementTypeIsInvalidArgument) {
   v1::MeshRequest r = unit_square();
   r.mutable_sizing()->clear_element_type();
   expect_rejected(r, grpc::StatusCode::INVALID_ARGUMENT, "sizing.element_type");
+}
+
+TEST_F(ServerTest, ANegativeSmallFeatureToleranceIsInvalidArgumentNamingTheField) {
+  v1::MeshRequest r = unit_square();
+  r.mutable_sizing()->set_small_feature_tolerance(-0.5);
+  expect_rejected(r, grpc::StatusCode::INVALID_ARGUMENT, "sizing.small_feature_tolerance");
+  r.mutable_sizing()->set_small_feature_tolerance(std::numeric_limits<double>::infinity());
+  expect_rejected(r, grpc::StatusCode::INVALID_ARGUMENT, "sizing.small_feature_tolerance");
+}
+
+TEST_F(ServerTest, ASphereAndAMergedStripStreamOneFaceMeshPerInputFace) {
+  // The sphere is cut into two pieces and sewn back: one face event, id 1.
+  CallResult sphere = call(server_->address(), request_for("cad/sphere.msh", 4.0));
+  ASSERT_TRUE(sphere.status.ok()) << sphere.status.error_message();
+  std::vector<int> ids;
+  for (const auto& e : sphere.events)
+    if (e.has_face()) ids.push_back(e.face().face_id());
+  EXPECT_EQ(ids, std::vector<int>{1});
+  EXPECT_EQ(sphere.events.front().accepted().face_count(), 1u);
+  // The 0.3 strip meshed with its neighbour still comes back under its own id.
+  v1::MeshRequest narrow = request_for("cad/narrow_faces.msh", 4.0);
+  narrow.mutable_sizing()->set_small_feature_tolerance(0.5);
+  CallResult r = call(server_->address(), narrow);
+  ASSERT_TRUE(r.status.ok()) << r.status.error_message();
+  ids.clear();
+  std::uint64_t elements = 0;
+  for (const auto& e : r.events)
+    if (e.has_face()) ids.push_back(e.face().face_id()), elements += e.face().elements_size() / 3;
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, (std::vector<int>{1, 2, 3, 4, 5}));
+  ASSERT_TRUE(r.events.back().has_summary());
+  EXPECT_EQ(r.events.back().summary().faces(), 5u);
+  EXPECT_EQ(r.events.back().summary().elements(), elements);
 }
 
 TEST_F(ServerTest, QuadRequestStreamsQuadsOnly) {
