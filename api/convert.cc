@@ -178,6 +178,7 @@ absl::StatusOr<SizingRequest> sizing_from_proto(const v1::SizingRequest& in) {
     s.curvature_segments = static_cast<int>(in.curvature_segments());
   }
   s.min_size = in.min_size();
+  s.small_feature_tolerance = in.small_feature_tolerance();
   for (int i = 0; i < in.local_controls_size(); ++i) {
     auto c = control_from_proto(in.local_controls(i), absl::StrFormat("sizing.local_controls[%d]", i));
     if (!c.ok()) return c.status();
@@ -278,24 +279,29 @@ void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out
 void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_id, v1::Accepted* out) {
   const Topology& topo = prepared.topology;
   out->set_job_id(job_id);
-  out->set_face_count(static_cast<std::uint32_t>(topo.faces.size()));
+  out->set_face_count(static_cast<std::uint32_t>(prepared.group_of_face_id.size()));
   out->set_edge_count(static_cast<std::uint32_t>(topo.edges.size()));
   out->set_vertex_count(static_cast<std::uint32_t>(topo.vertices.size()));
   out->set_boundary_node_count(static_cast<std::uint64_t>(prepared.boundary.node_count));
-  out->set_faces_to_mesh(static_cast<std::uint32_t>(prepared.faces_to_mesh.size()));
+  out->set_faces_to_mesh(static_cast<std::uint32_t>(prepared.face_ids_to_mesh.size()));
   out->set_estimated_elements(prepared.estimated_elements);
   if (prepared.options.include_surface) {
     surface_to_proto(prepared.surface, out->mutable_surface());
     auto* ids = out->mutable_surface()->mutable_face_ids();
     ids->Clear();
-    for (int f : topo.triangle_face) ids->Add(topo.faces[f].id);
+    for (int id : topo.triangle_face_id) ids->Add(id);
   }
   if (!prepared.options.include_edge_discretization) return;
+  // One digest per output face id: its group's faces are meshed together,
+  // so any of them changing changes every id of the group.
   const std::vector<std::uint64_t> digests = face_fingerprints(prepared);
-  for (std::size_t f = 0; f < topo.faces.size(); ++f) {
+  for (const auto& [id, g] : prepared.group_of_face_id) {
+    std::uint64_t digest = 1469598103934665603ull;  // FNV-1a 64 over the faces' digests
+    for (int f : topo.groups[g].faces)
+      for (int byte = 0; byte < 8; ++byte) digest = (digest ^ ((digests[f] >> (8 * byte)) & 0xff)) * 1099511628211ull;
     v1::FaceFingerprint* fp = out->add_face_fingerprints();
-    fp->set_face_id(topo.faces[f].id);
-    fp->set_digest(digests[f]);
+    fp->set_face_id(id);
+    fp->set_digest(topo.groups[g].faces.size() == 1 ? digests[topo.groups[g].faces[0]] : digest);
   }
   for (std::size_t e = 0; e < topo.edges.size(); ++e) {
     const EdgeDiscretization& d = prepared.boundary.edges[e];
@@ -307,6 +313,7 @@ void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_i
     for (auto n : d.virtual_vertex_nodes) edge->add_virtual_vertex_nodes(static_cast<std::uint32_t>(n));
     for (int c : prepared.virtual_geometry.edge_controls[e]) edge->add_controls(static_cast<std::uint32_t>(c));
     for (int f : topo.edges[e].faces) edge->add_face_ids(topo.faces[f].id);
+    edge->set_seam(topo.edges[e].seam);
     for (const Vec3& p : d.points) edge->add_coordinates(p.x()), edge->add_coordinates(p.y()), edge->add_coordinates(p.z());
   }
 }

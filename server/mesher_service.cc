@@ -17,7 +17,7 @@
 #include "api/convert.h"
 #include "core/mesh/status_macros.h"
 #include "core/mesh/tsan_handoff.h"
-#include "core/pipeline/mesh_face.h"
+#include "core/pipeline/mesh_group.h"
 #include "core/pipeline/mesh_surface.h"
 #include "server/parse_request.h"
 
@@ -33,7 +33,7 @@ struct MesherService::CallState {
   CancelToken cancel;
   std::mutex mutex;
   std::condition_variable ready;
-  std::deque<absl::StatusOr<FaceResult>> done;  // finished, not yet written
+  std::deque<absl::StatusOr<FaceResult>> done;  // finished faces (or a job's error), not yet written
   int pending = 0;                                // jobs queued or running
   bool handler_done = false;
   AdmissionControl::Ticket ticket;
@@ -55,14 +55,15 @@ CancelToken::Clock::time_point deadline_of(const grpc::ServerContext& context) {
   return CancelToken::Clock::now() + std::min<std::chrono::system_clock::duration>(remaining, cap);
 }
 
-// One face job: mesh it, never let an exception reach the pool thread.
-absl::StatusOr<FaceResult> run_face(const PreparedSurface& prepared, const CancelToken& cancel, int face) {
+// One job: mesh a face group, never let an exception reach the pool thread.
+absl::StatusOr<std::vector<FaceResult>> run_group(const PreparedSurface& prepared, const CancelToken& cancel,
+                                                  int group) {
   try {
-    return mesh_face(prepared, face, &cancel);
+    return mesh_group(prepared, group, &cancel);
   } catch (const std::bad_alloc&) {
-    return absl::ResourceExhaustedError(absl::StrFormat("face index %d: out of memory", face));
+    return absl::ResourceExhaustedError(absl::StrFormat("face group %d: out of memory", group));
   } catch (const std::exception& e) {  // a library threw: fail this call, keep serving
-    return absl::InternalError(absl::StrFormat("face index %d: %s", face, e.what()));
+    return absl::InternalError(absl::StrFormat("face group %d: %s", group, e.what()));
   }
 }
 
@@ -206,14 +207,14 @@ absl::Status MesherService::mesh(grpc::ServerContext* context, MeshStream* strea
   const bool face_job = core.face_job.has_value();
   BICAMERAL_ASSIGN_OR_RETURN(state->prepared, prepare_watched(*context, core, state->cancel));
   const auto& topo = state->prepared->topology;
-  const int faces = static_cast<int>(state->prepared->faces_to_mesh.size());
+  const int faces = static_cast<int>(state->prepared->face_ids_to_mesh.size());
   if (auto st = state->ticket.add_faces(faces); !st.ok()) {
     ++stats_.calls_rejected;
     return st;
   }
   spdlog::info("[{}] accepted: {} triangles, {} of {} faces{}, {} edges, about {} elements", *job_id,
-               state->prepared->surface.triangles.size(), faces, topo.faces.size(), face_job ? " (face job)" : "",
-               topo.edges.size(), state->prepared->estimated_elements);
+               state->prepared->surface.triangles.size(), faces, state->prepared->group_of_face_id.size(),
+               face_job ? " (face job)" : "", topo.edges.size(), state->prepared->estimated_elements);
 
   v1::MeshEvent event;
   auto* accepted = event.mutable_accepted();
@@ -241,7 +242,7 @@ absl::Status MesherService::mesh(grpc::ServerContext* context, MeshStream* strea
 }
 
 void MesherService::enqueue_faces(const std::shared_ptr<CallState>& state) {
-  const std::vector<int>& to_mesh = state->prepared->faces_to_mesh;
+  const std::vector<int>& to_mesh = state->prepared->groups_to_mesh;
   state->pending = static_cast<int>(to_mesh.size());
   stats_.queued_faces += state->pending;
   {
@@ -249,16 +250,20 @@ void MesherService::enqueue_faces(const std::shared_ptr<CallState>& state) {
     jobs_ += state->pending;
   }
   tsan_release(state.get());  // the call's state, as the jobs will read it (tsan_handoff.h)
-  for (int f : to_mesh) {
-    pool_.enqueue([state, f, this] {
+  for (int g : to_mesh) {
+    pool_.enqueue([state, g, this] {
       tsan_acquire(state.get());
       --stats_.queued_faces;
       ++stats_.running_faces;
-      absl::StatusOr<FaceResult> result = run_face(*state->prepared, state->cancel, f);
+      absl::StatusOr<std::vector<FaceResult>> result = run_group(*state->prepared, state->cancel, g);
       --stats_.running_faces;
       {
         std::lock_guard<std::mutex> lock(state->mutex);
-        state->done.push_back(std::move(result));
+        if (result.ok()) {
+          for (FaceResult& face : *result) state->done.push_back(std::move(face));
+        } else {
+          state->done.push_back(result.status());
+        }
         --state->pending;
         state->release_if_done();
         state->ready.notify_one();
@@ -273,7 +278,7 @@ void MesherService::enqueue_faces(const std::shared_ptr<CallState>& state) {
 
 absl::Status MesherService::stream_faces(grpc::ServerContext* context, MeshStream* stream, CallState& state,
                                          const std::string& job_id, std::chrono::steady_clock::time_point start) {
-  const int faces = static_cast<int>(state.prepared->faces_to_mesh.size());
+  const int faces = static_cast<int>(state.prepared->face_ids_to_mesh.size());
   SummaryBuilder summary(state.prepared->boundary.node_count);
   v1::MeshEvent event;
   // Progress within faces, between the faces' own events: when the work

@@ -201,22 +201,25 @@ std::vector<std::string> split_server_list(const std::string& servers) {
 
 namespace {
 
-// Face ids in `count` shares (fewer with fewer faces) of about equal area,
-// largest first: the largest faces start first and the small ones fill in.
+// Face ids in `count` shares (fewer with fewer groups) of about equal area,
+// largest first: the largest face groups start first and the small ones fill
+// in. A group (the faces meshed as one, mesh_group.h) stays in one share.
 std::vector<std::vector<int>> area_shares(const PreparedSurface& p, std::size_t count, std::vector<double>* share_area) {
-  const std::vector<int>& faces = p.faces_to_mesh;
-  std::vector<double> area(p.topology.faces.size(), 0.0);
-  for (int f : faces) area[f] = face_area(p.surface, p.topology.faces[f]);
-  std::vector<int> by_area = faces;
+  const std::vector<int>& groups = p.groups_to_mesh;
+  std::vector<double> area(p.topology.groups.size(), 0.0);
+  for (int g : groups)
+    for (int f : p.topology.groups[g].faces) area[g] += face_area(p.surface, p.topology.faces[f]);
+  std::vector<int> by_area = groups;
   std::stable_sort(by_area.begin(), by_area.end(), [&](int a, int b) { return area[a] > area[b]; });
-  const std::size_t share_count = std::min<std::size_t>(faces.size(), count);
+  const std::size_t share_count = std::min<std::size_t>(groups.size(), count);
   std::vector<std::vector<int>> shares(share_count);
   share_area->assign(share_count, 0.0);
-  for (int f : by_area) {
+  for (int g : by_area) {
     const std::size_t k = static_cast<std::size_t>(
         std::min_element(share_area->begin(), share_area->end()) - share_area->begin());
-    shares[k].push_back(p.topology.faces[f].id);
-    (*share_area)[k] += area[f];
+    for (int id : p.topology.groups[g].face_ids)
+      if (std::binary_search(p.face_ids_to_mesh.begin(), p.face_ids_to_mesh.end(), id)) shares[k].push_back(id);
+    (*share_area)[k] += area[g];
   }
   return shares;
 }
@@ -228,14 +231,12 @@ std::vector<std::vector<int>> area_shares(const PreparedSurface& p, std::size_t 
 absl::Status measure_received(const PreparedSurface& p, std::vector<FaceMesh> received,
                               const absl::flat_hash_map<int, double>& mesh_seconds, int threads, MeshOutcome* out) {
   std::sort(received.begin(), received.end(), [](const FaceMesh& a, const FaceMesh& b) { return a.face_id < b.face_id; });
-  absl::flat_hash_map<int, int> index_of_id;
-  for (int f : p.faces_to_mesh) index_of_id[p.topology.faces[f].id] = f;
   std::vector<absl::StatusOr<FaceResult>> measured(received.size(), absl::UnknownError("not measured"));
   parallel_for_each(static_cast<int>(received.size()), threads, [&](int i) {
-    const auto it = index_of_id.find(received[i].face_id);
-    measured[i] = it == index_of_id.end()
-                      ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", received[i].face_id))
-                      : measure_face(p, it->second, std::move(received[i]));
+    const int id = received[i].face_id;
+    measured[i] = !std::binary_search(p.face_ids_to_mesh.begin(), p.face_ids_to_mesh.end(), id)
+                      ? absl::DataLossError(absl::StrFormat("a server returned face %d, not asked for", id))
+                      : measure_face(p, std::move(received[i]));
   });
   SummaryBuilder summary(p.boundary.node_count);
   for (auto& m : measured) {
@@ -271,7 +272,7 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   v1::Accepted accepted;
   accepted_to_proto(p, job_id, &accepted);
 
-  const std::vector<int>& faces = p.faces_to_mesh;
+  const std::vector<int>& faces = p.face_ids_to_mesh;
   std::vector<double> share_area;
   const std::vector<std::vector<int>> shares = area_shares(p, 4 * static_cast<std::size_t>(calls), &share_area);
 
@@ -349,8 +350,8 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   for (int w = 0; w < calls; ++w) workers.emplace_back(worker, w);
   for (std::thread& t : workers) t.join();
   if (!first_error.ok()) return first_error;
-  if (received.size() != faces.size())
-    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces.size()));
+  if (received.size() != faces)
+    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces));
 
   MeshOutcome out;
   out.accepted = accepted;
@@ -374,7 +375,7 @@ absl::StatusOr<MeshOutcome> mesh_embedded(const v1::MeshRequest& request, int th
   accepted_to_proto(p, job_id, &out.accepted);
   for (const RequestWarning& w : p.warnings) warning_to_proto(w, &out.warnings.emplace_back());
   SummaryBuilder summary(p.boundary.node_count);
-  const int total = static_cast<int>(p.topology.faces.size());
+  const int total = static_cast<int>(p.face_ids_to_mesh.size());
   CancelToken token;  // never cancelled: it counts the work for the progress
   std::mutex mutex;   // guards out, summary and the progress calls
   auto report = [&] {  // with mutex held

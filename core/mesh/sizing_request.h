@@ -53,6 +53,9 @@ struct SizingRequest {
   // of the geometric sizes (0 = none).
   int curvature_segments = 16;
   double min_size = 0;
+  // Faces narrower than this are meshed as one face with a neighbour
+  // (virtual topology); 0 = off.
+  double small_feature_tolerance = 0;
 };
 
 // Something prepare_surface changed in the request to mesh it, for the caller.

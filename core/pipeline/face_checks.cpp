@@ -27,7 +27,7 @@ double element_min_angle(const FaceMesh& m, std::size_t e) {
   return quad_metrics({node(0), node(1), node(2), node(3)}, Vec3::Zero()).min_angle_deg;
 }
 
-absl::Status thin_elements(const TopoFace& face, const FaceMesh& m) {
+absl::Status thin_elements(const FaceMesh& m) {
   std::size_t thin = 0, worst = 0;
   double worst_angle = std::numeric_limits<double>::infinity();
   for (std::size_t e = 0; e < m.element_count(); ++e) {
@@ -43,7 +43,7 @@ absl::Status thin_elements(const TopoFace& face, const FaceMesh& m) {
       "face %d: the mesh has %d elements under %g degrees, the thinnest %.3g degrees at (%g, %g, %g): the face is "
       "narrower there than the requested size allows, or its input is out of place; ask for a smaller size there "
       "(a local control) or check the input",
-      face.id, thin, kMinElementAngleDeg, std::isfinite(worst_angle) ? worst_angle : 0.0, centre.x(), centre.y(),
+      m.face_id, thin, kMinElementAngleDeg, std::isfinite(worst_angle) ? worst_angle : 0.0, centre.x(), centre.y(),
       centre.z()));
 }
 
@@ -90,23 +90,28 @@ std::uint64_t face_element_bound(const PreparedSurface& prepared, int face_index
   return bound > 1e18 ? std::numeric_limits<std::uint64_t>::max() : static_cast<std::uint64_t>(std::ceil(bound));
 }
 
-absl::Status check_face_result(const PreparedSurface& prepared, int face_index, const FaceResult& result) {
-  const TopoFace& face = prepared.topology.faces[face_index];
+absl::Status check_face_result(const PreparedSurface& prepared, const std::vector<int>& faces,
+                               const FaceResult& result) {
+  const int id = result.mesh.face_id;
   const QualityStats& q = result.quality;
   if (q.inverted > 0)
     return absl::InternalError(absl::StrFormat(
-        "face %d: %d of its %d elements are inverted (a mesher bug: please report the request)", face.id, q.inverted,
+        "face %d: %d of its %d elements are inverted (a mesher bug: please report the request)", id, q.inverted,
         q.elements));
   const bool quads = result.mesh.element_type == ElementType::kQuad;
   const MetricSummary& angles = quads ? q.quad.min_angle_deg : q.triangle.min_angle_deg;
   if (q.degenerate > 0 || (angles.count > 0 && angles.min < kMinElementAngleDeg))
-    return thin_elements(face, result.mesh);
-  const std::uint64_t bound = face_element_bound(prepared, face_index);
+    return thin_elements(result.mesh);
+  std::uint64_t bound = 0;
+  for (int f : faces) {
+    const std::uint64_t b = face_element_bound(prepared, f);
+    bound = b > std::numeric_limits<std::uint64_t>::max() - bound ? std::numeric_limits<std::uint64_t>::max() : bound + b;
+  }
   if (result.mesh.element_count() > bound)
     return absl::InternalError(absl::StrFormat(
         "face %d: the mesh has %d elements, more than %d, the most a mesh that follows its size field can have "
         "(a mesher bug: please report the request)",
-        face.id, result.mesh.element_count(), bound));
+        id, result.mesh.element_count(), bound));
   return absl::OkStatus();
 }
 

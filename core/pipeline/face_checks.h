@@ -44,6 +44,9 @@ std::uint64_t face_element_bound(const PreparedSurface& prepared, int face_index
 // bug), FailedPrecondition naming the place of the thinnest element for an
 // element under kMinElementAngleDeg or of zero area, Internal for more
 // elements than face_element_bound.
-absl::Status check_face_result(const PreparedSurface& prepared, int face_index, const FaceResult& result);
+// @param[in] faces  indices into prepared.topology.faces of the faces the
+//                   result was meshed from (a group's: their bounds add up)
+absl::Status check_face_result(const PreparedSurface& prepared, const std::vector<int>& faces,
+                               const FaceResult& result);
 
 }  // namespace bicameral

@@ -85,10 +85,12 @@ std::unique_ptr<NodeSizeField2> face_geometric_sizes(const PreparedSurface& prep
   return std::make_unique<NodeSizeField2>(prepared.surface, face, h, chart, factor);
 }
 
+}  // namespace
+
 // Quality against the size the face was meshed for (with the geometric
 // sizes underneath), fidelity for a curved face.
 void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result,
-                  const CancelToken* cancel = nullptr) {
+                  const CancelToken* cancel) {
   const SizeField3& target = prepared.target_size_field();
   const std::unique_ptr<NodeSizeField2> geometric = face_geometric_sizes(prepared, face, chart, 1.0);
   const auto size = [&](const Vec3& p) {
@@ -102,6 +104,8 @@ void measure_into(const PreparedSurface& prepared, const TopoFace& face, const F
     result.fidelity = measure_fidelity(prepared.surface, face, result.mesh, chart, cancel);
   }
 }
+
+namespace {
 
 // The request's field with the geometric sizes underneath (null: none), for
 // the pieces' estimate and their chords.
@@ -147,19 +151,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, int face_index, FaceMesh mesh) {
-  const auto start = std::chrono::steady_clock::now();
-  const TopoFace& face = prepared.topology.faces.at(face_index);
-  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
-  FaceResult result;
-  result.mesh = std::move(mesh);
-  measure_into(prepared, face, *chart, result);
-  result.seconds = seconds_since(start);
-  return result;
-}
-
-absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
-  const auto start = std::chrono::steady_clock::now();
+absl::StatusOr<MeshedFace> mesh_face_only(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
   if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
   const TopoFace& face = prepared.topology.faces.at(face_index);
   const SizingRequest& sizing = prepared.sizing;
@@ -168,7 +160,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
 
   // The chart and the loops: a quad face is meshed as triangles on every
   // other boundary node (coarse_loops.h).
-  BICAMERAL_ASSIGN_OR_RETURN(const std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
+  BICAMERAL_ASSIGN_OR_RETURN(std::unique_ptr<FaceChart> chart, chart_face(prepared.surface, face));
   BICAMERAL_ASSIGN_OR_RETURN(const auto node_loops, face_loop_nodes(face, prepared.boundary));
   BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   CoarseLoops coarse;
@@ -232,13 +224,21 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
     for (const auto& t : zoned.mesh.triangles) planar.elements.insert(planar.elements.end(), t.begin(), t.end());
     planar.zones = std::move(zoned.zones);
   }
+  MeshedFace out;
+  out.mesh = map_back(face.id, std::move(planar), *chart, static_cast<std::int64_t>(face_index + 1) << kFaceIdShift);
+  out.chart = std::move(chart);
+  return out;
+}
+
+absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_index, const CancelToken* cancel) {
+  const auto start = std::chrono::steady_clock::now();
+  BICAMERAL_ASSIGN_OR_RETURN(MeshedFace meshed, mesh_face_only(prepared, face_index, cancel));
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   FaceResult result;
-  result.mesh = map_back(face.id, std::move(planar), *chart,
-                         static_cast<std::int64_t>(face_index + 1) << kFaceIdShift);
+  result.mesh = std::move(meshed.mesh);
+  measure_into(prepared, prepared.topology.faces[face_index], *meshed.chart, result, cancel);
   BICAMERAL_RETURN_IF_ERROR(poll(cancel));
-  measure_into(prepared, face, *chart, result, cancel);
-  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
-  BICAMERAL_RETURN_IF_ERROR(check_face_result(prepared, face_index, result));
+  BICAMERAL_RETURN_IF_ERROR(check_face_result(prepared, {face_index}, result));
   result.seconds = seconds_since(start);
   return result;
 }

@@ -91,6 +91,10 @@ absl::Status validate_sizing(const SizingRequest& sizing, const SizingLimits& li
           "sizing.min_size %g and sizing.global_size %g differ by more than a factor %g", sizing.min_size,
           sizing.global_size, kMaxSizeSpan));
   }
+  if (!std::isfinite(sizing.small_feature_tolerance) || sizing.small_feature_tolerance < 0)
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "sizing.small_feature_tolerance must be a finite number >= 0 (got %g); 0 turns it off",
+        sizing.small_feature_tolerance));
   for (std::size_t i = 0; i < sizing.local_controls.size(); ++i) {
     const std::string path = absl::StrFormat("sizing.local_controls[%d]", i);
     if (auto st = validate_control(sizing.local_controls[i], path, sizing.global_size, limits); !st.ok()) return st;

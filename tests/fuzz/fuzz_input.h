@@ -11,7 +11,7 @@
 #include "absl/strings/match.h"
 #include "core/mesh/sizing_request.h"
 #include "core/mesh/surface.h"
-#include "core/pipeline/mesh_face.h"
+#include "core/pipeline/mesh_group.h"
 
 namespace bicameral::fuzz {
 
@@ -39,6 +39,14 @@ class Bytes {
 inline bool inverted(const absl::StatusOr<FaceResult>& face) {
   if (face.ok()) return face->quality.inverted != 0;
   return absl::IsInternal(face.status()) && absl::StrContains(face.status().message(), " are inverted");
+}
+
+// The same for a face group's output faces (mesh_group).
+inline bool inverted(const absl::StatusOr<std::vector<FaceResult>>& faces) {
+  if (!faces.ok()) return absl::IsInternal(faces.status()) && absl::StrContains(faces.status().message(), " are inverted");
+  for (const FaceResult& face : *faces)
+    if (face.quality.inverted != 0) return true;
+  return false;
 }
 
 inline Surface surface_from(Bytes& in, bool planar) {

@@ -77,13 +77,13 @@ void run(const bicameral::CoreRequest& core, const bicameral::CancelToken& cance
   const bicameral::FaceJob* job = core.face_job ? &*core.face_job : nullptr;
   auto prepared = bicameral::prepare_surface(core.surface, core.sizing, core.options, limits, &cancel, job);
   if (!prepared.ok()) return;
-  for (int f : (*prepared)->faces_to_mesh) {
-    auto face = bicameral::mesh_face(**prepared, f, &cancel);
-    if (bicameral::fuzz::inverted(face)) {
-      std::fprintf(stderr, "fuzz_request: %s\n", face.ok() ? "an inverted element" : face.status().ToString().c_str());
+  for (int g : (*prepared)->groups_to_mesh) {
+    auto faces = bicameral::mesh_group(**prepared, g, &cancel);
+    if (bicameral::fuzz::inverted(faces)) {
+      std::fprintf(stderr, "fuzz_request: %s\n", faces.ok() ? "an inverted element" : faces.status().ToString().c_str());
       __builtin_trap();
     }
-    if (!face.ok()) return;
+    if (!faces.ok()) return;
   }
 }
 

@@ -56,3 +56,17 @@ def test_exit_codes(server):
     res = run(PY + ["mesh", data("box.msh"), "--server", server.target, "--global-size", "-1", "--quiet"])
     assert res.returncode == 1 and "INVALID_ARGUMENT" in res.stderr and "sizing.global_size" in res.stderr
     assert run(PY + ["mesh", data("README.md"), "--server", server.target, "--global-size", "4"]).returncode == 2
+
+
+def test_small_feature_tolerance_reaches_the_server(server, workdir):
+    out_json = os.path.join(workdir, "narrow_py.json")
+    res = run(PY + ["mesh", data("cad/narrow_faces.msh"), "--server", server.target, "--global-size", "4",
+                    "--small-feature-tolerance", "0.5", "--json", out_json, "--quiet"])
+    assert res.returncode == 0, res.stderr
+    with open(out_json) as fh:
+        r = json.load(fh)
+    assert sorted(f["face_id"] for f in r["faces"]) == [1, 2, 3, 4, 5]  # the merged 0.3 strip keeps its id
+    assert r["problems"] == []
+    res = run(PY + ["mesh", data("box.msh"), "--server", server.target, "--global-size", "4",
+                    "--small-feature-tolerance", "-1", "--quiet"])
+    assert res.returncode == 1 and "sizing.small_feature_tolerance" in res.stderr

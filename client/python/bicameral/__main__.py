@@ -1,7 +1,7 @@
 """python -m bicameral: the package's command line.
 
     python -m bicameral mesh INPUT --server HOST:PORT[,HOST:PORT...] --global-size S
-                        [--element tri|quad] [--beta B] [--statistics-only]
+                        [--element tri|quad] [--beta B] [--small-feature-tolerance T] [--statistics-only]
                         [-o OUT.msh|.vtk|.vtu|.obj|.inp|.bdf]... [--binary] [--obj OUT.obj]
                         [--json OUT.json] [--timeout SEC] [--round-robin] [--fan-out N]
                         [--tls-ca PEM] [--token-file F] [--quiet]
@@ -77,6 +77,7 @@ def cmd_mesh(args):
         try:
             mesh = client.mesh(surface, global_size=args.global_size, element=args.element, beta=args.beta or None,
                                statistics_only=args.statistics_only, request_id=args.request_id,
+                               small_feature_tolerance=args.small_feature_tolerance,
                                on_face=lambda f: say("  face %d: %d elements, %d nodes%s, min angle %.2f, %.3f s" % (
                                    f.face_id, f.quality["elements"], len(f.node_ids),
                                    " (%d chunks)" % f.chunks if f.chunks > 1 else "", f.quality["min_angle"],
@@ -153,6 +154,8 @@ def main(argv=None):
     m.add_argument("--global-size", type=float, required=True, help="global element size s_g")
     m.add_argument("--element", choices=("tri", "quad"), default="tri")
     m.add_argument("--beta", type=float, default=0.0, help="H-shock bound (0: the server's default)")
+    m.add_argument("--small-feature-tolerance", type=float, default=0.0,
+                   help="mesh faces narrower than this as one with a neighbour; elements keep their face's id (0: off)")
     m.add_argument("--statistics-only", action="store_true", help="ask for statistics only, no mesh arrays")
     m.add_argument("--request-id", default="", help="id for the server's logs")
     m.add_argument("-o", "--output", action="append", help="write the mesh (.msh .vtk .vtu .obj .inp .bdf); repeatable")

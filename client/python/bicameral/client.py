@@ -156,7 +156,8 @@ class Client:
         without face ids (None: 30). smoothing: the final smoothing (protecting the chambers).
         statistics_only: no arrays come back (the Mesh has no cells). element_budget: refuse
         above this many elements (0: the server's limit). Other SizingRequest fields by their
-        proto names (e.g. curvature_segments=16 where the server has it).
+        proto names (e.g. curvature_segments=16, small_feature_tolerance=0.5: faces narrower than
+        it are meshed as one with a neighbour, each element keeping the id of the face under it).
         on_face(Face) is called as each face arrives, on_progress(Progress) as the work moves.
         timeout: seconds (None: the Client's). Ctrl-C (KeyboardInterrupt) cancels the call on
         the server and is raised again. A failed call raises a BicameralError subclass

@@ -47,6 +47,7 @@ export function buildRequest(part, settings, controls, extra = {}) {
   // Geometric sizing: N segments per full circle (0 = off), a floor (0 = none).
   sizing.curvatureSegments = settings.curvatureSegments;
   if (settings.minSize !== 0) sizing.minSize = settings.minSize; // the server refuses a bad one, naming it
+  if (settings.smallFeatureTolerance) sizing.smallFeatureTolerance = settings.smallFeatureTolerance; // 0: off
   return create(MeshRequestSchema, {
     requestId: extra.requestId ?? "",
     surface: { file: { data: part.bytes, format: part.format }, featureAngleDeg: settings.featureAngle },

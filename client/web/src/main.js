@@ -52,6 +52,7 @@ function settings() {
     featureAngle: Number($("feature-angle").value),
     curvatureSegments: Number($("curvature-segments").value),
     minSize: Number($("min-size").value || 0),
+    smallFeatureTolerance: Number($("small-feature-tolerance").value || 0),
     smoothing: $("smoothing").checked,
   };
 }
@@ -301,7 +302,9 @@ for (const id of ["global-size", "element-type", "beta", "smoothing", "curvature
     drawMarkers();
     preview();
   });
-$("feature-angle").addEventListener("change", () => state.part && readPart(false));
+// Both change the part's faces (split at creases, narrow ones merged).
+for (const id of ["feature-angle", "small-feature-tolerance"])
+  $(id).addEventListener("change", () => state.part && readPart(false));
 $("preview").addEventListener("click", preview);
 $("mesh").addEventListener("click", meshAll);
 $("cancel").addEventListener("click", () => state.run?.abort());

@@ -59,7 +59,7 @@ TEST(FaceChecks, SampleFacesStayWellInsideTheirElementBound) {
            {"plate.msh", 4}, {"plate_hole.msh", 3}, {"l_bracket.msh", 2.5}, {"box.msh", 2}, {"curved_plate.msh", 4}}) {
     auto prepared = prepare_surface(sample(name), triangles(size), {}, PipelineLimits{});
     ASSERT_TRUE(prepared.ok()) << prepared.status();
-    for (int f : (*prepared)->faces_to_mesh) {
+    for (int f = 0; f < static_cast<int>((*prepared)->topology.faces.size()); ++f) {
       auto face = mesh_face(**prepared, f);
       ASSERT_TRUE(face.ok()) << name << ": " << face.status();
       EXPECT_LT(2 * face->mesh.element_count(), face_element_bound(**prepared, f)) << name << " face " << f;
@@ -76,12 +76,12 @@ TEST(FaceChecks, TooManyElementsOrAnInvertedOneIsInternal) {
   const std::vector<int> once = many.mesh.elements;
   while (many.mesh.element_count() <= face_element_bound(**prepared, 0))
     many.mesh.elements.insert(many.mesh.elements.end(), once.begin(), once.end());
-  const absl::Status st = check_face_result(**prepared, 0, many);
+  const absl::Status st = check_face_result(**prepared, {0}, many);
   EXPECT_EQ(st.code(), absl::StatusCode::kInternal);
   EXPECT_NE(st.message().find("the most a mesh that follows its size field can have"), std::string::npos) << st;
   FaceResult inverted = *face;
   inverted.quality.inverted = 1;
-  EXPECT_EQ(check_face_result(**prepared, 0, inverted).code(), absl::StatusCode::kInternal);
+  EXPECT_EQ(check_face_result(**prepared, {0}, inverted).code(), absl::StatusCode::kInternal);
 }
 
 }  // namespace
