@@ -350,8 +350,8 @@ absl::StatusOr<MeshOutcome> mesh_fan_out(const std::vector<ServerAddress>& serve
   for (int w = 0; w < calls; ++w) workers.emplace_back(worker, w);
   for (std::thread& t : workers) t.join();
   if (!first_error.ok()) return first_error;
-  if (received.size() != faces)
-    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces));
+  if (received.size() != faces.size())
+    return absl::DataLossError(absl::StrFormat("the servers returned %d faces of %d", received.size(), faces.size()));
 
   MeshOutcome out;
   out.accepted = accepted;
