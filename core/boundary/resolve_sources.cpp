@@ -60,8 +60,15 @@ absl::StatusOr<SourcePoint> resolve_face_point(const Surface& s, const Topology&
   SourcePoint out;
   double best = kUnreached;
   bool ref_found = false;
+  // A face merged with a narrow neighbour holds both ids: either names it.
+  const auto holds_id = [&](const TopoFace& face, int id) {
+    if (face.id == id) return true;
+    if (topo.triangle_face_id.empty()) return false;
+    return std::any_of(face.triangles.begin(), face.triangles.end(),
+                       [&](int t) { return topo.triangle_face_id[t] == id; });
+  };
   for (std::size_t f = 0; f < topo.faces.size(); ++f) {
-    if (c.topology_ref > 0 && topo.faces[f].id != c.topology_ref) continue;
+    if (c.topology_ref > 0 && !holds_id(topo.faces[f], c.topology_ref)) continue;
     ref_found = true;
     for (int t : topo.faces[f].triangles) {
       const auto& tri = s.triangles[t];

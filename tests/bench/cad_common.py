@@ -52,12 +52,21 @@ def bbox_diagonal(path):
     return math.dist(lo, hi)
 
 
+def binary_msh(path):
+    """Whether an MSH 4.1 file is binary (its $MeshFormat line reads "4.1 1 8")."""
+    with open(path, "rb") as f:
+        head = f.read(64).split(b"\n")
+    return len(head) > 1 and head[0].strip() == b"$MeshFormat" and head[1].split()[1:2] == [b"1"]
+
+
 def parts():
     """[(name, path, s_g, how s_g was chosen, Gmsh route)] of every corpus and sample part."""
     out = []
     for directory, kind in [(CAD_DATA, "corpus"), (bc.DATA, "sample")]:
         for path in sorted(glob.glob(os.path.join(directory, "*.msh"))):
             name = os.path.splitext(os.path.basename(path))[0]
+            if binary_msh(path):  # a reader test's copy of an ASCII part (plate_binary: plate)
+                continue
             if name in SIZES:
                 sg, why = SIZES[name], "stated"
             else:  # a part added to the corpus later: a twentieth of its diagonal

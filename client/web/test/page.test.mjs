@@ -175,6 +175,28 @@ test("transition rows: 2 on the face point reach the request and widen the chamb
   assert.equal(await page.inputValue(rows), "0");
 });
 
+test("narrow_faces.msh: a small-feature tolerance merges the 0.3 strip, which keeps its id; -1 is refused beside the field", async () => {
+  await loadPart(page, data("cad/narrow_faces.msh"));
+  await page.fill("#global-size", "4");
+  await settle(page, () => page.press("#global-size", "Enter"));
+  await settle(page, () => page.click("#mesh"));
+  const plain = await pageSummary();
+  await page.fill("#small-feature-tolerance", "0.5");
+  await settle(page, () => page.press("#small-feature-tolerance", "Enter"));
+  await settle(page, () => page.click("#mesh"));
+  const merged = await pageSummary();
+  const ids = await page.evaluate(() => [...window.__bicameral.faces.keys()].sort((a, b) => a - b));
+  assert.deepEqual(ids, [1, 2, 3, 4, 5]);
+  assert.equal(merged.inverted, 0);
+  assert.ok(merged.elements < plain.elements, `merged: ${merged.elements} elements, not fewer than ${plain.elements}`);
+  await page.fill("#small-feature-tolerance", "-1");
+  await settle(page, () => page.press("#small-feature-tolerance", "Enter"));
+  assert.match(await page.textContent('.field-error[data-field="sizing.small_feature_tolerance"]'),
+    /^INVALID_ARGUMENT: .*sizing\.small_feature_tolerance/);
+  await page.fill("#small-feature-tolerance", "0");
+  await settle(page, () => page.press("#small-feature-tolerance", "Enter"));
+});
+
 // Faces as plain arrays, to compare across page states.
 const faceArrays = () =>
   page.evaluate(() =>

@@ -208,6 +208,43 @@ TEST(NarrowFaceMeshes, TheMergedStripKeepsItsIdOnTheElementsOverItAndNoSliver) {
   EXPECT_EQ(total.faces, 5);
 }
 
+// A control that names the strip merged into its neighbour by id lands on the
+// merged face: it was "not a face id" while only TopoFace::id was compared.
+TEST(NarrowFaceMeshes, AControlNamingTheMergedStripsIdIsOnTheMergedFace) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/narrow_faces.msh");
+  ASSERT_TRUE(surface.ok()) << surface.status();
+  int accepted = 0;
+  for (double x : {20.0, 55.0}) {  // inside face 1 and face 3: the strip (id 2) joined one of them
+    SizingRequest sizing;
+    sizing.global_size = 4;
+    sizing.small_feature_tolerance = 0.5;
+    LocalControl c;
+    c.location = Vec3(x, 15, 0);
+    c.topology_ref = 2;
+    c.local_size = 1;
+    c.radius = 3;
+    sizing.local_controls.push_back(c);
+    auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+    if (prepared.ok()) {
+      ++accepted;
+      const SourcePoint& src = (*prepared)->virtual_geometry.sources.at(0);
+      EXPECT_LT((src.position - c.location).norm(), 1e-9);
+      const TopoFace& face = (*prepared)->topology.faces.at(src.face);
+      EXPECT_NE(face.id, 2);  // the neighbour's id names the merged face
+      int chamber = 0;
+      absl::Status st = mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) {
+        chamber += static_cast<int>(f.quality.chamber_elements);
+      });
+      EXPECT_TRUE(st.ok()) << st;
+      EXPECT_GT(chamber, 0);
+    } else {
+      EXPECT_EQ(prepared.status().code(), absl::StatusCode::kInvalidArgument);
+      EXPECT_EQ(prepared.status().message().find("is not a face id"), std::string::npos) << prepared.status();
+    }
+  }
+  EXPECT_EQ(accepted, 1);
+}
+
 TEST(FaceGroupJobs, AJobNamingOneFaceOfAGroupGetsThatFaceAsTheWholeMeshesIt) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/narrow_faces.msh");
   ASSERT_TRUE(surface.ok());
@@ -242,7 +279,9 @@ TEST(FaceGroupJobs, AJobNamingOneFaceOfAGroupGetsThatFaceAsTheWholeMeshesIt) {
     EXPECT_EQ(measured->quality.far_field.conforming, f.quality.far_field.conforming);
     EXPECT_EQ(measured->shares_interior_nodes, f.shares_interior_nodes);
   }
-  EXPECT_EQ(measure_face(**whole, FaceMesh{99}).status().code(), absl::StatusCode::kInvalidArgument);
+  FaceMesh unknown;
+  unknown.face_id = 99;
+  EXPECT_EQ(measure_face(**whole, unknown).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(FaceGroupJobs, ASewnSphereReMeasuresToTheSameStatistics) {
