@@ -251,8 +251,13 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
     const std::vector<BoundarySegment> segs = face_boundary(s, face);
     if (segs.size() < 3) continue;
     const LoopPlace places = loop_places(s, segs);
+    // Zero first: operator[] would value-initialize an Eigen vector, which
+    // leaves it uninitialized (the sum then started from garbage, and the
+    // corpus' 0.3 strip kept its width at one node of 32: 5.8 degree
+    // triangles at s_g 4).
     std::unordered_map<int, Vec3> inward;
-    for (const BoundarySegment& seg : segs) inward[seg.a] += seg.inward, inward[seg.b] += seg.inward;
+    for (const BoundarySegment& seg : segs)
+      for (int node : {seg.a, seg.b}) inward.try_emplace(node, Vec3::Zero()).first->second += seg.inward;
     const SegmentGrid grid(s, segs, cap, cancel);
     BICAMERAL_RETURN_IF_ERROR(grid.status());
     std::vector<int> nodes;

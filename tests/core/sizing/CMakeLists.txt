@@ -8,5 +8,5 @@ bicameral_test(NAME bicameral_sizing_test
     chamber_layers_test.cpp
     geometric_sizes_test.cpp
     source_size_field_test.cpp
-  LIBS bicameral_sizing bicameral_topology
+  LIBS bicameral_sizing bicameral_topology bicameral_io
 )
