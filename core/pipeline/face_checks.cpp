@@ -81,7 +81,7 @@ std::uint64_t face_element_bound(const PreparedSurface& prepared, int face_index
   const TopoFace& face = prepared.topology.faces[face_index];
   const double e = static_cast<double>(estimate_elements(prepared.surface, prepared.topology, {face_index},
                                                          prepared.sizing, prepared.virtual_geometry,
-                                                         prepared.geometric_sizes.get()));
+                                                         prepared.geometric_sizes.get(), /*count_coarsening=*/false));
   double boundary = 0;
   for (const FaceLoop& loop : face.loops)
     for (const EdgeUse& use : loop.uses) boundary += prepared.boundary.edges[use.edge].node_ids.size() - 1.0;

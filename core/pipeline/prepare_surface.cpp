@@ -103,7 +103,8 @@ double faces_area(const Surface& s, const Topology& topology, const std::vector<
 }  // namespace
 
 std::uint64_t estimate_elements(const Surface& s, const Topology& topology, const std::vector<int>& faces,
-                                const SizingRequest& sizing, const VirtualGeometry& vg, const GeometricSizes* geometric) {
+                                const SizingRequest& sizing, const VirtualGeometry& vg, const GeometricSizes* geometric,
+                                bool count_coarsening) {
   const double shape = sizing.element_type == ElementType::kQuad ? 1.0 : std::sqrt(3.0) / 4.0;
   const double h = sizing.global_size;
   double estimate = faces_area(s, topology, faces) / (shape * h * h);
@@ -125,7 +126,8 @@ std::uint64_t estimate_elements(const Surface& s, const Topology& topology, cons
     const double dr = reach / kSamples;
     for (int i = 0; i < kSamples; ++i) {
       const double r = (i + 0.5) * dr, size = law.size_at(r);
-      estimate += 2 * M_PI * r * dr * (1 / (size * size) - 1 / (h * h)) / shape;
+      const double extra = 2 * M_PI * r * dr * (1 / (size * size) - 1 / (h * h)) / shape;
+      if (count_coarsening || extra > 0) estimate += extra;
     }
   }
   estimate = std::max(estimate, 1.0);

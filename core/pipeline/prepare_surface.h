@@ -77,8 +77,13 @@ double face_area(const Surface& surface, const TopoFace& face);
 // fewer of its coarsened) zone, ∫ 2πr (1/h(r)² − 1/s_g²) dr (every source's,
 // even for a few faces: an upper bound).
 // @param[in] geometric  may be null (no geometric sizing)
+// @param[in] count_coarsening  false: a coarsened zone (a control larger
+//            than s_g) takes nothing off, for an upper bound: the boundary,
+//            the geometry and the gradation keep a mesh finer there than
+//            the control alone asks
 std::uint64_t estimate_elements(const Surface& s, const Topology& topology, const std::vector<int>& faces,
-                                const SizingRequest& sizing, const VirtualGeometry& vg, const GeometricSizes* geometric);
+                                const SizingRequest& sizing, const VirtualGeometry& vg, const GeometricSizes* geometric,
+                                bool count_coarsening = true);
 // Index into topology.groups of the group that makes the output face `face_id`; -1 if none.
 int group_of_face_id(const PreparedSurface& prepared, int face_id);
 

@@ -84,5 +84,25 @@ TEST(FaceChecks, TooManyElementsOrAnInvertedOneIsInternal) {
   EXPECT_EQ(check_face_result(**prepared, {0}, inverted).code(), absl::StatusCode::kInternal);
 }
 
+// random_cad_requests seed 7 #165: a control coarser than s_g (11.25 at s_g
+// 7.5, R 22.5) took its coarsened zone off the face's bound, 192, while the
+// holes and the gradation keep the mesh at 274: INTERNAL "more than the most
+// a mesh that follows its size field can have". A bound counts no coarsening.
+TEST(FaceChecks, ACoarseningControlTakesNothingOffTheBound) {
+  SizingRequest sizing = triangles(7.5);
+  LocalControl c;
+  c.location = Vec3(87.1432, 14.6644, 0);
+  c.local_size = 11.25;
+  c.radius = 22.5;
+  sizing.local_controls.push_back(c);
+  auto prepared = prepare_surface(sample("cad/bracket_small_holes.msh"), sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  auto face = mesh_face(**prepared, 0);
+  ASSERT_TRUE(face.ok()) << face.status();
+  EXPECT_GT(face->mesh.element_count(), 192u);
+  EXPECT_LT(face->mesh.element_count(), face_element_bound(**prepared, 0));
+}
+
+
 }  // namespace
 }  // namespace bicameral
