@@ -107,6 +107,13 @@ absl::Status check_face_result(const PreparedSurface& prepared, const std::vecto
     const std::uint64_t b = face_element_bound(prepared, f);
     bound = b > std::numeric_limits<std::uint64_t>::max() - bound ? std::numeric_limits<std::uint64_t>::max() : bound + b;
   }
+  // A chart that scales lengths unevenly grades the residual sizes in its own
+  // units: up to that scale finer on the surface than the size field asks
+  // (a long tube's annulus), a usable mesh, not a runaway one.
+  if (result.curved && result.fidelity.max_area_distortion > 1) {
+    const double widened = static_cast<double>(bound) * std::sqrt(result.fidelity.max_area_distortion);
+    bound = widened > 1e18 ? std::numeric_limits<std::uint64_t>::max() : static_cast<std::uint64_t>(widened);
+  }
   if (result.mesh.element_count() > bound)
     return absl::InternalError(absl::StrFormat(
         "face %d: the mesh has %d elements, more than %d, the most a mesh that follows its size field can have "

@@ -19,7 +19,7 @@ namespace {
 using bicameral::Surface;
 using bicameral::Vec3;
 
-// Each run must stay well inside libFuzzer's 10 s under ASan + UBSan: about
+// Each run must stay well inside the fuzzers' 30 s timeout under ASan + UBSan: about
 // 1,000 input triangles and 4,000 output elements at most (an upper bound
 // of every shape's area sets the edge and the global size).
 constexpr double kInputTriangles = 1000, kOutputElements = 4000;

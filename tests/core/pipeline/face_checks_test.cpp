@@ -104,5 +104,23 @@ TEST(FaceChecks, ACoarseningControlTakesNothingOffTheBound) {
 }
 
 
+// random_cad_requests seed 8 #74: the corpus tube (r 8, length 40) at s_g 8
+// flattens into an annulus whose area scale spans 2000 times; the residual
+// field grades in chart units there, so the mesh (360 triangles, far-field
+// conformity 0.06) is finer than the size field asks, a usable mesh over a
+// bound of 320 that was INTERNAL. The bound of a curved face scales by its
+// chart's length distortion, sqrt(max area distortion).
+TEST(FaceChecks, ALongTubesAnnulusChartWidensTheBound) {
+  SizingRequest sizing = triangles(8);
+  sizing.curvature_segments = 0;
+  auto prepared = prepare_surface(sample("cad/tube.msh"), sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  auto face = mesh_face(**prepared, 0);
+  ASSERT_TRUE(face.ok()) << face.status();
+  EXPECT_TRUE(face->curved);
+  EXPECT_GT(face->fidelity.max_area_distortion, 100);
+  EXPECT_GT(face->mesh.element_count(), face_element_bound(**prepared, 0));  // the plain bound
+}
+
 }  // namespace
 }  // namespace bicameral
