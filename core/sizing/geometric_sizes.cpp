@@ -202,11 +202,12 @@ class SegmentGrid {
 struct LoopPlace {
   std::unordered_map<int, std::pair<int, double>> at;  // node -> (loop, arc)
   std::vector<double> length;                          // per loop
-  double along(int node_a, int node_b, double offset_b) const {
+  // The way along the loop from `offset_a` past node_a to `offset_b` past node_b.
+  double along(int node_a, double offset_a, int node_b, double offset_b) const {
     const auto ia = at.find(node_a), ib = at.find(node_b);
     if (ia == at.end() || ib == at.end() || ia->second.first != ib->second.first) return kInfinite;
     const double L = length[ia->second.first];
-    const double d = std::abs(ia->second.second - (ib->second.second + offset_b));
+    const double d = std::fmod(std::abs(ia->second.second + offset_a - (ib->second.second + offset_b)), L);
     return std::min(d, L - d);
   }
   static constexpr double kInfinite = 1e300;
@@ -263,24 +264,37 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
     std::vector<int> nodes;
     for (const auto& [node, dir] : inward) nodes.push_back(node);
     std::sort(nodes.begin(), nodes.end());
-    for (int node : nodes) {
-      const Vec3 n = inward[node].normalized();
-      if (!n.allFinite()) continue;
-      const Vec3& p = s.nodes[node];
+    // The width across from a point at `offset` past `node` along the
+    // boundary, facing `inward_dir`: the segments at the node (skip < 0) or
+    // the point's own segment `skip` are not across.
+    const auto width = [&](const Vec3& p, const Vec3& inward_dir, int node, double offset, int skip) {
+      const Vec3 n = inward_dir.normalized();
       double best = cap;
+      if (!n.allFinite()) return best;
       grid.around(p, cap, [&](int i) {
         const BoundarySegment& seg = segs[i];
-        if (seg.a == node || seg.b == node) return;
+        if (skip >= 0 ? i == skip : seg.a == node || seg.b == node) return;
         const Vec3 a = s.nodes[seg.a], b = s.nodes[seg.b];
         const Vec3 e = b - a;
         const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
         const Vec3 d = a + t * e - p;
         const double dist = d.norm();
         if (!(dist < best) || !(dist > 0) || d.dot(n) < cos_cone * dist) return;
-        if (places.along(node, seg.a, t * e.norm()) < kDetour * dist) return;
+        if (places.along(node, offset, seg.a, t * e.norm()) < kDetour * dist) return;
         best = dist;
       });
-      h[node] = std::min(h[node], best);
+      return best;
+    };
+    for (int node : nodes) h[node] = std::min(h[node], width(s.nodes[node], inward[node], node, 0.0, -1));
+    // And from each segment's midpoint, for both its ends: a node at a
+    // strip's end sees the far side only around the corner (within the
+    // detour), while the segment beside it faces the far side squarely.
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const BoundarySegment& seg = segs[i];
+      const Vec3 mid = 0.5 * (s.nodes[seg.a] + s.nodes[seg.b]);
+      const double half = 0.5 * (s.nodes[seg.b] - s.nodes[seg.a]).norm();
+      const double w = width(mid, seg.inward, seg.a, half, static_cast<int>(i));
+      h[seg.a] = std::min(h[seg.a], w), h[seg.b] = std::min(h[seg.b], w);
     }
   }
   return absl::OkStatus();

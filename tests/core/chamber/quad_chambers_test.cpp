@@ -167,7 +167,7 @@ TEST(QuadChambers, EvenLayerCount) {
 // cells on the source (the split of the central cell is the seed).
 TEST(QuadChambers, SquareBoxOfAnyRingCountAlongItsDirection) {
   for (int n : {5, 7, 10}) {
-    for (const Vec3 dir : {Vec3(0, 0, 0), Vec3(1, 1, 0)}) {
+    for (const Vec3& dir : {Vec3(0, 0, 0), Vec3(1, 1, 0)}) {
       LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 5);
       c.layer_count = n;
       c.direction = dir;

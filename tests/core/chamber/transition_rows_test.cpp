@@ -136,7 +136,9 @@ TEST(TransitionRows, TriangleChambersKeepTheirShareAndReachPastR) {
       std::printf("[transition rows] triangles, %s, %d rows: %s, rim ratio %.3f\n",
                   fibonacci ? "fibonacci:6 R 10" : "lattice R 5", rows, testing::describe(s).c_str(), ratio);
       EXPECT_GE(s.share_50, 0.95) << rows;
-      if (rows > 0) EXPECT_GT(s.reach, c.radius + 0.5 * rows * 0.5) << rows;
+      if (rows > 0) {
+        EXPECT_GT(s.reach, c.radius + 0.5 * rows * 0.5) << rows;
+      }
       testing::maybe_write_svg(f, std::string("transition_tri_") + (fibonacci ? "fib_" : "lattice_") +
                                       std::to_string(rows), {36, 36}, {64, 64});
     }

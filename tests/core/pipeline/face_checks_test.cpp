@@ -43,7 +43,11 @@ TEST(FaceChecks, AStripFarNarrowerThanTheSizeIsRefusedAfterMeshingNamingThePlace
   Surface s;
   s.nodes = {{0, 0, 0}, {100, 0, 0}, {100, 0.02, 0}, {0, 0.02, 0}};
   s.triangles = {{0, 1, 2}, {0, 2, 3}};
-  auto prepared = prepare_surface(s, triangles(4), {}, PipelineLimits{});
+  // Proximity sizing would fit the elements to the 0.02 width; a floor at
+  // s_g keeps them 200 times too long for it (0.6 degree triangles).
+  SizingRequest sizing = triangles(4);
+  sizing.min_size = 4;
+  auto prepared = prepare_surface(s, sizing, {}, PipelineLimits{});
   ASSERT_TRUE(prepared.ok()) << prepared.status();
   const auto face = mesh_face(**prepared, 0);
   ASSERT_EQ(face.status().code(), absl::StatusCode::kFailedPrecondition) << face.status();

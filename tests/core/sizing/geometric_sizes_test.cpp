@@ -105,9 +105,11 @@ TEST(GeometricSizes, AThinStripGetsItsWidth) {
 
 // The corpus plate split by strips 0.3 and 0.8 wide (faces tagged, nodes
 // every 2 along the strips): every node along a strip's long sides gets the
-// strip's width. Before, the inward direction at a node summed onto an
-// uninitialized Eigen vector, and at s_g 4 one node of 32 got it (5.8
-// degree triangles in the strip).
+// strip's width, its end corners too. Before, the inward direction at a node
+// summed onto an uninitialized Eigen vector, and at s_g 4 one node of 32 got
+// it (5.8 degree triangles in the strip); then the corners, which see the far
+// side only around the corner, kept 0.97 (20 degree triangles at the strips'
+// ends) until the segments beside them were measured from their midpoints.
 TEST(GeometricSizes, TheCorpusStripsGetTheirWidthAlongTheirWholeLength) {
   auto s = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/narrow_faces.msh");
   ASSERT_TRUE(s.ok()) << s.status();
@@ -115,14 +117,13 @@ TEST(GeometricSizes, TheCorpusStripsGetTheirWidthAlongTheirWholeLength) {
   int checked = 0;
   for (std::size_t n = 0; n < s->nodes.size(); ++n) {
     const Vec3& p = s->nodes[n];
-    if (!(p.y() > 1 && p.y() < 29)) continue;
     for (const auto& [x, width] : {std::pair{40.0, 0.3}, {40.3, 0.3}, {70.3, 0.8}, {71.1, 0.8}})
       if (std::abs(p.x() - x) < 1e-9) {
         EXPECT_LE(g.node_size[n], width + 1e-9) << "node at " << p.x() << ", " << p.y();
         ++checked;
       }
   }
-  EXPECT_EQ(checked, 4 * 14);
+  EXPECT_EQ(checked, 4 * 16);
 }
 
 TEST(GeometricSizes, MinSizeFloorsTheSizes) {
