@@ -285,16 +285,30 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
       });
       return best;
     };
-    for (int node : nodes) h[node] = std::min(h[node], width(s.nodes[node], inward[node], node, 0.0, -1));
-    // And from each segment's midpoint, for both its ends: a node at a
-    // strip's end sees the far side only around the corner (within the
-    // detour), while the segment beside it faces the far side squarely.
+    std::unordered_map<int, double> own;  // what each node sees itself
+    for (int node : nodes) {
+      const double w = width(s.nodes[node], inward[node], node, 0.0, -1);
+      own[node] = w;
+      h[node] = std::min(h[node], w);
+    }
+    // A node that sees nothing across (a strip's end corner, which sees the
+    // far side only around the corner, within the detour) takes what the
+    // segments beside it see from their midpoints, facing the far side
+    // squarely. Nodes that see a width keep theirs (a long segment's
+    // midpoint is nearer a wedge's tip than its far end), and so do corners
+    // under 60 degrees (a wedge's tip, whose width goes to 0: refined there,
+    // its elements would only multiply the corner's thin ones). The sum of
+    // two unit inward normals is at least 1 long exactly at corners of 60
+    // degrees and more.
+    const auto takes_midpoints = [&](int node) { return own[node] >= cap && inward[node].norm() >= 1.0; };
     for (std::size_t i = 0; i < segs.size(); ++i) {
       const BoundarySegment& seg = segs[i];
+      if (!takes_midpoints(seg.a) && !takes_midpoints(seg.b)) continue;
       const Vec3 mid = 0.5 * (s.nodes[seg.a] + s.nodes[seg.b]);
       const double half = 0.5 * (s.nodes[seg.b] - s.nodes[seg.a]).norm();
       const double w = width(mid, seg.inward, seg.a, half, static_cast<int>(i));
-      h[seg.a] = std::min(h[seg.a], w), h[seg.b] = std::min(h[seg.b], w);
+      for (int node : {seg.a, seg.b})
+        if (takes_midpoints(node)) h[node] = std::min(h[node], w);
     }
   }
   return absl::OkStatus();
