@@ -86,7 +86,7 @@ std::uint64_t face_element_bound(const PreparedSurface& prepared, int face_index
   for (const FaceLoop& loop : face.loops)
     for (const EdgeUse& use : loop.uses) boundary += prepared.boundary.edges[use.edge].node_ids.size() - 1.0;
   const double holes = face.loops.empty() ? 0.0 : face.loops.size() - 1.0;
-  const double bound = 2 * (2 * e + boundary + 2 * holes);
+  const double bound = 4 * (2 * e + boundary + 2 * holes);
   return bound > 1e18 ? std::numeric_limits<std::uint64_t>::max() : static_cast<std::uint64_t>(std::ceil(bound));
 }
 

@@ -36,8 +36,11 @@ absl::Status check_face_corners(const Surface& surface, const Topology& topology
 // area over the ideal element's, estimate_elements), so T is about E + B; a
 // mesh whose edges all stay above 1/sqrt(2) of their size (the low end of the
 // conformity band) has at most twice the interior nodes, T <= 2E + B + 2H.
-// Twice that is the bound: only a mesh that does not follow its size field
-// passes it. Quads (E over h², split from triangle pairs) fit the same bound.
+// Four times that is the bound: only a mesh that does not follow its size
+// field passes it (twice was met by good meshes where E, from the input
+// triangles' node sizes, underestimates a graded refinement: narrow_faces in
+// quads at s_g 6, 2,265 elements over 1,944). Quads (E over h², split from
+// triangle pairs) fit the same bound.
 std::uint64_t face_element_bound(const PreparedSurface& prepared, int face_index);
 
 // The checks of a meshed face, in order: Internal for an inverted element (a

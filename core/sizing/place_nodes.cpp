@@ -201,8 +201,10 @@ absl::StatusOr<std::vector<double>> place_nodes(double length, const std::functi
   const long long n = *count;
 
   std::vector<double> nodes;
+  std::vector<std::size_t> leaf_of;  // of each node placed by inversion
   nodes.reserve(static_cast<std::size_t>(n) + 1);
   nodes.push_back(0.0);
+  leaf_of.push_back(0);
   std::size_t leaf = 0;
   for (long long k = 1; k < n; ++k) {
     if ((k & 255) == 0 && !size.status().ok()) return size.status();
@@ -210,9 +212,27 @@ absl::StatusOr<std::vector<double>> place_nodes(double length, const std::functi
     // Targets increase, so the leaf pointer only moves forward.
     while (leaf + 1 < leaves.size() && cumulative[leaf + 1] <= target) ++leaf;
     nodes.push_back(invert_in_leaf(size, leaves[leaf], target - cumulative[leaf]));
+    leaf_of.push_back(leaf);
   }
   nodes.push_back(length);
   if (!size.status().ok()) return size.status();
+  // A leaf trusted on its halves' agreement can still hide a jump of h (a
+  // size law's step between breakpoints): the quadrature of its parts is then
+  // not monotone and Newton lands out of order (an edge of box.msh with a
+  // 0.1 face control beside it: node 56 at 50.92 after node 55 at 53.26).
+  // Such a leaf's nodes take the linear guess, which keeps them in order.
+  std::vector<char> bad(leaves.size(), 0);
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    if (nodes[i] > nodes[i - 1]) continue;
+    if (i >= 2) bad[leaf_of[i - 1]] = 1;  // nodes 0 and n are the ends, placed by no leaf
+    if (i + 1 < nodes.size()) bad[leaf_of[i]] = 1;
+  }
+  for (std::size_t i = 1; i + 1 < nodes.size(); ++i) {
+    const Leaf& l = leaves[leaf_of[i]];
+    if (!bad[leaf_of[i]]) continue;
+    const double target = total * static_cast<double>(i) / static_cast<double>(n) - cumulative[leaf_of[i]];
+    nodes[i] = l.integral > 0.0 ? l.a + (l.b - l.a) * std::clamp(target / l.integral, 0.0, 1.0) : 0.5 * (l.a + l.b);
+  }
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     if (!(nodes[i] > nodes[i - 1])) {
       return absl::InternalError(absl::StrCat("place_nodes: node ", i, " at s = ", nodes[i],

@@ -394,6 +394,28 @@ TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
   EXPECT_NE(prepared.status().message().find("92"), std::string::npos) << prepared.status();
 }
 
+// random_cad_requests seed 9 #153: box.msh at s_g 1 with a 0.1 face control
+// 1.2 from an edge: a quadrature leaf of that edge's size law hid the law's
+// step, Newton placed node 56 at 50.92 after node 55 at 53.26, and the call
+// was INTERNAL. Such a leaf's nodes now take the linear guess.
+TEST(MeshSurface, AnEdgeLawWhoseStepHidesInALeafStillPlacesItsNodesInOrder) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/box.msh");
+  ASSERT_TRUE(surface.ok());
+  SizingRequest sizing;
+  sizing.global_size = 1;
+  LocalControl c;
+  c.location = Vec3(50.1156, 40, 1.19506);
+  c.local_size = 0.1;
+  c.radius = 0.5;
+  sizing.local_controls.push_back(c);
+  MeshOptions options;
+  options.discretize_only = true;
+  auto prepared = prepare_surface(*surface, sizing, options, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  for (const EdgeDiscretization& d : (*prepared)->boundary.edges)
+    for (std::size_t i = 1; i < d.arc.size(); ++i) EXPECT_GT(d.arc[i], d.arc[i - 1]);
+}
+
 TEST(MeshSurface, CancelledTokenStopsTheFace) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
   ASSERT_TRUE(surface.ok());
