@@ -5,17 +5,14 @@
 // 1.8M triangles), so each cancel lands in a different phase.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
-#include <thread>
 
 #include "core/front/mesh_planar_domain.h"
+#include "tests/core/cancel_latency.h"
 #include "tests/core/front/test_domains.h"
 
 namespace bicameral {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 PlanarDomain big_plate() {
   PlanarDomain d;
@@ -24,29 +21,13 @@ PlanarDomain big_plate() {
   return d;
 }
 
-// Runs the mesher, cancels after delay_ms, returns the milliseconds between
-// the cancel and the mesher's return (negative if it finished first).
-double cancel_latency_ms(const PlanarDomain& d, int delay_ms, absl::Status* status) {
-  const UniformSizeField2 h(0.08);
-  CancelToken token;
-  Clock::time_point returned;
-  std::thread worker([&] {
-    const absl::StatusOr<TriMesh2> m = mesh_planar_domain(d, h, FrontOptions{}, &token);
-    returned = Clock::now();
-    *status = m.status();
-  });
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-  const Clock::time_point cancelled = Clock::now();
-  token.cancel();
-  worker.join();
-  return std::chrono::duration<double, std::milli>(returned - cancelled).count();
-}
-
 TEST(MeshPlanarDomainCancel, ReturnsCancelledWithin100msInEveryPhase) {
   const PlanarDomain d = big_plate();
   for (int delay : {50, 100, 200, 400, 800, 1600}) {
     absl::Status st;
-    const double ms = cancel_latency_ms(d, delay, &st);
+    const UniformSizeField2 h(0.08);
+    const double ms = testing::cancel_latency_ms(
+        delay, [&](const CancelToken* token) { return mesh_planar_domain(d, h, FrontOptions{}, token); }, &st);
     std::printf("[ figures  ] cancel after %4d ms: returned %.2f ms later (%s)\n", delay, ms,
                 std::string(absl::StatusCodeToString(st.code())).c_str());
     if (ms < 0) continue;  // finished before the cancel (a fast machine): nothing to measure

@@ -7,35 +7,15 @@
 // client's cancel to a free worker) rests on this.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <string>
-#include <thread>
 
 #include "core/io/read_surface.h"
 #include "core/pipeline/mesh_face.h"
+#include "tests/core/cancel_latency.h"
 
 namespace bicameral {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// Runs mesh_face on face 0, cancels after delay_ms, returns the milliseconds
-// between the cancel and mesh_face's return (negative if it finished first).
-double cancel_latency_ms(const PreparedSurface& prepared, int delay_ms, absl::Status* status) {
-  CancelToken token;
-  Clock::time_point returned;
-  std::thread worker([&] {
-    const absl::StatusOr<FaceResult> r = mesh_face(prepared, 0, &token);
-    returned = Clock::now();
-    *status = r.status();
-  });
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-  const Clock::time_point cancelled = Clock::now();
-  token.cancel();
-  worker.join();
-  return std::chrono::duration<double, std::milli>(returned - cancelled).count();
-}
 
 TEST(MeshFaceCancel, ReturnsCancelledWithin100msInEveryStage) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
@@ -46,7 +26,8 @@ TEST(MeshFaceCancel, ReturnsCancelledWithin100msInEveryStage) {
   ASSERT_TRUE(prepared.ok()) << prepared.status();
   for (int delay : {10, 40, 100, 250, 600, 1200, 2400}) {
     absl::Status st;
-    const double ms = cancel_latency_ms(**prepared, delay, &st);
+    const double ms = testing::cancel_latency_ms(
+        delay, [&](const CancelToken* token) { return mesh_face(**prepared, 0, token); }, &st);
     std::printf("[ figures  ] cancel after %4d ms: returned %.2f ms later (%s)\n", delay, ms,
                 std::string(absl::StatusCodeToString(st.code())).c_str());
     if (ms < 0) continue;  // finished before the cancel: nothing to measure
