@@ -292,16 +292,10 @@ void accepted_to_proto(const PreparedSurface& prepared, const std::string& job_i
     for (int id : topo.triangle_face_id) ids->Add(id);
   }
   if (!prepared.options.include_edge_discretization) return;
-  // One digest per output face id: its group's faces are meshed together,
-  // so any of them changing changes every id of the group.
-  const std::vector<std::uint64_t> digests = face_fingerprints(prepared);
-  for (const auto& [id, g] : prepared.group_of_face_id) {
-    std::uint64_t digest = 1469598103934665603ull;  // FNV-1a 64 over the faces' digests
-    for (int f : topo.groups[g].faces)
-      for (int byte = 0; byte < 8; ++byte) digest = (digest ^ ((digests[f] >> (8 * byte)) & 0xff)) * 1099511628211ull;
+  for (const auto& [id, digest] : face_id_fingerprints(prepared)) {
     v1::FaceFingerprint* fp = out->add_face_fingerprints();
     fp->set_face_id(id);
-    fp->set_digest(topo.groups[g].faces.size() == 1 ? digests[topo.groups[g].faces[0]] : digest);
+    fp->set_digest(digest);
   }
   for (std::size_t e = 0; e < topo.edges.size(); ++e) {
     const EdgeDiscretization& d = prepared.boundary.edges[e];

@@ -42,4 +42,7 @@ class CancelToken {
   bool has_deadline_ = false;
 };
 
+// A token's status, OK for no token: what a stage polls between its steps.
+inline absl::Status poll(const CancelToken* cancel) { return cancel != nullptr ? cancel->check() : absl::OkStatus(); }
+
 }  // namespace bicameral

@@ -127,4 +127,16 @@ std::vector<std::uint64_t> face_fingerprints(const PreparedSurface& p) {
   return out;
 }
 
+std::vector<std::pair<int, std::uint64_t>> face_id_fingerprints(const PreparedSurface& p) {
+  const std::vector<std::uint64_t> digests = face_fingerprints(p);
+  std::vector<std::pair<int, std::uint64_t>> out;
+  for (const auto& [id, g] : p.group_of_face_id) {
+    const std::vector<int>& faces = p.topology.groups[g].faces;
+    Digest d;
+    for (int f : faces) d.add(digests[f]);
+    out.emplace_back(id, faces.size() == 1 ? digests[faces[0]] : d.value());
+  }
+  return out;
+}
+
 }  // namespace bicameral

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/pipeline/prepare_surface.h"
@@ -34,5 +35,10 @@ namespace bicameral {
 // Equal digests mean equal meshes up to that renumbering (FNV-1a 64: not a
 // cryptographic hash; a collision is astronomically unlikely, not impossible).
 std::vector<std::uint64_t> face_fingerprints(const PreparedSurface& prepared);
+
+// One digest per output face id (increasing ids): its group's faces are
+// meshed together, so a change to any of them changes every id of the group.
+// A group of one face keeps that face's digest.
+std::vector<std::pair<int, std::uint64_t>> face_id_fingerprints(const PreparedSurface& prepared);
 
 }  // namespace bicameral

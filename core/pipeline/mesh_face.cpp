@@ -32,9 +32,6 @@ namespace {
 // Smoothing passes of the front mesher.
 constexpr int kFrontSmoothingPasses = 6;
 
-// Between stages: each is bounded or polls inside, the gaps between them too.
-absl::Status poll(const CancelToken* cancel) { return cancel ? cancel->check() : absl::OkStatus(); }
-
 absl::Status on_face(const TopoFace& face, const absl::Status& status) {
   return absl::Status(status.code(), absl::StrFormat("face %d: %s", face.id, status.message()));
 }

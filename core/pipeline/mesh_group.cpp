@@ -180,17 +180,16 @@ absl::StatusOr<std::vector<FaceResult>> mesh_group(const PreparedSurface& prepar
   std::vector<FaceMesh> pieces;
   std::vector<std::unique_ptr<FaceChart>> owned;
   std::vector<const FaceChart*> charts;
-  const auto poll = [&] { return cancel != nullptr ? cancel->check() : absl::OkStatus(); };
   for (int f : group.faces) {
     BICAMERAL_ASSIGN_OR_RETURN(MeshedFace piece, mesh_face_only(prepared, f, cancel));
     pieces.push_back(std::move(piece.mesh));
     charts.push_back(piece.chart.get());
     owned.push_back(std::move(piece.chart));
   }
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   const GroupSurface gs = group_surface(prepared, group);
   FaceMesh sewn = sew_meshes(pieces, group.face_ids.front());
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   std::vector<char> seam, movable;
   seam_nodes(prepared, group, sewn, seam, movable);
   if (prepared.options.smoothing && std::find(seam.begin(), seam.end(), 1) != seam.end())
@@ -202,10 +201,10 @@ absl::StatusOr<std::vector<FaceResult>> mesh_group(const PreparedSurface& prepar
   } else {
     faces = split_by_face(sewn, ids, [&](const Vec3& p) { return gs.face_at(p); });
   }
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   for (FaceMesh& face : faces) {
     out.push_back(measure_output_face(prepared, group, gs, charts, std::move(face), cancel));
-    BICAMERAL_RETURN_IF_ERROR(poll());
+    BICAMERAL_RETURN_IF_ERROR(poll(cancel));
     BICAMERAL_RETURN_IF_ERROR(check_face_result(prepared, group.faces, out.back()));
   }
   const double seconds = seconds_since(start);

@@ -300,7 +300,7 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
     // its elements would only multiply the corner's thin ones). The sum of
     // two unit inward normals is at least 1 long exactly at corners of 60
     // degrees and more.
-    const auto takes_midpoints = [&](int node) { return own[node] >= cap && inward[node].norm() >= 1.0; };
+    const auto takes_midpoints = [&](int node) { return own.at(node) >= cap && inward.at(node).norm() >= 1.0; };
     for (std::size_t i = 0; i < segs.size(); ++i) {
       const BoundarySegment& seg = segs[i];
       if (!takes_midpoints(seg.a) && !takes_midpoints(seg.b)) continue;

@@ -274,12 +274,11 @@ void make_groups(Topology& topo) {
 absl::StatusOr<Topology> build_from_regions(const Surface& surface, const TriangleAdjacency& adj,
                                             const FaceRegions& regions, const std::vector<bool>& seam,
                                             const TopologyOptions& options, const CancelToken* cancel) {
-  const auto poll = [&] { return cancel != nullptr ? cancel->check() : absl::OkStatus(); };
   Topology topo;
   make_faces(surface, regions, merge_narrow_regions(surface, adj, regions, options.small_feature_tolerance), topo);
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   const std::vector<FeatureSegment> segs = feature_segments(adj, topo.triangle_face, seam);
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   std::vector<std::vector<int>> node_segs(surface.nodes.size());
   for (std::size_t i = 0; i < segs.size(); ++i) {
     node_segs[segs[i].a].push_back(static_cast<int>(i));
@@ -298,9 +297,9 @@ absl::StatusOr<Topology> build_from_regions(const Surface& surface, const Triang
   for (std::size_t n = 0; n < is_vertex.size(); ++n)
     if (node_segs[n].empty()) is_vertex[n] = false;
   std::vector<int> seg_edge;
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   chain_edges(segs, node_segs, is_vertex, topo, seg_edge);
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   BICAMERAL_RETURN_IF_ERROR(build_face_loops(surface, segs, seg_edge, topo));
   make_groups(topo);
   return topo;
@@ -333,18 +332,15 @@ int region_to_cut(const Surface& s, const TriangleAdjacency& adj, const FaceRegi
 absl::StatusOr<Topology> build_topology(const Surface& surface, const TopologyOptions& options,
                                         const CancelToken* cancel) {
   const TriangleAdjacency adj(surface);
-  if (cancel != nullptr) {
-    BICAMERAL_RETURN_IF_ERROR(cancel->check());
-  }
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   const FaceRegions regions = face_regions(surface, adj, crease_edges(surface, adj, options.feature_angle_deg), {});
   return build_from_regions(surface, adj, regions, {}, options, cancel);
 }
 
 absl::StatusOr<Topology> build_cut_topology(Surface* surface, const TopologyOptions& options,
                                             const CancelToken* cancel) {
-  const auto poll = [&] { return cancel != nullptr ? cancel->check() : absl::OkStatus(); };
   auto adj = std::make_unique<TriangleAdjacency>(*surface);
-  BICAMERAL_RETURN_IF_ERROR(poll());
+  BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   FaceRegions regions = face_regions(*surface, *adj, crease_edges(*surface, *adj, options.feature_angle_deg), {});
   int r = region_to_cut(*surface, *adj, regions);
   if (r < 0) return build_from_regions(*surface, *adj, regions, {}, options, cancel);
@@ -358,7 +354,7 @@ absl::StatusOr<Topology> build_cut_topology(Surface* surface, const TopologyOpti
   std::vector<std::pair<int, int>> seams;
   std::vector<bool> seam;
   for (int cuts = 0; r >= 0 && cuts < kMaxCuts; ++cuts) {
-    BICAMERAL_RETURN_IF_ERROR(poll());
+    BICAMERAL_RETURN_IF_ERROR(poll(cancel));
     const PlaneCut plane = cut_region(cut, region_triangles(regions.region_of_triangle, regions.count())[r], seams,
                                       options.cut_clearance);
     adj = std::make_unique<TriangleAdjacency>(cut);

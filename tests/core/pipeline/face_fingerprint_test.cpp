@@ -148,5 +148,40 @@ TEST(FaceFingerprint, AddingAControlChangesOnlyTheFacesNearIt) {
   EXPECT_EQ(o.kept, 3);
 }
 
+
+// One digest per output face id. A lone face keeps its own digest; the cut
+// sphere's one id hashes both its pieces; a strip merged into its neighbour
+// shares that face's digest.
+TEST(FaceFingerprint, OneDigestPerOutputFaceIdOverItsGroup) {
+  const auto cad = [](const std::string& name, double tolerance) {
+    auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/" + name);
+    EXPECT_TRUE(surface.ok()) << surface.status();
+    SizingRequest sizing;
+    sizing.global_size = 4;
+    sizing.small_feature_tolerance = tolerance;
+    auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+    EXPECT_TRUE(prepared.ok()) << prepared.status();
+    return *prepared;
+  };
+  const auto boxed = prepare(box(), {});
+  const auto box_ids = face_id_fingerprints(*boxed);
+  const auto box_faces = face_fingerprints(*boxed);
+  ASSERT_EQ(box_ids.size(), box_faces.size());
+  for (std::size_t f = 0; f < box_faces.size(); ++f) {
+    EXPECT_EQ(box_ids[f].first, boxed->topology.faces[f].id);
+    EXPECT_EQ(box_ids[f].second, box_faces[f]);
+  }
+  const auto sphere = cad("sphere.msh", 0);
+  ASSERT_EQ(sphere->topology.faces.size(), 2u);  // the two pieces of the cut
+  const auto sphere_ids = face_id_fingerprints(*sphere);
+  const auto pieces = face_fingerprints(*sphere);
+  ASSERT_EQ(sphere_ids.size(), 1u);
+  EXPECT_NE(sphere_ids[0].second, pieces[0]);
+  EXPECT_NE(sphere_ids[0].second, pieces[1]);
+  const auto narrow = face_id_fingerprints(*cad("narrow_faces.msh", 0.5));
+  ASSERT_EQ(narrow.size(), 5u);
+  EXPECT_TRUE(narrow[1].second == narrow[0].second || narrow[1].second == narrow[2].second);  // id 2 merged
+}
+
 }  // namespace
 }  // namespace bicameral
