@@ -26,6 +26,10 @@ struct EdgeSizeProfile {
 struct EdgeDiscretization {
   std::vector<std::int64_t> node_ids;  // global ids, first and last are the edge's vertices
   std::vector<Vec3> points;            // positions on the input polyline
+  // The output positions: on the curve the polyline samples
+  // (Polyline3::curve_point_at), the points themselves on a seam. The
+  // charts take `points`, which lie on the input triangles.
+  std::vector<Vec3> curve_points;
   std::vector<double> arc;             // arc length of each node from the first
   std::vector<double> target;          // the profile's size at each node
   // Indices of the nodes placed on virtual vertices, increasing.

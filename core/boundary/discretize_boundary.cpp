@@ -111,4 +111,14 @@ absl::StatusOr<BoundaryDiscretization> discretize_boundary(const Surface& surfac
   return out;
 }
 
+void place_on_curves(const Topology& topology, const std::vector<Polyline3>& lines,
+                     BoundaryDiscretization& boundary) {
+  for (std::size_t e = 0; e < boundary.edges.size(); ++e) {
+    EdgeDiscretization& d = boundary.edges[e];
+    d.curve_points = d.points;
+    if (topology.edges[e].seam) continue;
+    for (std::size_t i = 1; i + 1 < d.points.size(); ++i) d.curve_points[i] = lines[e].curve_point_at(d.arc[i]);
+  }
+}
+
 }  // namespace bicameral

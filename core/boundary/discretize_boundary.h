@@ -32,4 +32,11 @@ absl::StatusOr<BoundaryDiscretization> discretize_boundary(const Surface& surfac
                                                            const DiscretizeOptions& options,
                                                            const CancelToken* cancel = nullptr);
 
+// Fills every edge's curve_points: the nodes moved from their chords onto
+// the curve the edge's polyline samples, so that a hole tessellated by 13
+// chords and meshed by 16 segments is a 16-gon on the hole, not on the
+// 13-gon; vertices and seams stay where they are.
+void place_on_curves(const Topology& topology, const std::vector<Polyline3>& lines,
+                     BoundaryDiscretization& boundary);
+
 }  // namespace bicameral

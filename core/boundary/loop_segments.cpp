@@ -29,7 +29,8 @@ absl::StatusOr<std::vector<std::vector<LoopNode>>> face_loop_nodes(const TopoFac
               "face %d: boundary node %d is visited twice (a seam or a pinched face), which planar meshing "
               "does not support",
               face.id, d.node_ids[i]));
-        nodes.push_back({d.node_ids[i], d.points[i], use.edge, i});
+        nodes.push_back({d.node_ids[i], d.points[i], d.curve_points.empty() ? d.points[i] : d.curve_points[i],
+                         use.edge, i});
       }
     }
     out.push_back(std::move(nodes));

@@ -17,7 +17,8 @@ namespace bicameral {
 // One boundary node of a face loop.
 struct LoopNode {
   std::int64_t id = -1;  // global node id
-  Vec3 point = Vec3::Zero();
+  Vec3 point = Vec3::Zero();        // on the input polyline
+  Vec3 curve_point = Vec3::Zero();  // the output position (EdgeDiscretization::curve_points)
   int edge = -1;         // the edge it was taken from
   std::size_t index = 0; // its index in that edge's discretization
 };

@@ -21,7 +21,9 @@ struct ChartFidelity {
   // below are shares of it.
   double bounding_box_diagonal = 0;
   // Largest distance from an output node to the face's input triangles:
-  // how exactly mapping back puts nodes on the surface (rounding only).
+  // rounding only for the nodes mapped back; a boundary node on a curved
+  // edge lies on the curve its input chords sample (curve_points), off them
+  // by up to their sag.
   double max_node_distance = 0;
   double max_node_distance_relative = 0;
   // Largest distance from an input node of the face to the output

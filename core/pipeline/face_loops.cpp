@@ -24,7 +24,7 @@ absl::StatusOr<FaceLoops> face_loops(const TopoFace& face, int face_index, const
     for (const LoopNode& node : loop) {
       indices.push_back(static_cast<int>(out.node_ids.size()));
       out.node_ids.push_back(node.id);
-      out.points3.push_back(node.point);
+      out.points3.push_back(node.curve_point);
       out.domain.points.push_back(chart.to_2d(node.point));
     }
     if (indices.size() < 3)

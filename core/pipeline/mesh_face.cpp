@@ -64,7 +64,7 @@ std::vector<NodeOrigin> node_origins(const FaceLoops& loops, const ZonedMesh2& z
   if (coarse) {
     const std::size_t first = zoned.mesh.points.size();
     for (std::size_t k = 0; k < coarse->midpoints.size(); ++k)
-      origins[first + k] = {coarse->midpoints[k].id, true, coarse->midpoints[k].point};
+      origins[first + k] = {coarse->midpoints[k].id, true, coarse->midpoints[k].curve_point};
   }
   return origins;
 }

@@ -280,6 +280,7 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
     BICAMERAL_ASSIGN_OR_RETURN(prepared->boundary, discretize_boundary(surface, prepared->topology, lines,
                                                                        vg.profiles, discretize, cancel));
   }
+  place_on_curves(prepared->topology, lines, prepared->boundary);
   prepared->surface = std::move(surface);
   prepared->sizing = std::move(sizing);
   prepared->options = options;

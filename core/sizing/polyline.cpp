@@ -65,6 +65,48 @@ Vec3 Polyline3::point_at(double s) const {
   return points_[i] + t * (points_[i + 1] - points_[i]);
 }
 
+namespace {
+
+// The move that takes p, a point of the chord [a, b], onto the circle through
+// a, b and c, the vertex after b; zero where the three points are nearly
+// collinear or turn at b by 90 degrees or more.
+Vec3 onto_circle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
+  if ((b - a).dot(c - b) <= 0.0) return Vec3::Zero();
+  const Vec3 u = b - a, v = c - a;
+  const Vec3 w = u.cross(v);
+  const double w2 = w.squaredNorm();
+  // sin^2 of the angle at a: under 1e-12 the sag is under 1e-6 of the chord
+  // and the centre is ill-conditioned.
+  if (!(w2 > 1e-12 * u.squaredNorm() * v.squaredNorm())) return Vec3::Zero();
+  const Vec3 centre = a + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2.0 * w2);
+  const Vec3 radial = p - centre;
+  const double distance = radial.norm();
+  if (!(distance > 0.0)) return Vec3::Zero();
+  return centre + radial * ((a - centre).norm() / distance) - p;
+}
+
+}  // namespace
+
+Vec3 Polyline3::curve_point_at(double s) const {
+  const Vec3 p = point_at(s);
+  const int last = static_cast<int>(points_.size()) - 1;  // segments
+  if (last < 2 || !(s > 0.0) || s >= length()) return p;
+  const int i = segment_of(s);
+  const double span = cumulative_[i + 1] - cumulative_[i];
+  const double t = std::clamp((s - cumulative_[i]) / span, 0.0, 1.0);
+  const bool closed = points_.front() == points_.back();
+  // The vertices before points_[i] and after points_[i + 1], if any.
+  const int before = i > 0 ? i - 1 : (closed ? last - 1 : -1);
+  const int after = i + 2 <= last ? i + 2 : (closed ? 1 : -1);
+  const Vec3& a = points_[i];
+  const Vec3& b = points_[i + 1];
+  const Vec3 left = before >= 0 ? onto_circle(b, a, points_[before], p) : Vec3::Zero();
+  const Vec3 right = after >= 0 ? onto_circle(a, b, points_[after], p) : Vec3::Zero();
+  if (before < 0) return p + right;
+  if (after < 0) return p + left;
+  return p + (1.0 - t) * left + t * right;
+}
+
 Vec3 Polyline3::tangent_at(double s) const {
   const int i = segment_of(std::clamp(s, 0.0, length()));
   return (points_[i + 1] - points_[i]).normalized();

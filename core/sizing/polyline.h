@@ -40,6 +40,15 @@ class Polyline3 {
   // The point at arc length s; s is clamped to [0, length()].
   Vec3 point_at(double s) const;
 
+  // The point at arc length s on the smooth curve the polyline samples: the
+  // chord's point moved onto the circle through its segment and the next
+  // vertex on either side (blended linearly along the segment, one circle
+  // at an open end), so that a node between two input vertices of an arc
+  // lies on the arc, not on the chord, and still equals point_at at every
+  // vertex. Nearly straight runs and turns of over 90 degrees stay on the
+  // chord. A closed curve wraps about its first point.
+  Vec3 curve_point_at(double s) const;
+
   // The unit tangent at arc length s (of the segment holding s; at a vertex,
   // of the segment that starts there, or the last segment at the end).
   Vec3 tangent_at(double s) const;

@@ -278,7 +278,8 @@ TEST_F(ServerTest, CurvedFacesCarryFidelityAndPlanarFacesDoNot) {
       ++faces;
       ASSERT_TRUE(e.face().has_fidelity());
       const v1::Fidelity& f = e.face().fidelity();
-      EXPECT_LT(f.max_node_distance_relative(), 1e-6);  // nodes on the input surface
+      // Nodes on the input surface; the rim's nodes on its arcs, off the input's chords by their sag.
+      EXPECT_LT(f.max_node_distance_relative(), 1e-3);
       EXPECT_GT(f.max_vertex_distance(), 0.0);           // flat elements over a curved input
       EXPECT_LT(f.max_vertex_distance(), 0.5 * 4.0);
       EXPECT_GT(f.chart_triangles(), 0u);

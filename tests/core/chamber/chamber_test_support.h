@@ -213,10 +213,10 @@ inline double boundary_polygon(const PreparedSurface& p, int face_id,
     for (const auto& loop : face.loops)
       for (const auto& use : loop.uses) {
         const auto& d = p.boundary.edges[use.edge];
-        const std::size_t n = d.points.size();
+        const std::size_t n = d.curve_points.size();  // where the mesh's boundary nodes lie
         for (std::size_t i = 0; i + 1 < n; ++i) {
           const std::size_t a = use.forward ? i : n - 1 - i, b = use.forward ? i + 1 : n - 2 - i;
-          twice += d.points[a].cross(d.points[b]);
+          twice += d.curve_points[a].cross(d.curve_points[b]);
           if (segments) segments->insert({std::min(d.node_ids[a], d.node_ids[b]), std::max(d.node_ids[a], d.node_ids[b])});
         }
       }

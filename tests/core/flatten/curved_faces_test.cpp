@@ -74,6 +74,18 @@ struct Targets {
   bool compare_quality = true;        // assert quality within 5% of it
 };
 
+// The largest move of a face's boundary node from its input chord onto its
+// curve (EdgeDiscretization::curve_points).
+double curve_offset(const PreparedSurface& p, const TopoFace& face) {
+  double offset = 0;
+  for (const auto& loop : face.loops)
+    for (const auto& use : loop.uses) {
+      const auto& d = p.boundary.edges[use.edge];
+      for (std::size_t k = 0; k < d.points.size(); ++k) offset = std::max(offset, (d.curve_points[k] - d.points[k]).norm());
+    }
+  return offset;
+}
+
 void expect_targets(const PipelineRun& run, double size, const std::string& name, Targets targets = {}) {
   ASSERT_TRUE(run.prepared);
   ASSERT_EQ(run.faces.size(), run.prepared->topology.faces.size());
@@ -102,8 +114,10 @@ void expect_targets(const PipelineRun& run, double size, const std::string& name
       EXPECT_GE(q.triangle.min_angle_deg.mean, 0.95 * planar.triangle.min_angle_deg.mean);
     }
     EXPECT_GE(q.far_field.share(), 0.95);
-    EXPECT_LE(f.max_node_distance_relative, 1e-6);
-    EXPECT_LE(f.max_node_distance, 0.005 * size);
+    // Mapped back nodes lie on the input (rounding); boundary nodes on their
+    // curves, off the input's chords by at most the move onto the curve.
+    const double off_chords = curve_offset(*run.prepared, run.prepared->topology.faces[i]);
+    EXPECT_LE(f.max_node_distance, std::max(1e-6 * f.bounding_box_diagonal, off_chords + 1e-9));
     if (targets.resolved) {
       EXPECT_LE(f.max_vertex_distance, 0.005 * size);
     }

@@ -1,6 +1,7 @@
 // face_loops, to its contract in face_loops.h: a face's loops in its chart,
 // the outer loop (the largest) first and counter-clockwise, holes
-// clockwise; loop nodes keep their ids, exact 3D points and input order;
+// clockwise; loop nodes keep their ids, output 3D points (their curve
+// points; the chart takes the points on the input) and input order;
 // each face-interior source of this face follows as an embedded node that
 // no loop uses (boundary() drops them); Internal for a loop of fewer than 3
 // nodes, FailedPrecondition for a loop oriented against the face.
@@ -28,7 +29,9 @@ class PlaneChart final : public FaceChart {
 
 std::vector<LoopNode> loop(std::initializer_list<Vec2> points, std::int64_t first_id) {
   std::vector<LoopNode> out;
-  for (const Vec2& p : points) out.push_back({first_id++, Vec3(p.x(), p.y(), 0)});
+  // The curve point lifted off the plane, so that the test tells which one
+  // the chart takes.
+  for (const Vec2& p : points) out.push_back({first_id++, Vec3(p.x(), p.y(), 0), Vec3(p.x(), p.y(), 0.5)});
   return out;
 }
 
@@ -70,9 +73,9 @@ TEST(FaceLoops, TheOuterLoopComesFirstCounterClockwiseAndHolesClockwise) {
   EXPECT_EQ(f->boundary_nodes, 8u);
   ASSERT_EQ(f->points3.size(), 8u);
   for (int i = 0; i < 8; ++i) {
-    const Vec3 expected = i < 4 ? kHole[i].point : kOuter[i - 4].point;
-    EXPECT_EQ(f->points3[i], expected);
-    EXPECT_EQ(f->domain.points[i], Vec2(expected.x(), expected.y()));
+    const LoopNode& expected = i < 4 ? kHole[i] : kOuter[i - 4];
+    EXPECT_EQ(f->points3[i], expected.curve_point);
+    EXPECT_EQ(f->domain.points[i], Vec2(expected.point.x(), expected.point.y()));
   }
   EXPECT_TRUE(f->embedded_source.empty());
   EXPECT_EQ(f->boundary().points.size(), 8u);

@@ -49,7 +49,7 @@ double boundary_polygon_area(const PreparedSurface& p, int face_id) {
     Vec3 twice_area = Vec3::Zero();
     for (const auto& loop : face.loops)
       for (const auto& use : loop.uses) {
-        const auto& pts = p.boundary.edges[use.edge].points;
+        const auto& pts = p.boundary.edges[use.edge].curve_points;  // the mesh's boundary nodes
         for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
           const Vec3& a = use.forward ? pts[i] : pts[pts.size() - 1 - i];
           const Vec3& b = use.forward ? pts[i + 1] : pts[pts.size() - 2 - i];
@@ -380,6 +380,44 @@ TEST(MeshSurface, CurvedPlateNodesLieOnTheCylinder) {
   EXPECT_EQ(m.faces[0].quality.inverted, 0u);
   EXPECT_GT(mesh.element_count(), 300u);
   for (const Vec3& p : mesh.nodes) EXPECT_NEAR(std::hypot(p.x(), p.y()), 50.0, 0.03);
+}
+
+// Issue 20: the corpus bracket's holes (radius 1.5, 2.5 and 4) are
+// tessellated by 13, 16 and 16 chords; at 16 segments per circle the
+// mesh's nodes sat on those chords, so its boundary cut inside the holes by
+// 2.9 % of the radius (the target is 2 %). Boundary nodes now lie on the
+// curve the chords sample: on each hole's circle, and the mesh's chords sag
+// by the 16-gon's 1.9 % at most.
+TEST(MeshSurface, TheBracketsSmallHolesAreMeshedOnTheirCircles) {
+  Meshed m = mesh_sample("cad/bracket_small_holes.msh", 5.0);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& mesh = m.faces[0].mesh;
+  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+  const std::int64_t boundary_ids = m.prepared->boundary.node_count;
+  struct Hole {
+    Vec3 centre;
+    double radius;
+  };
+  for (const Hole& hole : {Hole{{15, 15, 0}, 1.5}, Hole{{40, 42, 0}, 2.5}, Hole{{82, 18, 0}, 4}}) {
+    SCOPED_TRACE("hole of radius " + std::to_string(hole.radius));
+    std::set<int> on_hole;
+    for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
+      if (mesh.node_ids[i] < boundary_ids && (mesh.nodes[i] - hole.centre).norm() < 1.5 * hole.radius) {
+        EXPECT_NEAR((mesh.nodes[i] - hole.centre).norm(), hole.radius, 1e-9);
+        on_hole.insert(static_cast<int>(i));
+      }
+    EXPECT_GE(on_hole.size(), 16u);
+    int chords = 0;
+    const int k = mesh.nodes_per_element();
+    for (std::size_t e = 0; e < mesh.element_count(); ++e)
+      for (int j = 0; j < k; ++j) {
+        const int a = mesh.elements[k * e + j], b = mesh.elements[k * e + (j + 1) % k];
+        if (!on_hole.count(a) || !on_hole.count(b)) continue;
+        ++chords;
+        EXPECT_GE((0.5 * (mesh.nodes[a] + mesh.nodes[b]) - hole.centre).norm(), 0.98 * hole.radius);
+      }
+    EXPECT_EQ(chords, static_cast<int>(on_hole.size()));
+  }
 }
 
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {

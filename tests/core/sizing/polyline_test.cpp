@@ -1,7 +1,9 @@
 // Tests for the arc-length polyline helper.
 #include "core/sizing/polyline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,67 @@ TEST(Polyline3, ArcOnAFinelyTessellatedCircle) {
   const double s = *p.first_arc_at_distance(pts.front(), 30.0);
   EXPECT_NEAR(s, 50 * 2 * std::asin(0.3), 1e-3);
   EXPECT_NEAR((p.point_at(s) - pts.front()).norm(), 30.0, 1e-9);
+}
+
+// A hole of radius 1.5 tessellated by 13 chords, as the CAD corpus's bracket
+// has it: every curve point lies on the circle (the circles through any
+// three of its vertices are the circle itself), at the vertices it is the
+// vertex, and it is at most the chord's sag off the chord.
+TEST(Polyline3, CurvePointsOfAPolygonLieOnItsCircumcircle) {
+  const double r = 1.5, pi = std::acos(-1.0);
+  const Vec3 centre(15, 15, 2);
+  // In a tilted plane, so that no coordinate is special.
+  const Vec3 u = Vec3(1, 1, 0).normalized(), v = Vec3(-1, 1, 1).normalized();
+  std::vector<Vec3> points;
+  for (int k = 0; k <= 13; ++k) {
+    const double a = 2 * pi * (k % 13) / 13;
+    points.push_back(centre + r * (std::cos(a) * u + std::sin(a) * v));
+  }
+  auto line = Polyline3::create(points);
+  ASSERT_TRUE(line.ok()) << line.status();
+  const double sag = r * (1 - std::cos(pi / 13));
+  double worst_off_chord = 0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double s = line->length() * k / 1000.0;
+    const Vec3 q = line->curve_point_at(s);
+    EXPECT_NEAR((q - centre).norm(), r, 1e-12) << "s = " << s;
+    EXPECT_NEAR((q - centre).dot(u.cross(v)), 0, 1e-12);
+    worst_off_chord = std::max(worst_off_chord, (q - line->point_at(s)).norm());
+  }
+  EXPECT_LE(worst_off_chord, sag + 1e-12);
+  EXPECT_GE(worst_off_chord, 0.99 * sag);  // the chords' midpoints were reached
+  for (std::size_t k = 0; k < points.size(); ++k)
+    EXPECT_LE((line->curve_point_at(line->cumulative()[k]) - points[k]).norm(), 1e-12);
+}
+
+// A straight run stays on itself; where it meets an arc tangentially, the
+// last straight chord, which follows in part the circle through its ends
+// and the arc's first node, bends by under half the arc's chord sag; past
+// the arc's first chord, and at the open end (one circle), the nodes lie on
+// the arc.
+TEST(Polyline3, CurvePointsOfAStraightRunIntoAnArc) {
+  const double pi = std::acos(-1.0), r = 4;
+  std::vector<Vec3> points = {{-3, 0, 0}, {-2, 0, 0}, {-1, 0, 0}, {0, 0, 0}};
+  const int arcs = 8;  // a quarter circle of radius 4 about (0, 4)
+  for (int k = 1; k <= arcs; ++k) {
+    const double a = 0.5 * pi * k / arcs;
+    points.push_back(Vec3(r * std::sin(a), r - r * std::cos(a), 0));
+  }
+  auto line = Polyline3::create(points);
+  ASSERT_TRUE(line.ok()) << line.status();
+  const double arc_sag = r * (1 - std::cos(0.25 * pi / arcs));
+  for (int k = 0; k <= 300; ++k) {
+    const double s = line->cumulative()[2] * k / 300.0;  // the first two chords
+    EXPECT_LE((line->curve_point_at(s) - line->point_at(s)).norm(), 1e-12) << "s = " << s;
+  }
+  for (int k = 0; k <= 100; ++k) {
+    const double s = line->cumulative()[2] + (line->cumulative()[3] - line->cumulative()[2]) * k / 100.0;
+    EXPECT_LE((line->curve_point_at(s) - line->point_at(s)).norm(), 0.5 * arc_sag) << "s = " << s;
+  }
+  for (int k = 0; k <= 100; ++k) {  // past the arc's first chord the nodes are on the arc
+    const double s = line->cumulative()[4] + (line->length() - line->cumulative()[4]) * k / 100.0;
+    EXPECT_NEAR((line->curve_point_at(s) - Vec3(0, r, 0)).norm(), r, 1e-12) << "s = " << s;
+  }
 }
 
 TEST(Polyline3, CreateRejectsDegenerateInput) {
