@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <queue>
 #include <utility>
 
@@ -32,7 +33,7 @@ void vertex_triangles(const BackgroundMesh& m, std::vector<int>* start, std::vec
 }  // namespace
 
 absl::Status march_sizes(const BackgroundMesh& mesh, double gradient, std::vector<double>* sizes,
-                         const CancelToken* cancel) {
+                         const CancelToken* cancel, const std::vector<double>* scale) {
   std::vector<double>& h = *sizes;
   const std::size_t n = mesh.points.size();
   if (h.size() != n) return absl::InvalidArgumentError(absl::StrCat("march_sizes: ", h.size(), " sizes for ", n, " points"));
@@ -41,6 +42,20 @@ absl::Status march_sizes(const BackgroundMesh& mesh, double gradient, std::vecto
   for (std::size_t v = 0; v < n; ++v)
     if (!(h[v] > 0.0) || !std::isfinite(h[v]))
       return absl::InvalidArgumentError(absl::StrCat("march_sizes: size ", h[v], " at point ", v));
+  if (scale != nullptr) {
+    if (scale->size() != n)
+      return absl::InvalidArgumentError(absl::StrCat("march_sizes: ", scale->size(), " scales for ", n, " points"));
+    for (std::size_t v = 0; v < n; ++v)
+      if (!((*scale)[v] > 0.0) || !std::isfinite((*scale)[v]))
+        return absl::InvalidArgumentError(absl::StrCat("march_sizes: scale ", (*scale)[v], " at point ", v));
+  }
+  // The gradient per plane length along an edge or across a triangle.
+  const auto step_gradient = [&](std::initializer_list<int> vertices) {
+    if (scale == nullptr) return gradient;
+    double sum = 0;
+    for (int v : vertices) sum += (*scale)[v];
+    return gradient * sum / static_cast<double>(vertices.size());
+  };
   std::vector<int> start, items;
   vertex_triangles(mesh, &start, &items);
   if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
@@ -71,8 +86,8 @@ absl::Status march_sizes(const BackgroundMesh& mesh, double gradient, std::vecto
       const int b = t[(i + 1) % 3], c = t[(i + 2) % 3];
       for (auto [w, u] : {std::pair<int, int>{b, c}, std::pair<int, int>{c, b}}) {
         if (done[w]) continue;
-        relax(w, hv + gradient * (mesh.points[w] - pv).norm());
-        if (done[u]) relax(w, hopf_lax(pv, hv, mesh.points[u], h[u], mesh.points[w], gradient));
+        relax(w, hv + step_gradient({v, w}) * (mesh.points[w] - pv).norm());
+        if (done[u]) relax(w, hopf_lax(pv, hv, mesh.points[u], h[u], mesh.points[w], step_gradient({v, u, w})));
       }
     }
   }

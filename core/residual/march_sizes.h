@@ -26,9 +26,16 @@ namespace bicameral {
 // @param[in,out] sizes     #mesh.points: in, the upper bounds h0 (> 0); out,
 //                          the limited sizes (never larger than h0)
 // @param[in]     cancel    optional; polled every few thousand vertices
+// @param[in]     scale     optional, #mesh.points > 0: the length on the
+//                          surface of a unit step in the mesh's plane at
+//                          each vertex (a curved face's chart stretch); then
+//                          sizes are in surface units and d is the surface
+//                          distance (each edge and triangle scaled by the
+//                          mean of its vertices' scales: the chart is
+//                          conformal to first order). Null: plane units.
 // @return OK; InvalidArgument for a wrong length, g <= 0 or h0 <= 0; the
 //   cancel token's status.
 absl::Status march_sizes(const BackgroundMesh& mesh, double gradient, std::vector<double>* sizes,
-                         const CancelToken* cancel = nullptr);
+                         const CancelToken* cancel = nullptr, const std::vector<double>* scale = nullptr);
 
 }  // namespace bicameral

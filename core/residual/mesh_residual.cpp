@@ -44,6 +44,8 @@ absl::StatusOr<ResidualSizeField> ResidualSizing::field_for(const PlanarDomain& 
   std::vector<double> node_sizes(d.points.size());
   for (std::size_t i = 0; i < d.points.size(); ++i)
     node_sizes[i] = count[i] > 0 ? sum[i] / count[i] : analytic_.size_at(d.points[i]);
+  if (chart_ != nullptr)
+    return build_residual_size_field(d, node_sizes, &analytic_, surface_cap_, beta_, cancel_, sources_, chart_);
   return build_residual_size_field(d, node_sizes, &analytic_, cap_, beta_, cancel_, sources_);
 }
 
@@ -62,7 +64,9 @@ ResidualSizing face_residual_sizing(const SizingRequest& sizing, const SizeField
   // In a quad face the bound holds for the quads: sizes and distances in
   // triangle units are `factor` times larger, so the gradient is too (beta^factor).
   const double beta = std::pow(sizing.beta > 1.0 ? sizing.beta : kDefaultBeta, factor);
-  return ResidualSizing(analytic, factor * largest / std::max(min_stretch, 1e-12), beta, cancel, geometric);
+  const double cap = factor * largest / std::max(min_stretch, 1e-12);
+  if (chart.planar()) return ResidualSizing(analytic, cap, beta, cancel, geometric);
+  return ResidualSizing(analytic, cap, beta, cancel, geometric, chart, factor * largest);
 }
 
 absl::Status mesh_residual(const std::vector<ResidualDomain>& domains, const ResidualSizing& sizing,

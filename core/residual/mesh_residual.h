@@ -30,6 +30,12 @@ class ResidualSizing {
   ResidualSizing(const SizeField2& analytic, double cap, double beta, const CancelToken* cancel,
                  const SizeField2* sources = nullptr)
       : analytic_(analytic), sources_(sources), cap_(cap), beta_(beta), cancel_(cancel) {}
+  // A curved face's: graded on the surface through `chart`, capped at
+  // surface_cap there (cap is the chart's loosest bound, for the pieces).
+  ResidualSizing(const SizeField2& analytic, double cap, double beta, const CancelToken* cancel,
+                 const SizeField2* sources, const FaceChart& chart, double surface_cap)
+      : analytic_(analytic), sources_(sources), cap_(cap), beta_(beta), cancel_(cancel), chart_(&chart),
+        surface_cap_(surface_cap) {}
 
   // The field of one domain, from its loops' spacing (a node no loop uses
   // takes the analytic size).
@@ -44,6 +50,8 @@ class ResidualSizing {
   const SizeField2* sources_;
   double cap_, beta_;
   const CancelToken* cancel_;
+  const FaceChart* chart_ = nullptr;
+  double surface_cap_ = 0;
 };
 
 // The residual sizing of a face meshed in `chart` with triangles of

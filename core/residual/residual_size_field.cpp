@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/predicates.h"
@@ -47,17 +48,44 @@ absl::Status check_inputs(const PlanarDomain& domain, const std::vector<double>&
 }
 
 // Loop nodes start at their spacing (capped at s_g), new points at s_g;
-// every vertex at most at the sources' size there.
+// every vertex at most at the sources' size there. With a scale (surface
+// length per chart length at each vertex) in surface units.
 std::vector<double> initial_sizes(const BackgroundMesh& mesh, const std::vector<double>& node_sizes, double sg,
-                                  const SizeField2* sources) {
+                                  const SizeField2* sources, const std::vector<double>* scale) {
+  const auto to_surface = [&](std::size_t v, double h) { return scale != nullptr ? h * (*scale)[v] : h; };
   std::vector<double> h(mesh.points.size(), sg);
-  for (std::size_t v = 0; v < node_sizes.size(); ++v) h[v] = std::min(node_sizes[v], sg);
+  for (std::size_t v = 0; v < node_sizes.size(); ++v) h[v] = std::min(to_surface(v, node_sizes[v]), sg);
   if (sources != nullptr)
     for (std::size_t v = 0; v < h.size(); ++v) {
       const double s = sources->size_at(mesh.points[v]);
-      if (s > 0 && std::isfinite(s)) h[v] = std::min(h[v], s);
+      if (s > 0 && std::isfinite(s)) h[v] = std::min(h[v], to_surface(v, s));
     }
   return h;
+}
+
+// The chart's stretch at every background vertex (null without a chart).
+std::unique_ptr<std::vector<double>> vertex_scales(const BackgroundMesh& mesh, const FaceChart* chart) {
+  if (chart == nullptr) return nullptr;
+  auto scale = std::make_unique<std::vector<double>>(mesh.points.size());
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) (*scale)[v] = std::max(chart->stretch_at(mesh.points[v]), 1e-12);
+  return scale;
+}
+
+// Marches one background's sizes (and sets the look-up's cap, in chart
+// units); with a chart, on the surface, and back to chart sizes after.
+absl::Status march(const BackgroundMesh& mesh, const std::vector<double>& node_sizes, double sg,
+                   const SizeField2* sources, const FaceChart* chart, double g, const CancelToken* cancel,
+                   std::vector<double>* sizes, double* cap) {
+  const std::unique_ptr<std::vector<double>> scale = vertex_scales(mesh, chart);
+  *sizes = initial_sizes(mesh, node_sizes, sg, sources, scale.get());
+  BICAMERAL_RETURN_IF_ERROR(march_sizes(mesh, g, sizes, cancel, scale.get()));
+  *cap = sg;
+  if (scale != nullptr) {
+    double smallest = INFINITY;
+    for (std::size_t v = 0; v < sizes->size(); ++v) (*sizes)[v] /= (*scale)[v], smallest = std::min(smallest, (*scale)[v]);
+    *cap = sg / smallest;
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace
@@ -176,27 +204,33 @@ absl::StatusOr<ResidualSizeField> build_residual_size_field(const PlanarDomain& 
                                                             const std::vector<double>& node_sizes,
                                                             const SizeField2* analytic, double global_size,
                                                             double beta, const CancelToken* cancel,
-                                                            const SizeField2* sources) {
+                                                            const SizeField2* sources, const FaceChart* chart) {
   BICAMERAL_RETURN_IF_ERROR(check_inputs(domain, node_sizes, global_size, beta));
   const double g = std::log(beta);
-  std::vector<double> spacing(node_sizes.size());
-  for (std::size_t v = 0; v < spacing.size(); ++v) spacing[v] = kBackgroundFactor * std::min(node_sizes[v], global_size);
   ResidualSizeField coarse;
-  coarse.global_size_ = global_size;
   coarse.gradient_ = g;
-  const UniformSizeField2 far(kBackgroundFactor * global_size);
+  // The coarse background is spaced by the chart's loosest cap: with a
+  // chart, s_g at the least stretched loop node.
+  double far_size = global_size;
+  if (chart != nullptr) {
+    double smallest = INFINITY;
+    for (const Vec2& p : domain.points) smallest = std::min(smallest, chart->stretch_at(p));
+    far_size = global_size / std::max(smallest, 1e-12);
+  }
+  std::vector<double> spacing(node_sizes.size());
+  for (std::size_t v = 0; v < spacing.size(); ++v) spacing[v] = kBackgroundFactor * std::min(node_sizes[v], far_size);
+  const UniformSizeField2 far(kBackgroundFactor * far_size);
   BICAMERAL_ASSIGN_OR_RETURN(coarse.mesh_, build_background_mesh(domain, spacing, far, cancel));
-  coarse.sizes_ = initial_sizes(coarse.mesh_, node_sizes, global_size, sources);
-  BICAMERAL_RETURN_IF_ERROR(march_sizes(coarse.mesh_, g, &coarse.sizes_, cancel));
+  BICAMERAL_RETURN_IF_ERROR(march(coarse.mesh_, node_sizes, global_size, sources, chart, g, cancel, &coarse.sizes_,
+                                  &coarse.global_size_));
   coarse.build_grid();
   ResidualSizeField fine;
-  fine.global_size_ = global_size;
   fine.gradient_ = g;
   fine.analytic_ = analytic;
   const ScaledField graded(coarse, kBackgroundFactor);
   BICAMERAL_ASSIGN_OR_RETURN(fine.mesh_, build_background_mesh(domain, spacing, graded, cancel));
-  fine.sizes_ = initial_sizes(fine.mesh_, node_sizes, global_size, sources);
-  BICAMERAL_RETURN_IF_ERROR(march_sizes(fine.mesh_, g, &fine.sizes_, cancel));
+  BICAMERAL_RETURN_IF_ERROR(
+      march(fine.mesh_, node_sizes, global_size, sources, chart, g, cancel, &fine.sizes_, &fine.global_size_));
   fine.build_grid();
   return fine;
 }

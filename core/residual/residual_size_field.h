@@ -24,6 +24,7 @@
 #include "absl/status/statusor.h"
 #include "core/mesh/cancel.h"
 #include "core/mesh/planar_domain.h"
+#include "core/flatten/face_chart.h"
 #include "core/mesh/size_field.h"
 #include "core/residual/background_mesh.h"
 
@@ -41,7 +42,8 @@ class ResidualSizeField final : public SizeField2 {
  private:
   friend absl::StatusOr<ResidualSizeField> build_residual_size_field(const PlanarDomain&, const std::vector<double>&,
                                                                      const SizeField2*, double, double,
-                                                                     const CancelToken*, const SizeField2*);
+                                                                     const CancelToken*, const SizeField2*,
+                                                                     const FaceChart*);
   void build_grid();
   int cell_x(double x) const;
   int cell_y(double y) const;
@@ -81,12 +83,20 @@ inline constexpr double kDefaultBeta = 1.4;
 //                         background vertex besides the loop nodes (the
 //                         geometric sizes of curved faces), graded out at
 //                         beta like the loops' spacing; null = none
+// @param[in] chart        optional: the curved face's chart the domain lies
+//                         in. The field is then graded on the surface
+//                         (sizes and distances times chart->stretch_at,
+//                         march_sizes' scale) and global_size is in surface
+//                         units; sizes stay chart sizes. Graded in chart
+//                         units, a long tube's annulus chart (scale varying
+//                         e^5 times) gave 5 times the elements its sizes ask.
 // @return the field; InvalidArgument (naming the value) for bad sizes,
 //   s_g or beta, or a malformed domain; the cancel token's status.
 absl::StatusOr<ResidualSizeField> build_residual_size_field(const PlanarDomain& domain,
                                                             const std::vector<double>& node_sizes,
                                                             const SizeField2* analytic, double global_size,
                                                             double beta, const CancelToken* cancel = nullptr,
-                                                            const SizeField2* sources = nullptr);
+                                                            const SizeField2* sources = nullptr,
+                                                            const FaceChart* chart = nullptr);
 
 }  // namespace bicameral

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/io/read_surface.h"
 #include "core/pipeline/mesh_surface.h"
 
@@ -110,11 +112,13 @@ TEST(FaceChecks, ACoarseningControlTakesNothingOffTheBound) {
 
 // random_cad_requests seed 8 #74: the corpus tube (r 8, length 40) at s_g 8
 // flattens into an annulus whose area scale spans 2000 times; the residual
-// field grades in chart units there, so the mesh (360 triangles, far-field
-// conformity 0.06) is finer than the size field asks, a usable mesh over a
-// bound of 320 that was INTERNAL. The bound of a curved face scales by its
-// chart's length distortion, sqrt(max area distortion).
-TEST(FaceChecks, ALongTubesAnnulusChartWidensTheBound) {
+// field graded in chart units there, so the mesh (360 triangles, far-field
+// conformity 0.06) was five times finer than the size field asks, over the
+// bound of 320: INTERNAL. The field now grades on the surface (the chart's
+// stretch at every background vertex): about the 73 triangles an ideal
+// tiling takes, edges on size; the bound still scales by the chart's length
+// distortion, sqrt(max area distortion).
+TEST(FaceChecks, ALongTubesAnnulusChartIsMeshedAtTheSurfaceSize) {
   SizingRequest sizing = triangles(8);
   sizing.curvature_segments = 0;
   auto prepared = prepare_surface(sample("cad/tube.msh"), sizing, {}, PipelineLimits{});
@@ -123,7 +127,18 @@ TEST(FaceChecks, ALongTubesAnnulusChartWidensTheBound) {
   ASSERT_TRUE(face.ok()) << face.status();
   EXPECT_TRUE(face->curved);
   EXPECT_GT(face->fidelity.max_area_distortion, 100);
-  EXPECT_GT(face->mesh.element_count(), face_element_bound(**prepared, 0) / 2);  // the bound of then
+  const double ideal = 2 * M_PI * 8 * 40 / (std::sqrt(3.0) / 4 * 8 * 8);  // 72.6
+  EXPECT_GT(face->mesh.element_count(), 0.8 * ideal);
+  EXPECT_LT(face->mesh.element_count(), 1.5 * ideal);
+  EXPECT_LT(face->mesh.element_count(), face_element_bound(**prepared, 0));
+  int edges = 0, on_size = 0;
+  const FaceMesh& m = face->mesh;
+  for (std::size_t e = 0; e < m.element_count(); ++e)
+    for (int k = 0; k < 3; ++k) {
+      const double len = (m.nodes[m.elements[3 * e + k]] - m.nodes[m.elements[3 * e + (k + 1) % 3]]).norm();
+      ++edges, on_size += len > 0.71 * 8 && len < 1.41 * 8;
+    }
+  EXPECT_GE(on_size, 0.9 * edges);
 }
 
 }  // namespace

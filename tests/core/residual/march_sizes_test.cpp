@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <queue>
 
@@ -137,6 +138,46 @@ TEST(MarchSizes, SizesGrowByLnBetaPerUnitOfGeodesicDistanceAroundAHole) {
   const double straight = h0 + kG * (m.points[behind] - s).norm();
   EXPECT_GT(h[behind], straight * 1.15);
   EXPECT_NEAR(h[behind], h0 + kG * geodesic(s, m.points[behind], 30, 70), 0.03 * h[behind]);
+}
+
+// With a scale (a curved face's chart stretch) sizes grow by ln(beta) per
+// unit of surface length: on [0, 100]^2 with scale e^(x/50) (an annulus
+// chart's kind of stretch, along x), from a source at (0, 50), the surface
+// distance along y = 50 is 50 (e^(x/50) - 1), and the sizes are surface
+// sizes. A scale of 1 everywhere is the plain march, to the bit.
+TEST(MarchSizes, WithAScaleSizesGrowByLnBetaPerUnitOfSurfaceLength) {
+  const PlanarDomain d = testing::square_domain(100, UniformSizeField2(2.5));
+  auto built = build_background_mesh(d, std::vector<double>(d.points.size(), 2.5), UniformSizeField2(2.5), nullptr);
+  ASSERT_TRUE(built.ok()) << built.status();
+  const BackgroundMesh& m = *built;
+  const int source = nearest_point(m, {0, 50});
+  const double h0 = 0.5;
+  std::vector<double> plain(m.points.size(), 1e6), ones(m.points.size(), 1.0), scale(m.points.size());
+  plain[source] = h0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) scale[v] = std::exp(m.points[v].x() / 50);
+  std::vector<double> unit = plain, surface = plain;
+  ASSERT_TRUE(march_sizes(m, kG, &plain).ok());
+  ASSERT_TRUE(march_sizes(m, kG, &unit, nullptr, &ones).ok());
+  EXPECT_EQ(unit, plain);
+  ASSERT_TRUE(march_sizes(m, kG, &surface, nullptr, &scale).ok());
+  int checked = 0;
+  double worst = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    const Vec2& p = m.points[v];
+    if (std::abs(p.y() - 50) > 2 || p.x() < 10) continue;
+    const double exact = h0 + kG * 50 * (std::exp(p.x() / 50) - 1);
+    worst = std::max(worst, std::abs(surface[v] / exact - 1));
+    EXPECT_LT(surface[v], plain[v] * std::exp(p.x() / 50));  // grown on the surface, not in the plane
+    ++checked;
+  }
+  std::printf("[ figures  ] march with scale e^(x/50): %d vertices along y = 50, worst relative error %.4f\n", checked,
+              worst);
+  EXPECT_GT(checked, 10);
+  EXPECT_LT(worst, 0.05);
+  std::vector<double> bad = ones;
+  bad[3] = 0;
+  std::vector<double> h = std::vector<double>(m.points.size(), 1.0);
+  EXPECT_EQ(march_sizes(m, kG, &h, nullptr, &bad).code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(MarchSizes, NeverAboveTheBoundsNorSteeperThanLnBeta) {
