@@ -1,20 +1,63 @@
 // File: map_back.cpp
 #include "core/flatten/map_back.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace bicameral {
 
 FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, std::int64_t first_id) {
   FaceMesh out;
   out.face_id = face_id;
   out.element_type = planar.element_type;
-  out.node_ids.reserve(planar.points.size());
-  out.nodes.reserve(planar.points.size());
+  const std::size_t n = planar.points.size();
+  out.node_ids.reserve(n);
+  out.nodes.reserve(n);
   std::int64_t next_id = first_id;
-  for (std::size_t i = 0; i < planar.points.size(); ++i) {
+  std::vector<Vec3> moved(n, Vec3::Zero());  // NodeOrigin::moved
+  std::vector<char> exact(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
     const NodeOrigin origin = i < planar.origins.size() ? planar.origins[i] : NodeOrigin{};
     out.node_ids.push_back(origin.id >= 0 ? origin.id : next_id++);
     out.nodes.push_back(origin.exact ? origin.point : chart.to_3d(planar.points[i]));
+    if (origin.exact) moved[i] = origin.moved, exact[i] = 1;
   }
+  // A node the chart places near a moved one follows it: by the sum over
+  // the moved nodes b it shares an element with of max(0, 1 - |a - b| / R_b)
+  // times b's move (R_b the longest edge at b, in the plane; the weights
+  // normalized past 1). A node right beside a boundary node moves with it,
+  // so no element folds over the move (a quad with an interior node 0.009
+  // from a slot's boundary node folded when that node moved 0.019 onto the
+  // arc), and the weights vary continuously, so two nodes close together
+  // move alike (a per-element rule folded a collapsed quad edge).
+  const int k = planar.element_type == ElementType::kQuad ? 4 : 3;
+  std::vector<double> reach(n, 0.0);
+  for (std::size_t e = 0; e + k <= planar.elements.size(); e += k) {
+    const int* v = &planar.elements[e];
+    for (int a = 0; a < k; ++a) {
+      const double len = (planar.points[v[a]] - planar.points[v[(a + 1) % k]]).norm();
+      reach[v[a]] = std::max(reach[v[a]], len), reach[v[(a + 1) % k]] = std::max(reach[v[(a + 1) % k]], len);
+    }
+  }
+  std::vector<std::vector<int>> near(n);  // moved nodes sharing an element, per chart node
+  for (std::size_t e = 0; e + k <= planar.elements.size(); e += k) {
+    const int* v = &planar.elements[e];
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b)
+        if (!exact[v[a]] && exact[v[b]] && !moved[v[b]].isZero() && reach[v[b]] > 0) near[v[a]].push_back(v[b]);
+  }
+  std::vector<Vec3> follow(n, Vec3::Zero());
+  for (std::size_t a = 0; a < n; ++a) {
+    std::sort(near[a].begin(), near[a].end());
+    near[a].erase(std::unique(near[a].begin(), near[a].end()), near[a].end());
+    double total = 0;
+    for (int b : near[a]) {
+      const double w = std::max(0.0, 1.0 - (planar.points[a] - planar.points[b]).norm() / reach[b]);
+      follow[a] += w * moved[b], total += w;
+    }
+    if (total > 1) follow[a] /= total;
+  }
+  for (std::size_t i = 0; i < n; ++i) out.nodes[i] += follow[i];
   out.elements = std::move(planar.elements);
   out.zones = std::move(planar.zones);
   return out;

@@ -3,7 +3,8 @@
 // except those whose 3D position is known exactly (boundary nodes, shared
 // with the neighbouring faces, and the sources of face-interior controls),
 // and global node ids: a shared node keeps its own, every other node gets
-// the next id of the face's range.
+// the next id of the face's range. Chart nodes right beside an exact node
+// that the output moves off the input (NodeOrigin::moved) follow it.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,9 @@ struct NodeOrigin {
   std::int64_t id = -1;       // >= 0: a node shared with other faces, with this global id
   bool exact = false;         // point is the node's exact 3D position
   Vec3 point = Vec3::Zero();
+  // How far the output moves an exact node off the input (a boundary node
+  // from its chord onto its curve): the chart's nodes beside it follow.
+  Vec3 moved = Vec3::Zero();
 };
 
 struct PlanarFaceMesh {

@@ -20,6 +20,7 @@ struct FaceLoops {
   PlanarDomain domain;
   std::vector<std::int64_t> node_ids;  // global id of each loop node
   std::vector<Vec3> points3;           // output 3D position of each loop node (on its curve)
+  std::vector<Vec3> moved3;            // points3 less the node's point on the input
   std::size_t boundary_nodes = 0;      // loop nodes; embedded nodes follow them in domain.points
   std::vector<int> embedded_source;    // index in VirtualGeometry::sources of each embedded node
 

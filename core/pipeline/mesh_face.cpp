@@ -58,13 +58,14 @@ std::vector<NodeOrigin> node_origins(const FaceLoops& loops, const ZonedMesh2& z
                                      const CoarseLoops* coarse, std::size_t points) {
   std::vector<NodeOrigin> origins(points);
   for (std::size_t i = 0; i < loops.boundary_nodes; ++i)
-    origins[i] = {loops.node_ids[i], true, loops.points3[i]};
+    origins[i] = {loops.node_ids[i], true, loops.points3[i], loops.moved3[i]};
   for (std::size_t i = loops.boundary_nodes; i < zoned.source_of_point.size(); ++i)
     if (zoned.source_of_point[i] >= 0) origins[i] = {-1, true, vg.sources[zoned.source_of_point[i]].position};
   if (coarse) {
     const std::size_t first = zoned.mesh.points.size();
     for (std::size_t k = 0; k < coarse->midpoints.size(); ++k)
-      origins[first + k] = {coarse->midpoints[k].id, true, coarse->midpoints[k].curve_point};
+      origins[first + k] = {coarse->midpoints[k].id, true, coarse->midpoints[k].curve_point,
+                            coarse->midpoints[k].curve_point - coarse->midpoints[k].point};
   }
   return origins;
 }

@@ -87,20 +87,27 @@ void measure_quality(const MeshFile& mesh, const TriangleGrid3& input_grid, cons
 void measure_conformity(const Surface& input, const InputFeatures& f, const MeshFile& mesh,
                         const std::vector<MeshEdge>& edges, Fidelity& out) {
   std::vector<Segment> open;
+  std::vector<double> open_length;
   for (const InputEdge& e : f.edges)
-    if (e.kind == EdgeKind::kOpen) open.push_back({input.nodes[e.a], input.nodes[e.b]});
+    if (e.kind == EdgeKind::kOpen) {
+      open.push_back({input.nodes[e.a], input.nodes[e.b]});
+      open_length.push_back((input.nodes[e.a] - input.nodes[e.b]).norm());
+    }
   const SegmentGrid open_grid(std::move(open));
   for (const MeshEdge& e : edges) {
     if (e.elements.size() > 2) ++out.nonmanifold_edges;
     if (e.elements.size() != 1) continue;
     ++out.free_edges;
     // Both ends on the open boundary (how far the edge itself strays from it
-    // is the boundary deviation's business). Gmsh puts nodes on the CAD
-    // curve, off the input's chords by their sag: allow a tenth of the edge.
+    // is the boundary deviation's business). Gmsh, and ours, put nodes on the
+    // curve the input's chords sample, off a chord by up to its sag: at most
+    // 0.066 of the chord where the curve turns by under 30 degrees per input
+    // vertex (the feature angle). Allow that, and a tenth of the edge.
     const Vec3 a = mesh.nodes[e.a], b = mesh.nodes[e.b];
-    const double allowed = 0.1 * (b - a).norm() + 1e-6 * f.diagonal;
     for (const Vec3& p : {a, b}) {
       const SegmentGrid::Hit hit = open_grid.nearest(p);
+      const double allowed =
+          0.1 * (b - a).norm() + 1e-6 * f.diagonal + (hit.segment < 0 ? 0.0 : 0.07 * open_length[hit.segment]);
       if (hit.segment < 0 || hit.distance > allowed) {
         ++out.nonconforming_edges;
         break;

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace bicameral {
 namespace {
 
@@ -44,6 +46,29 @@ TEST(MapBack, ExactNodesKeepTheirPositionTheOthersGoThroughTheChart) {
   EXPECT_EQ(m.elements, planar.elements);
   EXPECT_EQ(m.zones, planar.zones);
   EXPECT_EQ(m.element_count(), 2u);
+}
+
+// A boundary node the output moves (onto its curve) takes the chart's nodes
+// near it along, by 1 - distance / (the longest edge at the moved node): a
+// node 0.01 from it nearly all the way, one farther than that edge not at
+// all; nodes beside unmoved exact nodes stay where the chart puts them.
+TEST(MapBack, ChartNodesBesideAMovedBoundaryNodeFollowIt) {
+  PlanarFaceMesh planar;
+  planar.element_type = ElementType::kQuad;
+  // A sliver quad 0-1-2-3 with node 3 0.01 from node 0, and a square 1-4-5-2.
+  planar.points = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0.01, 0), Vec2(2, 0), Vec2(2, 1)};
+  const Vec3 move(0, -0.05, 0);
+  planar.origins = {{7, true, Vec3(0, -0.05, 5), move}, {8, true, Vec3(2, 0, 5)}};
+  planar.elements = {0, 1, 2, 3, 1, 4, 5, 2};
+  planar.zones = {Zone::kResidual, Zone::kResidual};
+  const FaceMesh m = map_back(1, planar, LiftChart(), 100);
+  // The longest edge at node 0 is 0 -> 1, of length 1.
+  EXPECT_EQ(m.nodes[0], Vec3(0, -0.05, 5));
+  EXPECT_EQ(m.nodes[1], Vec3(2, 0, 5));
+  EXPECT_TRUE(m.nodes[3].isApprox(Vec3(0.02, 0, 5) + 0.99 * move, 1e-12)) << m.nodes[3].transpose();
+  EXPECT_EQ(m.nodes[2], Vec3(2, 1, 5));  // sqrt(2) from node 0
+  EXPECT_EQ(m.nodes[4], Vec3(4, 0, 5));  // beside the unmoved node 1 only
+  EXPECT_EQ(m.nodes[5], Vec3(4, 1, 5));
 }
 
 TEST(MapBack, WithoutOriginsEveryNodeIsNewFromTheFirstId) {

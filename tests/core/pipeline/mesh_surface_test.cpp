@@ -181,6 +181,47 @@ TEST(MeshSurface, QuadLBracketMeetsTheQuadTargets) {
   expect_valid_quads(mesh_sample("l_bracket.msh", 2.5, {}, ElementType::kQuad));
 }
 
+// random_cad_requests seed 10 #64 (bracket in quads at s_g 7.5, a vertex
+// control at (0, 60)): a quad by the slot's arc had an interior node 0.009
+// from a boundary node; moved 0.019 onto the arc, the boundary node folded
+// the quad (scaled Jacobian -0.994). Nodes next to a moved boundary node now
+// follow it (map_back).
+TEST(MeshSurface, AQuadBesideABoundaryNodeMovedOntoItsArcDoesNotFold) {
+  const Meshed m = mesh_sample("cad/bracket_small_holes.msh", 7.5, {}, ElementType::kQuad,
+                               {testing::control(SourceKind::kFaceVertex, {0, 60, 0}, 0.75, 3.75)});
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceResult& f = m.faces[0];
+  EXPECT_EQ(f.quality.inverted, 0u);
+  EXPECT_EQ(f.quality.triangles, 0u);
+  EXPECT_GE(f.quality.quad.scaled_jacobian.min, 0.5);
+  EXPECT_GE(f.quality.quad.min_angle_deg.min, 40.0);
+  double area = 0;
+  for (std::size_t e = 0; e < f.mesh.element_count(); ++e) {
+    const Vec3 &a = f.mesh.nodes[f.mesh.elements[4 * e]], &b = f.mesh.nodes[f.mesh.elements[4 * e + 1]];
+    const Vec3 &c = f.mesh.nodes[f.mesh.elements[4 * e + 2]], &d = f.mesh.nodes[f.mesh.elements[4 * e + 3]];
+    area += 0.5 * ((b - a).cross(c - a).dot(Vec3::UnitZ()) + (c - a).cross(d - a).dot(Vec3::UnitZ()));
+  }
+  const double expected = boundary_polygon_area(*m.prepared, f.mesh.face_id);
+  EXPECT_NEAR(std::abs(area), expected, 1e-9 * expected);  // signed: nothing folded over
+}
+
+// random_cad_requests seed 10 #37 (filleted block in quads at s_g 3, a
+// vertex control at (58, 38, 20)): a quad on a fillet had an edge 0.0005
+// long between two chart nodes; a per-element follow rule moved them 0.0115
+// and 0.0044 and folded it (scaled Jacobian -1.000). The follow weights are
+// continuous in the node's position now.
+TEST(MeshSurface, TwoChartNodesCloseTogetherFollowTheBoundaryAlike) {
+  const Meshed m = mesh_sample("cad/filleted_block_boss.msh", 3.0, {}, ElementType::kQuad,
+                               {testing::control(SourceKind::kFaceVertex, {58, 38, 20}, 1.5, 6)});
+  ASSERT_EQ(m.faces.size(), m.prepared->topology.faces.size());
+  for (const FaceResult& f : m.faces) {
+    SCOPED_TRACE("face " + std::to_string(f.mesh.face_id));
+    EXPECT_EQ(f.quality.inverted, 0u);
+    EXPECT_EQ(f.quality.triangles, 0u);
+    EXPECT_GE(f.quality.quad.scaled_jacobian.min, 0.3);
+  }
+}
+
 // The right-angled front (core/quad/cross_field.h): triangle pairs are
 // squares, so the quads are mostly squares of the target size. Gmsh 4.8's
 // Blossom gives a mean SJ of 0.945-0.969 on the plate cases, ours was
