@@ -23,6 +23,9 @@ class FaceChart {
   virtual Vec2 to_2d(const Vec3& p) const = 0;
   // The surface point of chart coordinates q inside the face's domain.
   virtual Vec3 to_3d(const Vec2& q) const = 0;
+  // The point of chart coordinates q on the smooth surface the face's input
+  // triangles sample (FlattenedChart: a Phong point); to_3d on a plane.
+  virtual Vec3 to_surface(const Vec2& q) const { return to_3d(q); }
   // Outward unit normal of the face near the surface point p.
   virtual Vec3 normal_at(const Vec3& p) const = 0;
   // Length on the surface of a unit step in the chart at q (1 for planar

@@ -7,6 +7,13 @@
 //   is on that segment and it lands on the chart's boundary segment.
 // * to_3d(q): the chart triangle holding q (uv_locator.h), barycentric on
 //   its input triangle: every node lies on the input surface (to rounding).
+// * to_surface(q): to_3d's point moved halfway to its Phong point (the
+//   mean of its projections onto the tangent planes at the triangle's
+//   corners, weighted by the barycentric coordinates; corner normals
+//   averaged over the face's triangles, by angle). Half the Phong move puts
+//   a point of a chord of a circle, or of a triangle inscribed in a sphere,
+//   on the circle or sphere to second order: a mesh node lies on the curved
+//   surface the input approximates, not on its facets.
 // * normal_at(p): the normal of the input triangle nearest to p, oriented
 //   like the face's triangles.
 // * stretch_at(q): the isotropic 3D/2D length ratio, sqrt(area3/area2) over
@@ -38,6 +45,7 @@ class FlattenedChart final : public FaceChart {
 
   Vec2 to_2d(const Vec3& p) const override;
   Vec3 to_3d(const Vec2& q) const override;
+  Vec3 to_surface(const Vec2& q) const override;
   Vec3 normal_at(const Vec3& p) const override;
   double stretch_at(const Vec2& q) const override;
 
@@ -46,7 +54,8 @@ class FlattenedChart final : public FaceChart {
  private:
   TriangleGrid3 surface_;  // the face's real nodes and triangles in 3D
   UvLocator chart_;        // the same nodes and triangles in the chart
-  std::vector<Vec3> normals_;
+  std::vector<Vec3> normals_;       // per triangle
+  std::vector<Vec3> node_normals_;  // per node, angle-weighted over its triangles
   std::vector<double> node_stretch_;
   FlattenMethod method_;
 };

@@ -6,7 +6,8 @@
 
 namespace bicameral {
 
-FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, std::int64_t first_id) {
+FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, std::int64_t first_id,
+                  bool on_surface) {
   FaceMesh out;
   out.face_id = face_id;
   out.element_type = planar.element_type;
@@ -19,8 +20,15 @@ FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, st
   for (std::size_t i = 0; i < n; ++i) {
     const NodeOrigin origin = i < planar.origins.size() ? planar.origins[i] : NodeOrigin{};
     out.node_ids.push_back(origin.id >= 0 ? origin.id : next_id++);
-    out.nodes.push_back(origin.exact ? origin.point : chart.to_3d(planar.points[i]));
-    if (origin.exact) moved[i] = origin.moved, exact[i] = 1;
+    if (!on_surface) {
+      out.nodes.push_back(origin.exact ? origin.point : chart.to_3d(planar.points[i]));
+      if (origin.exact) moved[i] = origin.moved, exact[i] = 1;
+    } else if (origin.exact && origin.id >= 0) {
+      out.nodes.push_back(origin.point);
+      moved[i] = origin.point - chart.to_surface(planar.points[i]), exact[i] = 1;
+    } else {
+      out.nodes.push_back(chart.to_surface(planar.points[i]));
+    }
   }
   // A node the chart places near a moved one follows it: by the sum over
   // the moved nodes b it shares an element with of max(0, 1 - |a - b| / R_b)

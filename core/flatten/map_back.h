@@ -35,6 +35,12 @@ struct PlanarFaceMesh {
 
 // @param[in] first_id  the id of the face's first node without an id of its own;
 //                      the others follow in point order
-FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, std::int64_t first_id);
+// @param[in] on_surface  nodes go to chart.to_surface (the smooth surface
+//                      the input samples; the sources too) instead of
+//                      to_3d (the input's facets); a boundary node keeps its
+//                      exact point, and the nodes beside it follow the
+//                      difference
+FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, std::int64_t first_id,
+                  bool on_surface = false);
 
 }  // namespace bicameral

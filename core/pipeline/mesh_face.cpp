@@ -223,7 +223,13 @@ absl::StatusOr<MeshedFace> mesh_face_only(const PreparedSurface& prepared, int f
     planar.zones = std::move(zoned.zones);
   }
   MeshedFace out;
-  out.mesh = map_back(face.id, std::move(planar), *chart, static_cast<std::int64_t>(face_index + 1) << kFaceIdShift);
+  // Pieces of a cut closed face keep the input's facets: each piece's chart
+  // would see other corner normals at the seam, which would show.
+  bool on_surface = !chart->planar();
+  for (const FaceLoop& loop : face.loops)
+    for (const EdgeUse& use : loop.uses) on_surface = on_surface && !prepared.topology.edges[use.edge].seam;
+  out.mesh = map_back(face.id, std::move(planar), *chart, static_cast<std::int64_t>(face_index + 1) << kFaceIdShift,
+                      on_surface);
   out.chart = std::move(chart);
   return out;
 }

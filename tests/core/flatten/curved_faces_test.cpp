@@ -114,10 +114,11 @@ void expect_targets(const PipelineRun& run, double size, const std::string& name
       EXPECT_GE(q.triangle.min_angle_deg.mean, 0.95 * planar.triangle.min_angle_deg.mean);
     }
     EXPECT_GE(q.far_field.share(), 0.95);
-    // Mapped back nodes lie on the input (rounding); boundary nodes on their
-    // curves, off the input's chords by at most the move onto the curve.
+    // Nodes lie on the smooth surface the input samples, off its facets by
+    // their sag (under 0.5 % of the size on these inputs), and boundary nodes
+    // on their curves, off the input's chords by up to the move there.
     const double off_chords = curve_offset(*run.prepared, run.prepared->topology.faces[i]);
-    EXPECT_LE(f.max_node_distance, std::max(1e-6 * f.bounding_box_diagonal, off_chords + 1e-9));
+    EXPECT_LE(f.max_node_distance, std::max(0.005 * size, off_chords + 1e-9));
     if (targets.resolved) {
       EXPECT_LE(f.max_vertex_distance, 0.005 * size);
     }

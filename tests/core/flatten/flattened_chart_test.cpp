@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
 
 #include "core/flatten/face_chart.h"
 #include "core/flatten/triangle_grid3.h"
@@ -53,6 +57,49 @@ TEST(FlattenedChart, MapsRoundTripAndStayOnTheSurface) {
       EXPECT_LE((back - p).norm(), 1e-9 * d);
       EXPECT_LE(input.nearest(back).distance, 1e-6 * d);
     }
+  }
+}
+
+// to_surface: the smooth surface the facets sample. On a sphere zone of
+// radius 10 tessellated at 2.5 (facets up to about 0.15 inside the sphere)
+// and a cylinder of radius 5 at 1.5, points of the input triangles land
+// within a tenth of the facets' distance of the true surface (a sixteenth
+// on the sphere, sixty times closer on the cylinder), and
+// within a third at the face's rim, whose node normals see one side only;
+// at input nodes the point is the node.
+TEST(FlattenedChart, SurfacePointsLieOnTheSurfaceTheFacetsSample) {
+  struct Case {
+    Surface surface;
+    std::function<double(const Vec3&)> off;  // distance to the true surface
+  };
+  const Case cases[] = {{test::sphere_zone(10, M_PI / 3, 2.5), [](const Vec3& p) { return std::abs(p.norm() - 10); }},
+                        {test::cylinder(5, 6, 1.5), [](const Vec3& p) { return std::abs(std::hypot(p.x(), p.y()) - 5); }}};
+  for (const Case& c : cases) {
+    const Surface& s = c.surface;
+    auto chart = chart_face(s, test::whole_face(s));
+    ASSERT_TRUE(chart.ok()) << chart.status();
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& t : s.triangles)
+      for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+    std::vector<char> rim(s.nodes.size(), 0);
+    for (const auto& [e, n] : uses)
+      if (n == 1) rim[e.first] = rim[e.second] = 1;
+    double facets = 0, smooth_inside = 0, smooth_rim = 0;
+    for (const auto& tri : s.triangles)
+      for (const Vec3& w : {Vec3(1 / 3.0, 1 / 3.0, 1 / 3.0), Vec3(0.5, 0.5, 0), Vec3(0.6, 0.2, 0.2)}) {
+        const Vec3 p = w[0] * s.nodes[tri[0]] + w[1] * s.nodes[tri[1]] + w[2] * s.nodes[tri[2]];
+        const Vec2 q = (*chart)->to_2d(p);
+        facets = std::max(facets, c.off((*chart)->to_3d(q)));
+        double& smooth = rim[tri[0]] || rim[tri[1]] || rim[tri[2]] ? smooth_rim : smooth_inside;
+        smooth = std::max(smooth, c.off((*chart)->to_surface(q)));
+      }
+    for (std::size_t n = 0; n < s.nodes.size(); n += 7)
+      EXPECT_LE(((*chart)->to_surface((*chart)->to_2d(s.nodes[n])) - s.nodes[n]).norm(), 1e-9 * diagonal(s));
+    std::printf("[ figures  ] off the true surface: facets %.4f, smooth %.5f inside, %.5f at the rim\n", facets,
+                smooth_inside, smooth_rim);
+    EXPECT_GT(facets, 0.05);
+    EXPECT_LT(smooth_inside, facets / 10);
+    EXPECT_LT(smooth_rim, facets / 3);
   }
 }
 

@@ -414,13 +414,19 @@ TEST(MeshSurface, TrianglePlateCasesMeetTheResidualTargets) {
 
 TEST(MeshSurface, CurvedPlateNodesLieOnTheCylinder) {
   // Quarter cylinder of radius 50 about the z axis, tessellated at 3: the
-  // input's chords sag by at most 3^2 / (8 * 50) = 0.0225 from the cylinder.
-  Meshed m = mesh_sample("curved_plate.msh", 4.0);
-  ASSERT_EQ(m.faces.size(), 1u);
-  const FaceMesh& mesh = m.faces[0].mesh;
-  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
-  EXPECT_GT(mesh.element_count(), 300u);
-  for (const Vec3& p : mesh.nodes) EXPECT_NEAR(std::hypot(p.x(), p.y()), 50.0, 0.03);
+  // input's chords sag by up to 3^2 / (8 * 50) = 0.0225 from the cylinder.
+  // The nodes lie on the smooth surface the facets sample (the chart's
+  // Phong points, boundary nodes on their arcs): within a tenth of that.
+  for (ElementType element : {ElementType::kTriangle, ElementType::kQuad}) {
+    Meshed m = mesh_sample("curved_plate.msh", 4.0, {}, element);
+    ASSERT_EQ(m.faces.size(), 1u);
+    const FaceMesh& mesh = m.faces[0].mesh;
+    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+    EXPECT_GT(mesh.element_count(), 250u);
+    double worst = 0;
+    for (const Vec3& p : mesh.nodes) worst = std::max(worst, std::abs(std::hypot(p.x(), p.y()) - 50.0));
+    EXPECT_LT(worst, 0.00225);
+  }
 }
 
 // Issue 20: the corpus bracket's holes (radius 1.5, 2.5 and 4) are
