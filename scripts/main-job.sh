@@ -59,8 +59,20 @@ for c in "${chambers[@]}"; do
     -o "$out/$name.msh" --report "$out/$name.report.json" --png "$out/$name.png" --view 0,0,1 \
     --request-id "main-$name"
 done
-echo "meshes (MSH 4.1, VTK, VTU), solver input (Abaqus/CalculiX .inp, Nastran .bdf), reports (JSON) and chamber"
-echo "pictures (PNG) are in $out"
+# The paper's Figs. 19 and 20 (s_g 8, s_l 0.5, R 5 at a corner) on the flat and on the curved plate: the
+# corner chamber's picture and the size along the diagonal (on the curved plate along the surface).
+"$build/client/cli/bicameral" mesh "$root/tests/data/curved_plate.msh" --server "127.0.0.1:$port" \
+  --global-size 8 --element tri --local vertex@50,0,0:size=0.5,radius=5 \
+  -o "$out/curved_plate_fig19.msh" --report "$out/curved_plate_fig19.report.json" \
+  --png "$out/curved_plate_fig19.png" --view 1,0.3,0.4 --request-id main-curved_plate_fig19
+"$build/client/cli/bicameral" plot-size "$root/tests/data/plate.msh" --line 100,0,0:0,100,0 \
+  --global-size 8 --local vertex@100,0,0:size=0.5,radius=5 \
+  --svg "$out/plate_fig20.svg" --json "$out/plate_fig20.json"
+"$build/client/cli/bicameral" plot-size "$root/tests/data/curved_plate.msh" --line 50,0,0:0,50,60 --on-surface \
+  --global-size 8 --local vertex@50,0,0:size=0.5,radius=5 \
+  --svg "$out/curved_plate_fig20.svg" --json "$out/curved_plate_fig20.json"
+echo "meshes (MSH 4.1, VTK, VTU), solver input (Abaqus/CalculiX .inp, Nastran .bdf), reports (JSON), chamber"
+echo "pictures (PNG) and the Fig. 20 size plots (SVG) are in $out"
 
 # The browser page: the gateway on a free loopback port, forwarding to the server.
 if [ ! -f "$root/client/web/dist/index.html" ] || ! command -v node >/dev/null; then

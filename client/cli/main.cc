@@ -41,6 +41,7 @@ struct MeshArgs {
   std::string input, output, server, request_file, vtk, vtu, obj, inp, bdf, report, element, request_id, edge_plot;
   std::string png, svg, view, image_size, line, json;  // pictures (render_mesh.h, plot_size.h)
   double bin = 0;
+  bool on_surface = false;  // plot-size
   bool embedded = false, no_smoothing = false, statistics_only = false, binary = false, quiet = false,
        verbose = false;
   double global_size = 0, beta = 0, feature_angle = 0, deadline = 0, min_size = 0, small_feature_tolerance = 0;
@@ -233,6 +234,7 @@ int run_plot_size(const MeshArgs& a, CLI::App& plot) {
   options.json = a.json;
   options.threads = a.threads;
   options.bin = a.bin;
+  options.on_surface = a.on_surface;
   options.title = a.input;
   auto result = bicameral::run_plot_size(*request, options);
   if (!result.ok()) {
@@ -244,9 +246,11 @@ int run_plot_size(const MeshArgs& a, CLI::App& plot) {
   auto at = [](double x) { return std::isfinite(x) ? absl::StrFormat("%.2f", x) : std::string("never"); };
   std::printf("%s: size along the line, first reach of 0.9 s_g = %.4g (distance from the line start):\n",
               a.input.c_str(), 0.9 * r.global_size);
-  std::printf("  request target %s, request mesh %s (%zu edges); H-shock only target %s, H-shock only mesh %s (%zu edges)\n",
+  std::printf("  request target %s, request mesh %s (%zu edges); H-shock only target %s, H-shock only mesh %s (%zu edges); "
+              "H-shock only at beta %.3g: target %s\n",
               at(r.reach_target).c_str(), at(r.reach_mesh).c_str(), r.mesh_edges, at(r.reach_hshock_target).c_str(),
-              at(r.reach_hshock_mesh).c_str(), r.hshock_mesh_edges);
+              at(r.reach_hshock_mesh).c_str(), r.hshock_mesh_edges, bicameral::kGentleBeta,
+              at(r.reach_gentle_target).c_str());
   for (const auto* path : {&a.svg, &a.json})
     if (!path->empty()) std::printf("  wrote %s\n", path->c_str());
   return 0;
@@ -317,6 +321,8 @@ int main(int argc, char** argv) {
   plot->add_option("--svg", p.svg, "the plot (SVG)")->required();
   plot->add_option("--json", p.json, "also write the curves and reach distances (JSON)");
   plot->add_option("--bin", p.bin, "bin width of the realized-size median (default: line length / 80)");
+  plot->add_flag("--on-surface", p.on_surface,
+                 "follow the line's projection onto the input surface, distances along it (a curved plate's diagonal)");
   plot->add_option("--global-size", p.global_size, "global element size s_g");
   plot->add_option("--element", p.element, "element type")->check(CLI::IsMember({"tri", "quad"}));
   plot->add_option("--beta", p.beta, "H-shock gradation bound (> 1; default 1.4)");

@@ -16,6 +16,7 @@
 #include "absl/strings/str_split.h"
 #include "api/convert.h"
 #include "client/cli/run_mesh.h"
+#include "core/flatten/triangle_grid3.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -38,8 +39,8 @@ Curve sample_curve(const SizeLine& line, int samples, const Field& field) {
   Curve out;
   const double length = line.length();
   for (int i = 0; i <= samples; ++i) {
-    const double t = static_cast<double>(i) / samples;
-    out.push_back({t * length, field(line.from + t * (line.to - line.from))});
+    const double along = length * i / samples;
+    out.push_back({along, field(line.point_at(along))});
   }
   return out;
 }
@@ -94,7 +95,7 @@ struct Drawing {
   std::string title;
   SizeLine line;
   double global_size, beta, level;
-  Curve target, hshock_target, mesh_median, hshock_median;
+  Curve target, hshock_target, gentle_target, mesh_median, hshock_median;
   std::vector<EdgeSample> mesh, hshock_mesh;
   const SizePlotResult* result;
 };
@@ -120,7 +121,10 @@ void draw_frame(cairo_t* cr, const Axes& a, const Drawing& d) {
   }
   const Vec3 &p0 = d.line.from, &p1 = d.line.to;
   text(cr, a.px(0) + 120, kHeight - 20,
-       absl::StrFormat("distance along the line from (%.4g, %.4g, %.4g) to (%.4g, %.4g, %.4g)", p0.x(), p0.y(),
+       absl::StrFormat(d.line.path.empty() ? "distance along the line from (%.4g, %.4g, %.4g) to (%.4g, %.4g, %.4g)"
+                                            : "distance along the surface under the line from (%.4g, %.4g, %.4g) to "
+                                              "(%.4g, %.4g, %.4g)",
+                       p0.x(), p0.y(),
                        p0.z(), p1.x(), p1.y(), p1.z()));
   cairo_save(cr);
   cairo_move_to(cr, 22, a.py(a.y_max / 2) + 60);
@@ -163,6 +167,10 @@ void draw_curves(cairo_t* cr, const Axes& a, const Drawing& d) {
   cairo_set_line_width(cr, 2.2);
   cairo_set_source_rgb(cr, orange[0], orange[1], orange[2]);
   polyline(cr, a, d.hshock_target);
+  const double long_dash[] = {9, 4};
+  cairo_set_dash(cr, long_dash, 2, 0);
+  polyline(cr, a, d.gentle_target);
+  cairo_set_dash(cr, nullptr, 0, 0);
   cairo_set_source_rgb(cr, blue[0], blue[1], blue[2]);
   polyline(cr, a, d.target);
   // Where each target reaches 0.9 s_g.
@@ -201,8 +209,9 @@ void draw_legend(cairo_t* cr, const Drawing& d) {
                         "median reaches 0.9 s_g at %s",
                         r.mesh_edges, r.mesh_elements, at(r.reach_mesh)));
   entry(70, orange, true,
-        absl::StrFormat("H-shock only: min(s_g, s_l + ln(beta)·d), beta %.3g; reaches 0.9 s_g at %s", d.beta,
-                        at(r.reach_hshock_target)));
+        absl::StrFormat("H-shock only: min(s_g, s_l + ln(beta)·d), beta %.3g; reaches 0.9 s_g at %s; long dashes: "
+                        "beta %.3g, at %s",
+                        d.beta, at(r.reach_hshock_target), kGentleBeta, at(r.reach_gentle_target)));
   entry(85, orange, false,
         absl::StrFormat("H-shock only: realized (controls as scheme=immediate, R = s_l; %d edges, %d elements); "
                         "median reaches 0.9 s_g at %s",
@@ -250,6 +259,48 @@ nlohmann::json reach_json(double x) { return std::isfinite(x) ? nlohmann::json(x
 
 }  // namespace
 
+double SizeLine::length() const {
+  double sum = path.empty() ? (to - from).norm() : 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) sum += (path[i] - path[i - 1]).norm();
+  return sum;
+}
+
+Vec3 SizeLine::point_at(double along) const {
+  if (path.empty()) return from + std::clamp(along / length(), 0.0, 1.0) * (to - from);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double l = (path[i] - path[i - 1]).norm();
+    if (along <= l || i + 1 == path.size()) return path[i - 1] + std::clamp(l > 0 ? along / l : 0.0, 0.0, 1.0) * (path[i] - path[i - 1]);
+    along -= l;
+  }
+  return path.empty() ? from : path.front();
+}
+
+void SizeLine::project(const Vec3& p, double* along, double* distance) const {
+  const std::vector<Vec3> ends = {from, to};
+  const std::vector<Vec3>& points = path.empty() ? ends : path;
+  double start = 0;
+  *distance = INFINITY;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Vec3 d = points[i] - points[i - 1];
+    const double l2 = d.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - points[i - 1]).dot(d) / l2, 0.0, 1.0) : 0.0;
+    const double off = (p - (points[i - 1] + t * d)).norm();
+    if (off < *distance) *distance = off, *along = start + t * std::sqrt(l2);
+    start += std::sqrt(l2);
+  }
+}
+
+SizeLine on_surface(const SizeLine& line, const Surface& surface, int samples) {
+  const TriangleGrid3 grid(surface.nodes, surface.triangles);
+  SizeLine out = line;
+  out.path.clear();
+  for (int i = 0; i <= samples; ++i) {
+    const Vec3 q = grid.nearest(line.from + (line.to - line.from) * (static_cast<double>(i) / samples)).closest.point;
+    if (out.path.empty() || q != out.path.back()) out.path.push_back(q);
+  }
+  return out;
+}
+
 absl::StatusOr<SizeLine> parse_size_line(const std::string& text) {
   std::vector<std::string> ends = absl::StrSplit(text, ':');
   if (ends.size() != 2)
@@ -263,7 +314,6 @@ absl::StatusOr<SizeLine> parse_size_line(const std::string& text) {
 
 std::vector<EdgeSample> edges_near_line(const std::vector<FaceMesh>& faces, const SizeLine& line,
                                         double band_factor) {
-  const Vec3 dir = (line.to - line.from) / line.length();
   const double length = line.length();
   // (smaller id, larger id, sample) so that shared edges count once.
   std::vector<std::tuple<std::int64_t, std::int64_t, EdgeSample>> found;
@@ -277,10 +327,10 @@ std::vector<EdgeSample> edges_near_line(const std::vector<FaceMesh>& faces, cons
         if (i < 0 || j < 0 || static_cast<std::size_t>(std::max(i, j)) >= face.nodes.size()) continue;
         const Vec3 &a = face.nodes[i], &b = face.nodes[j];
         const double l = (b - a).norm();
-        const Vec3 mid = 0.5 * (a + b) - line.from;
-        const double along = mid.dot(dir);
-        if (along < 0 || along > length) continue;
-        if ((mid - along * dir).norm() > band_factor * l) continue;
+        double along = 0, off = 0;
+        line.project(0.5 * (a + b), &along, &off);
+        // The ends' neighbourhoods beyond them project onto the ends: not on the line.
+        if (!(along > 0 && along < length) || off > band_factor * l) continue;
         std::int64_t ia = ids ? face.node_ids[i] : offset + i, ib = ids ? face.node_ids[j] : offset + j;
         if (ia > ib) std::swap(ia, ib);
         found.emplace_back(ia, ib, EdgeSample{along, l});
@@ -327,8 +377,8 @@ double first_reach(const std::vector<std::array<double, 2>>& curve, double level
   return NAN;
 }
 
-double hshock_only_size(const PreparedSurface& prepared, const Vec3& p) {
-  const double sg = prepared.sizing.global_size, slope = std::log(prepared.sizing.beta);
+double hshock_only_size(const PreparedSurface& prepared, const Vec3& p, double beta) {
+  const double sg = prepared.sizing.global_size, slope = std::log(beta > 1 ? beta : prepared.sizing.beta);
   double h = sg;
   const auto& vg = prepared.virtual_geometry;
   for (std::size_t k = 0; k < vg.sources.size() && k < vg.laws.size(); ++k) {
@@ -358,9 +408,9 @@ v1::MeshRequest hshock_only_request(const v1::MeshRequest& request) {
 
 absl::StatusOr<SizePlotResult> run_plot_size(const v1::MeshRequest& request, const SizePlotOptions& options) {
   if (options.svg.empty()) return absl::InvalidArgumentError("plot-size: give --svg FILE");
-  const SizeLine& line = options.line;
   // The analytic fields, from the same preparation the mesher runs.
   BICAMERAL_ASSIGN_OR_RETURN(Surface surface, surface_from_proto(request.surface()));
+  const SizeLine line = options.on_surface ? on_surface(options.line, surface) : options.line;
   BICAMERAL_ASSIGN_OR_RETURN(SizingRequest sizing, sizing_from_proto(request.sizing()));
   BICAMERAL_ASSIGN_OR_RETURN(MeshOptions mesh_options, options_from_proto(request));
   BICAMERAL_ASSIGN_OR_RETURN(auto prepared,
@@ -374,6 +424,8 @@ absl::StatusOr<SizePlotResult> run_plot_size(const v1::MeshRequest& request, con
   d.level = 0.9 * d.global_size;
   d.target = sample_curve(line, samples, [&](const Vec3& p) { return prepared->size_field->size_at(p); });
   d.hshock_target = sample_curve(line, samples, [&](const Vec3& p) { return hshock_only_size(*prepared, p); });
+  d.gentle_target =
+      sample_curve(line, samples, [&](const Vec3& p) { return hshock_only_size(*prepared, p, kGentleBeta); });
 
   // The realized meshes.
   BICAMERAL_ASSIGN_OR_RETURN(MeshOutcome mesh, mesh_embedded(request, options.threads, nullptr));
@@ -388,6 +440,7 @@ absl::StatusOr<SizePlotResult> run_plot_size(const v1::MeshRequest& request, con
   r.global_size = d.global_size;
   r.reach_target = first_reach(d.target, d.level);
   r.reach_hshock_target = first_reach(d.hshock_target, d.level);
+  r.reach_gentle_target = first_reach(d.gentle_target, d.level);
   r.reach_mesh = first_reach(d.mesh_median, d.level);
   r.reach_hshock_mesh = first_reach(d.hshock_median, d.level);
   r.mesh_edges = d.mesh.size();
@@ -407,11 +460,14 @@ absl::StatusOr<SizePlotResult> run_plot_size(const v1::MeshRequest& request, con
     j["reach_target"] = reach_json(r.reach_target);
     j["reach_mesh"] = reach_json(r.reach_mesh);
     j["reach_hshock_target"] = reach_json(r.reach_hshock_target);
+    j["gentle_beta"] = kGentleBeta;
+    j["reach_gentle_target"] = reach_json(r.reach_gentle_target);
     j["reach_hshock_mesh"] = reach_json(r.reach_hshock_mesh);
     j["mesh_elements"] = r.mesh_elements;
     j["hshock_mesh_elements"] = r.hshock_mesh_elements;
     j["target"] = curve_json(d.target);
     j["hshock_target"] = curve_json(d.hshock_target);
+    j["gentle_target"] = curve_json(d.gentle_target);
     j["mesh_median"] = curve_json(d.mesh_median);
     j["hshock_mesh_median"] = curve_json(d.hshock_median);
     std::ofstream out(options.json);

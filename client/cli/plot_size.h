@@ -28,14 +28,27 @@
 #include "bicameral/v1/mesher.pb.h"
 #include "core/geom/vec.h"
 #include "core/mesh/face_mesh.h"
+#include "core/mesh/surface.h"
 #include "core/pipeline/prepare_surface.h"
 
 namespace bicameral {
 
+// A straight line from `from` to `to`, or, with a path, the polyline of the
+// line's projection onto the input surface (on_surface): distances are then
+// taken along the surface, as the diagonal of a curved plate needs.
 struct SizeLine {
   Vec3 from = Vec3::Zero(), to = Vec3::Zero();
-  double length() const { return (to - from).norm(); }
+  std::vector<Vec3> path;  // empty: the straight line
+  double length() const;
+  Vec3 point_at(double along) const;
+  // The distance along the line of the point of it nearest to p, and p's
+  // distance to it.
+  void project(const Vec3& p, double* along, double* distance) const;
 };
+
+// The line's projection onto the surface, sampled at `samples` points (the
+// path of a SizeLine), its ends where the line's ends project.
+SizeLine on_surface(const SizeLine& line, const Surface& surface, int samples = 400);
 
 // Parses "X0,Y0,Z0:X1,Y1,Z1" (two distinct finite points).
 absl::StatusOr<SizeLine> parse_size_line(const std::string& text);
@@ -63,7 +76,12 @@ std::vector<std::array<double, 2>> binned_median(const std::vector<EdgeSample>& 
 double first_reach(const std::vector<std::array<double, 2>>& curve, double level);
 
 // The H-shock-only size from the prepared request's sources (see above).
-double hshock_only_size(const PreparedSurface& prepared, const Vec3& p);
+// beta: the gradation bound (0: the request's).
+double hshock_only_size(const PreparedSurface& prepared, const Vec3& p, double beta = 0);
+
+// The second, gentler H-shock field the plot draws (issue 21 item 7: the
+// staged law reaches s_g sooner than H-shock alone at this beta, not at 1.4).
+inline constexpr double kGentleBeta = 1.2;
 
 // The request with every refining control made H-shock only (see above).
 v1::MeshRequest hshock_only_request(const v1::MeshRequest& request);
@@ -76,6 +94,7 @@ struct SizePlotOptions {
   double bin = 0;       // median bin width; 0 = line length / 80
   int samples = 400;    // analytic samples along the line
   std::string title;    // e.g. the input file
+  bool on_surface = false;  // follow the line's projection onto the input (SizeLine::path)
 };
 
 // What plot-size measured: where each curve first reaches 0.9 s_g (NaN if
@@ -83,6 +102,7 @@ struct SizePlotOptions {
 struct SizePlotResult {
   double global_size = 0;
   double reach_target = NAN, reach_mesh = NAN, reach_hshock_target = NAN, reach_hshock_mesh = NAN;
+  double reach_gentle_target = NAN;  // H-shock only at kGentleBeta
   std::size_t mesh_edges = 0, hshock_mesh_edges = 0;  // edge samples near the line
   std::size_t mesh_elements = 0, hshock_mesh_elements = 0;
 };

@@ -13,6 +13,8 @@
 #include <set>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/e2e/server_process.h"
 
 namespace bicameral {
@@ -129,6 +131,33 @@ TEST(Pictures, PlotSizeDrawsTheDiagonalAndSaysWhereEachCurveReachesTheGlobalSize
   // The pure H-shock field from s_l = 0.5 at beta 1.4 reaches 7.2 at
   // (7.2 − 0.5) / ln 1.4 = 19.91 from the corner.
   EXPECT_THAT(j, HasSubstr("\"reach_hshock_target\": 19.9"));
+  // And at beta 1.2: (7.2 − 0.5) / ln 1.2 = 36.75.
+  EXPECT_THAT(j, HasSubstr("\"reach_gentle_target\": 36.7"));
+}
+
+// Issue 21 item 6: the Fig. 20 diagonal on the curved plate (a quarter
+// cylinder of radius 50, 60 high), along the surface: the chord from the
+// corner (50, 0, 0) to (0, 50, 60) is 92.7 long, its projection onto the
+// cylinder at least the unrolled plate's diagonal sqrt(78.54^2 + 60^2) =
+// 98.8 (measured 101.6: the projection is no geodesic); the mesh's edges
+// are found along it (a chord through the cylinder passes none of them).
+TEST(Pictures, PlotSizeFollowsTheCurvedPlatesDiagonalOnTheSurface) {
+  const std::string svg = temp("curved.svg"), json = temp("curved.json");
+  remove_files({svg, json});
+  const std::string command = cli() + " plot-size " + data("curved_plate.msh") +
+                              " --line 50,0,0:0,50,60 --on-surface --global-size 8"
+                              " --local vertex@50,0,0:size=0.5,radius=5 --svg " + svg + " --json " + json +
+                              " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_THAT(slurp(svg), HasSubstr("<svg"));
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  const double length = j["target"].back()[0].get<double>();
+  EXPECT_GT(length, 98.8);
+  EXPECT_LT(length, 103.0);
+  EXPECT_GT(j["mesh_median"].size(), 40u);
+  EXPECT_GT(j["reach_hshock_target"].get<double>(), 19.9);
+  EXPECT_LT(j["reach_hshock_target"].get<double>(), 20.6);
+  EXPECT_GT(j["reach_mesh"].get<double>(), j["reach_target"].get<double>());
 }
 
 TEST(Pictures, PlotSizeNeedsALine) {
