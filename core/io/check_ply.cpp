@@ -4,6 +4,7 @@
 // "property list CTYPE ITYPE NAME", "comment ...", "end_header".
 #include "core/io/check_ply.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -202,7 +203,8 @@ absl::Status walk_element(const PlyElement& e, std::uint64_t vertex_count, BodyR
         continue;
       }
       if (!body.read(p.count_type, &v)) return truncated(i);
-      if (v < 0 || v > static_cast<double>(body.remaining())) {
+      // An ASCII body can hold "1.5" where the header says an integer type.
+      if (v != std::floor(v) || v < 0 || v > static_cast<double>(body.remaining())) {
         return absl::InvalidArgumentError(absl::StrCat("PLY element '", e.name, "' record ", i, ": list length ", v,
                                                        " does not fit the input"));
       }
@@ -217,6 +219,8 @@ absl::Status walk_element(const PlyElement& e, std::uint64_t vertex_count, BodyR
           return absl::InvalidArgumentError(
               absl::StrCat("PLY face ", i, ": vertex index ", v, " is not in [0, ", vertex_count, ")"));
         }
+        if (face && v != std::floor(v))
+          return absl::InvalidArgumentError(absl::StrCat("PLY face ", i, ": vertex index ", v, " is not an integer"));
       }
     }
   }

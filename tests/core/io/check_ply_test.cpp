@@ -128,14 +128,14 @@ TEST(CheckPly, BodiesThatDoNotFitTheirCounts) {
                  "PLY element 'face' record 0: list length 99 does not fit the input");
 }
 
-// Defect: an ASCII face index that is not an integer ("1.5") passes the
-// check when it lies in [0, #vertices): values are read as doubles and only
-// their range is tested. OpenMesh then reads the token as an int and the
+// An ASCII face index that is not an integer ("1.5") passed the check when
+// it lay in [0, #vertices): values are read as doubles and only their range
+// was tested. OpenMesh then reads the token as an int and the
 // rest of it as the next value, so the surface silently differs from the
 // file: with four vertices and the faces "3 0 1 2" and "3 1 3.5 2",
 // read_surface_bytes returns the triangles (0 1 2) and (1 3 0). The header
 // promises that every face index names a vertex; "1.5" names none.
-TEST(CheckPly, DISABLED_ANonIntegerFaceIndexIsRefused) {
+TEST(CheckPly, ANonIntegerFaceIndexIsRefused) {
   const absl::StatusOr<PlyInfo> r = check_ply(header("ascii", kList) + kAsciiVertices + "3 0 1 1.5\n");
   EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(r.status().message().find("1.5"), absl::string_view::npos) << r.status();
