@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/flatten/smooth_surface.h"
+
 namespace bicameral {
 namespace {
 
@@ -39,20 +41,9 @@ FlattenedChart::FlattenedChart(const Flattening& f)
       method_(f.method) {
   normals_.reserve(f.disc.real_triangles);
   const auto& p = surface_.points();
-  node_normals_.assign(p.size(), Vec3::Zero());
-  for (const auto& t : surface_.triangles()) {
-    const Vec3 n = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).normalized();
-    normals_.push_back(n);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 a = p[t[(k + 1) % 3]] - p[t[k]], b = p[t[(k + 2) % 3]] - p[t[k]];
-      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
-      if (n.allFinite() && std::isfinite(angle)) node_normals_[t[k]] += angle * n;
-    }
-  }
-  for (Vec3& n : node_normals_) {
-    const double len = n.norm();
-    n = len > 0 ? Vec3(n / len) : Vec3::Zero();  // a node of degenerate triangles only: no move
-  }
+  for (const auto& t : surface_.triangles())
+    normals_.push_back((p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).normalized());
+  node_normals_ = corner_normals(p, surface_.triangles());
 }
 
 Vec2 FlattenedChart::to_2d(const Vec3& p) const {
@@ -74,16 +65,7 @@ Vec3 FlattenedChart::to_3d(const Vec2& q) const {
 Vec3 FlattenedChart::to_surface(const Vec2& q) const {
   const UvLocator::Location at = chart_.locate(q);
   if (at.triangle < 0) return Vec3::Zero();
-  const auto& t = surface_.triangles()[at.triangle];
-  const auto& v = surface_.points();
-  const Vec3& w = at.barycentric;
-  const Vec3 p = w[0] * v[t[0]] + w[1] * v[t[1]] + w[2] * v[t[2]];
-  Vec3 move = Vec3::Zero();
-  for (int k = 0; k < 3; ++k) {
-    const Vec3& n = node_normals_[t[k]];
-    move -= w[k] * (p - v[t[k]]).dot(n) * n;
-  }
-  return p + 0.5 * move;
+  return smooth_point(surface_.points(), node_normals_, surface_.triangles()[at.triangle], at.barycentric);
 }
 
 Vec3 FlattenedChart::normal_at(const Vec3& p) const {

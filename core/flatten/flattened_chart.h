@@ -7,13 +7,10 @@
 //   is on that segment and it lands on the chart's boundary segment.
 // * to_3d(q): the chart triangle holding q (uv_locator.h), barycentric on
 //   its input triangle: every node lies on the input surface (to rounding).
-// * to_surface(q): to_3d's point moved halfway to its Phong point (the
-//   mean of its projections onto the tangent planes at the triangle's
-//   corners, weighted by the barycentric coordinates; corner normals
-//   averaged over the face's triangles, by angle). Half the Phong move puts
-//   a point of a chord of a circle, or of a triangle inscribed in a sphere,
-//   on the circle or sphere to second order: a mesh node lies on the curved
-//   surface the input approximates, not on its facets.
+// * to_surface(q): to_3d's point on the smooth surface the face's triangles
+//   sample (smooth_surface.h, corner normals over the face's triangles): a
+//   mesh node lies on the curved surface the input approximates, not on
+//   its facets.
 // * normal_at(p): the normal of the input triangle nearest to p, oriented
 //   like the face's triangles.
 // * stretch_at(q): the isotropic 3D/2D length ratio, sqrt(area3/area2) over

@@ -10,6 +10,7 @@
 
 #include "absl/container/flat_hash_set.h"
 #include "absl/strings/str_format.h"
+#include "core/flatten/smooth_surface.h"
 #include "core/flatten/triangle_grid3.h"
 #include "core/mesh/status_macros.h"
 #include "core/pipeline/face_checks.h"
@@ -158,6 +159,40 @@ void seam_nodes(const PreparedSurface& prepared, const FaceGroup& group, const F
   for (std::size_t n = 0; n < movable.size(); ++n) movable[n] = movable[n] && !in_chamber[n];
 }
 
+// A cut closed face (one CAD face, its pieces joined by seams only): its
+// pieces were meshed on the input's facets, since each piece's chart sees
+// its own corner normals at the cut; the sewn mesh goes onto the smooth
+// surface with the corner normals of the whole face (smooth_surface.h), so
+// nothing shows where the cut was. Groups joined by creases or merged
+// faces keep the facets: one set of normals would round what they keep.
+bool lifts_whole(const Topology& topo, const FaceGroup& group) {
+  if (group.face_ids.size() != 1) return false;
+  for (int f : group.faces)
+    for (const FaceLoop& loop : topo.faces[f].loops)
+      for (const EdgeUse& use : loop.uses)
+        if (topo.edges[use.edge].faces.size() > 1 && !topo.edges[use.edge].seam) return false;
+  return true;
+}
+
+void lift_onto_surface(const PreparedSurface& prepared, const FaceGroup& group, const GroupSurface& gs,
+                       FaceMesh& mesh) {
+  absl::flat_hash_set<std::int64_t> on_curve;  // nodes of real edges keep their curve points
+  for (int f : group.faces)
+    for (const FaceLoop& loop : prepared.topology.faces[f].loops)
+      for (const EdgeUse& use : loop.uses)
+        if (!prepared.topology.edges[use.edge].seam) {
+          const auto& ids = prepared.boundary.edges[use.edge].node_ids;
+          on_curve.insert(ids.begin(), ids.end());
+        }
+  const std::vector<Vec3> normals = corner_normals(gs.grid->points(), gs.grid->triangles());
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
+    if (on_curve.contains(mesh.node_ids[n])) continue;
+    const TriangleGrid3::Hit hit = gs.grid->nearest(mesh.nodes[n]);
+    if (hit.triangle < 0) continue;
+    mesh.nodes[n] = smooth_point(gs.grid->points(), normals, gs.grid->triangles()[hit.triangle], hit.closest.barycentric);
+  }
+}
+
 std::vector<int> wanted_ids(const PreparedSurface& prepared, const FaceGroup& group) {
   std::vector<int> out;
   for (int id : group.face_ids)
@@ -194,6 +229,7 @@ absl::StatusOr<std::vector<FaceResult>> mesh_group(const PreparedSurface& prepar
   seam_nodes(prepared, group, sewn, seam, movable);
   if (prepared.options.smoothing && std::find(seam.begin(), seam.end(), 1) != seam.end())
     smooth_seams(sewn, movable, seam, SeamSurface{gs.grid.get(), &gs.normals});
+  if (lifts_whole(prepared.topology, group)) lift_onto_surface(prepared, group, gs, sewn);
   const std::vector<int> ids = wanted_ids(prepared, group);
   std::vector<FaceMesh> faces;
   if (group.face_ids.size() == 1) {

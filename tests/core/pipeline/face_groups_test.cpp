@@ -96,15 +96,18 @@ TEST(ClosedFaceMeshes, TheSphereIsOneSewnFaceAndItsSeamDoesNotShow) {
   EXPECT_EQ(f.quality.inverted, 0u);
   EXPECT_TRUE(f.curved);
   expect_closed(f.mesh, 2);
-  // On the input, whose 16 chords per circle sag up to 10 (1 - cos(pi / 16)) = 0.19 inside the sphere.
-  for (const Vec3& p : f.mesh.nodes) EXPECT_TRUE(p.norm() > 9.8 && p.norm() < 10 + 1e-9) << p.norm();
+  // On the sphere the input samples (its 16 chords per circle sag up to
+  // 10 (1 - cos(pi / 16)) = 0.19 inside it), the seam's nodes as well.
+  double off = 0;
+  for (const Vec3& p : f.mesh.nodes) off = std::max(off, std::abs(p.norm() - 10));
+  EXPECT_LT(off, 0.05);
   const AngleSplit a = seam_angles(*run.prepared, f.mesh);
   std::cout << "sphere at 4: " << f.mesh.element_count() << " triangles; elements at the cut " << a.seam_elements
             << " min/mean " << a.seam_min << "/" << a.seam_mean << ", all " << a.all_min << "/" << a.all_mean << "\n";
   ASSERT_GT(a.seam_elements, 20);
   EXPECT_GE(a.seam_min, 40.0);
   EXPECT_GE(a.seam_mean, a.all_mean - 2.0);
-  EXPECT_LT(f.fidelity.max_node_distance_relative, 1e-3);
+  EXPECT_LT(f.fidelity.max_node_distance, 0.19 + 1e-9);  // off the facets by their sag at most
   EXPECT_LT(f.fidelity.max_vertex_distance_relative, 0.02);  // the chords' sag at size 4 on radius 10
 }
 
