@@ -16,7 +16,11 @@ namespace {
 // hole); an all-quad face meshes the loops of every other node, so its
 // loops need >= 6.
 std::vector<int> min_segments_per_edge(const Topology& topology, bool even) {
-  const int least = even ? 6 : 3;
+  // A quad face meshes every other node first: its loops need 8 nodes for
+  // a coarse quadrilateral. With 6, a coarse triangle of a rim spaced
+  // unevenly (a coarsening control at its vertex) missed the tube's other
+  // rim, which then lay outside it (random_cad_requests seed 11 #0).
+  const int least = even ? 8 : 3;
   std::vector<int> min_segments(topology.edges.size(), 1);
   for (const auto& face : topology.faces)
     for (const auto& loop : face.loops) {

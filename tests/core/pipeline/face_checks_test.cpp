@@ -141,5 +141,30 @@ TEST(FaceChecks, ALongTubesAnnulusChartIsMeshedAtTheSurfaceSize) {
   EXPECT_GE(on_size, 0.9 * edges);
 }
 
+// random_cad_requests seed 11 #0: the tube in quads at s_g 8 with a
+// coarsening control (size 12, R 12) at the vertex of its top rim. The rim
+// got 6 nodes, one gap 90 degrees wide; a quad face meshes every other node
+// first, and that coarse triangle left the chart's centre, where the other
+// rim lies, outside it: INVALID_ARGUMENT "loop 1 segment 0 lies outside
+// loop 0". Quad loops get 8 nodes at least (a coarse quadrilateral).
+TEST(FaceChecks, AQuadTubeWithACoarseningControlAtItsRimKeepsItsHole) {
+  SizingRequest sizing = triangles(8);
+  sizing.curvature_segments = 0;
+  sizing.element_type = ElementType::kQuad;
+  LocalControl c;
+  c.location = Vec3(8, 0, 40);
+  c.local_size = 12;
+  c.radius = 12;
+  sizing.local_controls.push_back(c);
+  auto prepared = prepare_surface(sample("cad/tube.msh"), sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  for (const EdgeDiscretization& d : (*prepared)->boundary.edges) EXPECT_GE(d.node_ids.size(), 9u);  // closed: 8 segments
+  auto face = mesh_face(**prepared, 0);
+  ASSERT_TRUE(face.ok()) << face.status();
+  EXPECT_EQ(face->quality.inverted, 0u);
+  EXPECT_EQ(face->quality.triangles, 0u);
+  EXPECT_GE(face->quality.quad.scaled_jacobian.min, 0.3);
+}
+
 }  // namespace
 }  // namespace bicameral
