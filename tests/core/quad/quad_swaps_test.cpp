@@ -156,7 +156,9 @@ TEST(SmoothQuads, OpensTheCrowdedCornersWithItsSwaps) {
   EXPECT_GT(worst(k.mesh), 0.75);
   const Kites laid = diagonal_kites();
   for (std::size_t i = 0; i < laid.fixed.size(); ++i)
-    if (laid.fixed[i]) EXPECT_EQ(k.mesh.points[i], laid.mesh.points[i]) << i;
+    if (laid.fixed[i]) {
+      EXPECT_EQ(k.mesh.points[i], laid.mesh.points[i]) << i;
+    }
   EXPECT_EQ(smooth_quads(k.mesh, k.fixed, 101).code(), absl::StatusCode::kInvalidArgument);
 }
 

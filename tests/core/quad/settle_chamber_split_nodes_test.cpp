@@ -51,7 +51,9 @@ TEST(SettleChamberSplitNodes, KiteCoreGainsAQuadAtPointNinePerKite) {
   ASSERT_TRUE(settle_chamber_split_nodes(*q, movable, 6).ok());
   EXPECT_EQ(good(), 8);
   for (std::size_t i = 0; i < q->points.size(); ++i)
-    if (!movable[i]) EXPECT_EQ(q->points[i], before[i]) << i;
+    if (!movable[i]) {
+      EXPECT_EQ(q->points[i], before[i]) << i;
+    }
   for (const auto& Q : q->quads)
     EXPECT_GT(quad_scaled_jacobian2({q->points[Q[0]], q->points[Q[1]], q->points[Q[2]], q->points[Q[3]]}), 0.5);
 
