@@ -44,7 +44,8 @@ FaceMesh map_back(int face_id, PlanarFaceMesh planar, const FaceChart& chart, st
   // with a collapsed edge, whose two ends see different neighbours).
   const int k = planar.element_type == ElementType::kQuad ? 4 : 3;
   std::vector<double> reach(n, 0.0);
-  for (std::size_t e = 0; e + k <= planar.elements.size(); e += k) {
+  const bool any_moved = std::any_of(moved.begin(), moved.end(), [](const Vec3& m) { return !m.isZero(); });
+  for (std::size_t e = 0; any_moved && e + k <= planar.elements.size(); e += k) {
     const int* v = &planar.elements[e];
     for (int a = 0; a < k; ++a) {
       const double len = (planar.points[v[a]] - planar.points[v[(a + 1) % k]]).norm();
