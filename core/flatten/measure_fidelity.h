@@ -21,9 +21,10 @@ struct ChartFidelity {
   // below are shares of it.
   double bounding_box_diagonal = 0;
   // Largest distance from an output node to the face's input triangles:
-  // rounding only for the nodes mapped back; a boundary node on a curved
-  // edge lies on the curve its input chords sample (curve_points), off them
-  // by up to their sag.
+  // rounding only on a plane; on a curved face the nodes lie on the smooth
+  // surface the triangles sample (smooth_surface.h) and boundary nodes on
+  // the curves their chords sample (curve_points), off the input by up to
+  // its sag.
   double max_node_distance = 0;
   double max_node_distance_relative = 0;
   // Largest distance from an input node of the face to the output

@@ -25,6 +25,14 @@ SizingRequest triangles(double size) {
   return s;
 }
 
+LocalControl control_at(const Vec3& location, double size, double radius) {
+  LocalControl c;
+  c.location = location;
+  c.local_size = size;
+  c.radius = radius;
+  return c;
+}
+
 // Issue 25: plate_hole's node (120, 72, 0) at x = 7,864,320 (one flipped bit)
 // leaves a needle whose tip is a corner of 0.00006°. It meshed, 75 s and
 // 1.1 GB later, into 1.97 million elements of 0.00° and was returned.
@@ -96,11 +104,7 @@ TEST(FaceChecks, TooManyElementsOrAnInvertedOneIsInternal) {
 // a mesh that follows its size field can have". A bound counts no coarsening.
 TEST(FaceChecks, ACoarseningControlTakesNothingOffTheBound) {
   SizingRequest sizing = triangles(7.5);
-  LocalControl c;
-  c.location = Vec3(87.1432, 14.6644, 0);
-  c.local_size = 11.25;
-  c.radius = 22.5;
-  sizing.local_controls.push_back(c);
+  sizing.local_controls.push_back(control_at({87.1432, 14.6644, 0}, 11.25, 22.5));
   auto prepared = prepare_surface(sample("cad/bracket_small_holes.msh"), sizing, {}, PipelineLimits{});
   ASSERT_TRUE(prepared.ok()) << prepared.status();
   auto face = mesh_face(**prepared, 0);
@@ -151,11 +155,7 @@ TEST(FaceChecks, AQuadTubeWithACoarseningControlAtItsRimKeepsItsHole) {
   SizingRequest sizing = triangles(8);
   sizing.curvature_segments = 0;
   sizing.element_type = ElementType::kQuad;
-  LocalControl c;
-  c.location = Vec3(8, 0, 40);
-  c.local_size = 12;
-  c.radius = 12;
-  sizing.local_controls.push_back(c);
+  sizing.local_controls.push_back(control_at({8, 0, 40}, 12, 12));
   auto prepared = prepare_surface(sample("cad/tube.msh"), sizing, {}, PipelineLimits{});
   ASSERT_TRUE(prepared.ok()) << prepared.status();
   for (const EdgeDiscretization& d : (*prepared)->boundary.edges) EXPECT_GE(d.node_ids.size(), 9u);  // closed: 8 segments
