@@ -21,6 +21,8 @@ struct LoopNode {
   Vec3 curve_point = Vec3::Zero();  // the output position (EdgeDiscretization::curve_points)
   int edge = -1;         // the edge it was taken from
   std::size_t index = 0; // its index in that edge's discretization
+  // How far the output moves the node off the input.
+  Vec3 moved() const { return curve_point - point; }
 };
 
 // The nodes of each loop of a face in loop order (each use without its last

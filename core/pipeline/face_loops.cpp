@@ -25,7 +25,7 @@ absl::StatusOr<FaceLoops> face_loops(const TopoFace& face, int face_index, const
       indices.push_back(static_cast<int>(out.node_ids.size()));
       out.node_ids.push_back(node.id);
       out.points3.push_back(node.curve_point);
-      out.moved3.push_back(node.curve_point - node.point);
+      out.moved3.push_back(node.moved());
       out.domain.points.push_back(chart.to_2d(node.point));
     }
     if (indices.size() < 3)

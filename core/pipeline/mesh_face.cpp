@@ -65,7 +65,7 @@ std::vector<NodeOrigin> node_origins(const FaceLoops& loops, const ZonedMesh2& z
     const std::size_t first = zoned.mesh.points.size();
     for (std::size_t k = 0; k < coarse->midpoints.size(); ++k)
       origins[first + k] = {coarse->midpoints[k].id, true, coarse->midpoints[k].curve_point,
-                            coarse->midpoints[k].curve_point - coarse->midpoints[k].point};
+                            coarse->midpoints[k].moved()};
   }
   return origins;
 }

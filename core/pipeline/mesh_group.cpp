@@ -129,18 +129,25 @@ FaceResult measure_output_face(const PreparedSurface& prepared, const FaceGroup&
   return result;
 }
 
+// The ids of the group's boundary nodes on seams (cuts) or on real edges.
+absl::flat_hash_set<std::int64_t> edge_node_ids(const PreparedSurface& prepared, const FaceGroup& group, bool seams) {
+  absl::flat_hash_set<std::int64_t> out;
+  for (int f : group.faces)
+    for (const FaceLoop& loop : prepared.topology.faces[f].loops)
+      for (const EdgeUse& use : loop.uses)
+        if (prepared.topology.edges[use.edge].seam == seams) {
+          const auto& ids = prepared.boundary.edges[use.edge].node_ids;
+          out.insert(ids.begin(), ids.end());
+        }
+  return out;
+}
+
 // Per node of the sewn mesh: on a cut (only on seam edges), and free to move
 // (those and their neighbours off the boundary, outside chambers).
 void seam_nodes(const PreparedSurface& prepared, const FaceGroup& group, const FaceMesh& mesh,
                 std::vector<char>& seam, std::vector<char>& movable) {
-  const Topology& topo = prepared.topology;
-  absl::flat_hash_set<std::int64_t> on_seam, on_edge;
-  for (int f : group.faces)
-    for (const FaceLoop& loop : topo.faces[f].loops)
-      for (const EdgeUse& use : loop.uses) {
-        const auto& ids = prepared.boundary.edges[use.edge].node_ids;
-        (topo.edges[use.edge].seam ? on_seam : on_edge).insert(ids.begin(), ids.end());
-      }
+  const absl::flat_hash_set<std::int64_t> on_seam = edge_node_ids(prepared, group, true);
+  const absl::flat_hash_set<std::int64_t> on_edge = edge_node_ids(prepared, group, false);
   seam.assign(mesh.nodes.size(), 0);
   movable.assign(mesh.nodes.size(), 0);
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
@@ -176,14 +183,8 @@ bool lifts_whole(const Topology& topo, const FaceGroup& group) {
 
 void lift_onto_surface(const PreparedSurface& prepared, const FaceGroup& group, const GroupSurface& gs,
                        FaceMesh& mesh) {
-  absl::flat_hash_set<std::int64_t> on_curve;  // nodes of real edges keep their curve points
-  for (int f : group.faces)
-    for (const FaceLoop& loop : prepared.topology.faces[f].loops)
-      for (const EdgeUse& use : loop.uses)
-        if (!prepared.topology.edges[use.edge].seam) {
-          const auto& ids = prepared.boundary.edges[use.edge].node_ids;
-          on_curve.insert(ids.begin(), ids.end());
-        }
+  // Nodes of real edges keep their curve points.
+  const absl::flat_hash_set<std::int64_t> on_curve = edge_node_ids(prepared, group, false);
   const std::vector<Vec3> normals = corner_normals(gs.grid->points(), gs.grid->triangles());
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
     if (on_curve.contains(mesh.node_ids[n])) continue;

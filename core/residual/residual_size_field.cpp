@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "core/geom/predicates.h"
@@ -63,11 +62,12 @@ std::vector<double> initial_sizes(const BackgroundMesh& mesh, const std::vector<
   return h;
 }
 
-// The chart's stretch at every background vertex (null without a chart).
-std::unique_ptr<std::vector<double>> vertex_scales(const BackgroundMesh& mesh, const FaceChart* chart) {
-  if (chart == nullptr) return nullptr;
-  auto scale = std::make_unique<std::vector<double>>(mesh.points.size());
-  for (std::size_t v = 0; v < mesh.points.size(); ++v) (*scale)[v] = std::max(chart->stretch_at(mesh.points[v]), 1e-12);
+// The chart's stretch at every background vertex (empty without a chart).
+std::vector<double> vertex_scales(const BackgroundMesh& mesh, const FaceChart* chart) {
+  std::vector<double> scale;
+  if (chart == nullptr) return scale;
+  scale.reserve(mesh.points.size());
+  for (const Vec2& p : mesh.points) scale.push_back(std::max(chart->stretch_at(p), 1e-12));
   return scale;
 }
 
@@ -76,14 +76,14 @@ std::unique_ptr<std::vector<double>> vertex_scales(const BackgroundMesh& mesh, c
 absl::Status march(const BackgroundMesh& mesh, const std::vector<double>& node_sizes, double sg,
                    const SizeField2* sources, const FaceChart* chart, double g, const CancelToken* cancel,
                    std::vector<double>* sizes, double* cap) {
-  const std::unique_ptr<std::vector<double>> scale = vertex_scales(mesh, chart);
-  *sizes = initial_sizes(mesh, node_sizes, sg, sources, scale.get());
-  BICAMERAL_RETURN_IF_ERROR(march_sizes(mesh, g, sizes, cancel, scale.get()));
+  const std::vector<double> scale = vertex_scales(mesh, chart);
+  const std::vector<double>* surface = scale.empty() ? nullptr : &scale;
+  *sizes = initial_sizes(mesh, node_sizes, sg, sources, surface);
+  BICAMERAL_RETURN_IF_ERROR(march_sizes(mesh, g, sizes, cancel, surface));
   *cap = sg;
-  if (scale != nullptr) {
-    double smallest = INFINITY;
-    for (std::size_t v = 0; v < sizes->size(); ++v) (*sizes)[v] /= (*scale)[v], smallest = std::min(smallest, (*scale)[v]);
-    *cap = sg / smallest;
+  if (surface != nullptr) {
+    for (std::size_t v = 0; v < sizes->size(); ++v) (*sizes)[v] /= scale[v];
+    *cap = sg / *std::min_element(scale.begin(), scale.end());
   }
   return absl::OkStatus();
 }
