@@ -147,6 +147,16 @@ struct EdgeUse {
   }
 };
 
+constexpr double kPi = 3.14159265358979323846;
+// Two triangles of a face whose normals are this close to opposite (1 degree)
+// fold back onto each other.
+const double kCosFoldedFlat = -std::cos(kPi / 180.0);
+
+Vec3 triangle_cross(const Surface& s, int t) {
+  const auto& v = s.triangles[t];
+  return (s.nodes[v[1]] - s.nodes[v[0]]).cross(s.nodes[v[2]] - s.nodes[v[0]]);
+}
+
 absl::Status check_edge_group(const Surface& s, const std::vector<EdgeUse>& e, std::size_t begin, std::size_t end) {
   const EdgeUse& first = e[begin];
   const std::string face = s.face_ids.empty() ? "the surface" : absl::StrCat("face ", first.face);
@@ -161,6 +171,19 @@ absl::Status check_edge_group(const Surface& s, const std::vector<EdgeUse>& e, s
     return absl::InvalidArgumentError(absl::StrCat(tri(first.triangle), " and ", tri(e[begin + 1].triangle),
                                                    " both use edge ", from, "->", to, " in ", face,
                                                    ": inconsistent orientation"));
+  }
+  if (end - begin == 2) {
+    // Folded flat, the two triangles cover the same ground with opposite
+    // normals: no surface does that, and which of them lies under a point
+    // of the mesh becomes a tie.
+    const Vec3 n0 = triangle_cross(s, first.triangle), n1 = triangle_cross(s, e[begin + 1].triangle);
+    const double cos_angle = n0.dot(n1) / (n0.norm() * n1.norm());
+    if (cos_angle < kCosFoldedFlat)
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "%s and %s fold back onto each other across edge (%d, %d) in %s (their normals are %.4g degrees apart): "
+          "the surface overlaps itself there (a node out of place or a flipped triangle?)",
+          tri(first.triangle), tri(e[begin + 1].triangle), first.lo, first.hi, face,
+          std::acos(std::clamp(cos_angle, -1.0, 1.0)) * 180.0 / kPi));
   }
   return absl::OkStatus();
 }

@@ -35,6 +35,8 @@ struct SurfaceLimits {
 //       different faces may meet in threes or more: shell T-junctions);
 //     * an interior edge of a face used in the same direction by both of its
 //       triangles (inconsistent orientation);
+//     * two triangles of a face folded back onto each other across their
+//       edge (normals within 1 degree of opposite: the face overlaps itself);
 //     * two used nodes with exactly the same coordinates.
 // Without face ids the whole surface counts as one face for orientation,
 // but 3+ triangles on an edge are accepted (faces are not known yet).

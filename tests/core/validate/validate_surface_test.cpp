@@ -141,6 +141,25 @@ TEST(ValidateSurface, InconsistentOrientationInsideAFace) {
   expect_error(s, absl::StatusCode::kInvalidArgument, "in the surface: inconsistent orientation");
 }
 
+// The fuzzer's find (a plate with one corner index changed): a triangle folded
+// flat back over its neighbour, consistently oriented but covering the same
+// ground, left the output's reference normal a tie (INTERNAL "inverted").
+TEST(ValidateSurface, TrianglesFoldedBackOntoEachOtherInsideAFace) {
+  Surface s = strip();
+  s.nodes[3] = Vec3(0.5, 0.2, 0);  // triangle 0-4-3 now lies on 0-1-4's ground, facing down
+  expect_error(s, absl::StatusCode::kInvalidArgument,
+               "surface.triangles[0] and surface.triangles[1] fold back onto each other across edge (0, 4) in face "
+               "1 (their normals are 180 degrees apart)");
+  // A knife edge of 2 degrees is a surface: node 3 lifted off the plane by
+  // tan(2 degrees) of its distance from edge 0-4 folds 178 degrees.
+  const double pi = 3.14159265358979323846;
+  s.nodes[3].z() = 0.3 / std::sqrt(2.0) * std::tan(2.0 * pi / 180.0);
+  const Vec3 n0 = (s.nodes[1] - s.nodes[0]).cross(s.nodes[4] - s.nodes[0]).normalized();
+  const Vec3 n1 = (s.nodes[4] - s.nodes[0]).cross(s.nodes[3] - s.nodes[0]).normalized();
+  ASSERT_NEAR(std::acos(n0.dot(n1)) * 180.0 / pi, 178.0, 1e-9);
+  EXPECT_TRUE(validate_surface(s, SurfaceLimits{}).ok()) << validate_surface(s, SurfaceLimits{});
+}
+
 TEST(ValidateSurface, CoincidentUsedNodes) {
   Surface s = strip();
   s.nodes.push_back(Vec3(1, 1, 0));  // same place as node 4
