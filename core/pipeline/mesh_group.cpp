@@ -229,7 +229,7 @@ absl::StatusOr<std::vector<FaceResult>> mesh_group(const PreparedSurface& prepar
   std::vector<char> seam, movable;
   seam_nodes(prepared, group, sewn, seam, movable);
   if (prepared.options.smoothing && std::find(seam.begin(), seam.end(), 1) != seam.end())
-    smooth_seams(sewn, movable, seam, SeamSurface{gs.grid.get(), &gs.normals});
+    BICAMERAL_RETURN_IF_ERROR(smooth_seams(sewn, movable, seam, SeamSurface{gs.grid.get(), &gs.normals}, cancel));
   if (lifts_whole(prepared.topology, group)) lift_onto_surface(prepared, group, gs, sewn);
   const std::vector<int> ids = wanted_ids(prepared, group);
   std::vector<FaceMesh> faces;

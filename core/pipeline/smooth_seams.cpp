@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/mesh/status_macros.h"
 #include "core/quality/quad_metrics.h"
 #include "core/quality/triangle_metrics.h"
 
@@ -90,9 +91,10 @@ class SeamMesh {
     return false;
   }
 
-  void smooth(const std::vector<char>& movable) {
+  absl::Status smooth(const std::vector<char>& movable, const CancelToken* cancel) {
     for (int pass = 0; pass < kSmoothingPasses; ++pass)
       for (std::size_t n = 0; n < mesh_.nodes.size(); ++n) {
+        if (cancel != nullptr && (n & 255) == 0) BICAMERAL_RETURN_IF_ERROR(cancel->check());
         if (!movable[n] || star_[n].empty()) continue;
         const Vec3& p = mesh_.nodes[n];
         Vec3 sum = Vec3::Zero();
@@ -105,17 +107,19 @@ class SeamMesh {
         const Vec3 target = sum / weight;
         if (!try_move(static_cast<int>(n), target)) try_move(static_cast<int>(n), 0.5 * (p + target));
       }
+    return absl::OkStatus();
   }
 
   // One sweep of flips of the triangle pairs across edges at a seam node.
-  void flip(const std::vector<char>& seam) {
+  absl::Status flip(const std::vector<char>& seam, const CancelToken* cancel) {
     std::vector<char> changed(mesh_.element_count(), 0);
     for (std::size_t n = 0; n < mesh_.nodes.size(); ++n) {
+      if (cancel != nullptr && (n & 255) == 0) BICAMERAL_RETURN_IF_ERROR(cancel->check());
       if (!seam[n]) continue;
       const std::vector<int> around = star_[n];
-      for (int t : around)
-        if (flip_across(static_cast<int>(n), t, changed)) rebuild();
+      for (int t : around) flip_across(static_cast<int>(n), t, changed);
     }
+    return absl::OkStatus();
   }
 
  private:
@@ -143,6 +147,14 @@ class SeamMesh {
     if (!(after > before + 1e-9)) return false;
     for (int j = 0; j < 3; ++j) mesh_.elements[3 * t + j] = t1[j], mesh_.elements[3 * other + j] = t2[j];
     changed[t] = changed[other] = 1;
+    // The stars of the four nodes: u keeps t only, v keeps other only, a and
+    // b now have both.
+    const auto drop = [&](int node, int e) {
+      auto& st = star_[node];
+      st.erase(std::remove(st.begin(), st.end(), e), st.end());
+    };
+    drop(u, other), drop(v, t);
+    star_[a].push_back(other), star_[b].push_back(t);
     return true;
   }
 
@@ -153,15 +165,16 @@ class SeamMesh {
 
 }  // namespace
 
-void smooth_seams(FaceMesh& mesh, const std::vector<char>& movable, const std::vector<char>& seam,
-                  const SeamSurface& surface) {
+absl::Status smooth_seams(FaceMesh& mesh, const std::vector<char>& movable, const std::vector<char>& seam,
+                          const SeamSurface& surface, const CancelToken* cancel) {
   if (mesh.zones.size() < mesh.element_count()) mesh.zones.resize(mesh.element_count(), Zone::kResidual);
   SeamMesh m(mesh, surface);
-  m.smooth(movable);
+  BICAMERAL_RETURN_IF_ERROR(m.smooth(movable, cancel));
   if (mesh.element_type == ElementType::kTriangle) {
-    m.flip(seam);
-    m.smooth(movable);
+    BICAMERAL_RETURN_IF_ERROR(m.flip(seam, cancel));
+    BICAMERAL_RETURN_IF_ERROR(m.smooth(movable, cancel));
   }
+  return absl::OkStatus();
 }
 
 }  // namespace bicameral

@@ -12,7 +12,9 @@
 
 #include <vector>
 
+#include "absl/status/status.h"
 #include "core/flatten/triangle_grid3.h"
+#include "core/mesh/cancel.h"
 #include "core/mesh/face_mesh.h"
 
 namespace bicameral {
@@ -26,7 +28,9 @@ struct SeamSurface {
 // @param[in] movable   per node: the node may move (the cut's nodes and their
 //                      neighbours, outside chambers)
 // @param[in] seam      per node: the node lies on the cut (edges at it may flip)
-void smooth_seams(FaceMesh& mesh, const std::vector<char>& movable, const std::vector<char>& seam,
-                  const SeamSurface& surface);
+// @return OK, or the status of `cancel` (may be null), polled every 256 nodes
+//         of each sweep (the mesh is then partly smoothed: the caller drops it).
+absl::Status smooth_seams(FaceMesh& mesh, const std::vector<char>& movable, const std::vector<char>& seam,
+                          const SeamSurface& surface, const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral
