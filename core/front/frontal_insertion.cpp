@@ -44,6 +44,7 @@ class FrontalRefiner {
  private:
   void grow_slots();
   void classify(int t);
+  bool sharp_ear(int t) const;
   bool is_active(int t) const;
   void push(int t);
   void push_if_active(int t);
@@ -56,6 +57,7 @@ class FrontalRefiner {
   std::vector<double>& vsize_;
   const SizeField2& size_;
   const FrontalOptions& opt_;
+  const double ear_angle_rad_ = opt_.ear_angle_deg * 3.14159265358979323846 / 180.0;
   std::vector<std::uint8_t> state_;
   std::vector<double> ratio_;
   std::vector<std::uint32_t> queued_;  // generation + 1 while in the heap
@@ -84,7 +86,19 @@ void FrontalRefiner::classify(int t) {
   double r = circumcenter(a, b, c, &cc) ? (cc - a).norm() : INFINITY;
   const double h = (vsize_[tr.v[0]] + vsize_[tr.v[1]] + vsize_[tr.v[2]]) / 3.0;
   ratio_[t] = r / h;
-  state_[t] = ratio_[t] < opt_.accept_ratio ? kAccepted : kBad;
+  state_[t] = ratio_[t] < opt_.accept_ratio || sharp_ear(t) ? kAccepted : kBad;
+}
+
+// Two constrained edges of t (opposite v[k+1] and v[k+2]) meet at v[k] at
+// less than the ear angle.
+bool FrontalRefiner::sharp_ear(int t) const {
+  for (int k = 0; k < 3; ++k) {
+    if (!tri_.constrained(t, nxt(k)) || !tri_.constrained(t, prv(k))) continue;
+    const Triangulation::Tri& tr = tri_.tri(t);
+    const Vec2 u = tri_.point(tr.v[nxt(k)]) - tri_.point(tr.v[k]), v = tri_.point(tr.v[prv(k)]) - tri_.point(tr.v[k]);
+    if (std::atan2(std::fabs(u.x() * v.y() - u.y() * v.x()), u.dot(v)) < ear_angle_rad_) return true;
+  }
+  return false;
 }
 
 // Bad, with an edge on the boundary or next to an accepted triangle.

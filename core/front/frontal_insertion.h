@@ -28,6 +28,11 @@ struct FrontalOptions {
   // A triangle is accepted when circumradius / local size is below this
   // (an equilateral triangle of the local size has 1/sqrt(3) = 0.577).
   double accept_ratio = 0.75;
+  // A triangle two of whose edges are boundary segments meeting at less than
+  // this is accepted as it is: the tip of a sharp corner (its sides sized by
+  // the boundary, its third edge shorter), where a point inside would only
+  // split the corner's angle. The sharp-corner angle of the geometric sizes.
+  double ear_angle_deg = 30.0;
   // Right-angled: each new point completes a right isosceles triangle in
   // this cross field (its legs the local size) instead of an equilateral
   // one, so that triangle pairs make squares (all-quad faces). Null: the

@@ -91,8 +91,13 @@ void measure_into(const PreparedSurface& prepared, const TopoFace& face, const F
                   const CancelToken* cancel) {
   const SizeField3& target = prepared.target_size_field();
   const std::unique_ptr<NodeSizeField2> geometric = face_geometric_sizes(prepared, face, chart, 1.0);
+  // `face` is one of prepared.topology.faces (both callers).
+  const std::ptrdiff_t index = &face - prepared.topology.faces.data();
+  const std::vector<SharpCorner> corners = prepared.geometric_sizes
+                                               ? face_corners(prepared.geometric_sizes->corners, static_cast<int>(index))
+                                               : std::vector<SharpCorner>{};
   const auto size = [&](const Vec3& p) {
-    const double h = target.size_at(p);
+    const double h = std::min(target.size_at(p), corner_size_at(corners, prepared.surface, p));
     return geometric ? std::min(h, geometric->model_size_at(chart.to_2d(p))) : h;
   };
   result.quality = measure_quality(result.mesh, size, [&](const Vec3& p) { return chart.normal_at(p); }, cancel);

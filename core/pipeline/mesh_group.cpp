@@ -33,21 +33,24 @@ struct GroupSurface {
   std::unique_ptr<TriangleGrid3> grid;
   std::vector<Vec3> normals;  // of each triangle
   std::vector<int> face_ids;  // CAD face id of each triangle
+  std::vector<SharpCorner> corners;  // of the group's faces
 
   int face_at(const Vec3& p) const {
     const int t = grid->nearest(p).triangle;
     return t < 0 ? -1 : face_ids[t];
   }
   // The geometric size (curvature, proximity) at the input point nearest p,
-  // from its triangle's nodes; infinite without geometric sizes.
+  // from its triangle's nodes, and the grading towards the group's sharp
+  // corners; infinite without geometric sizes.
   double geometric_size_at(const PreparedSurface& prepared, const Vec3& p) const {
     if (!prepared.geometric_sizes) return std::numeric_limits<double>::infinity();
     const TriangleGrid3::Hit hit = grid->nearest(p);
     if (hit.triangle < 0) return std::numeric_limits<double>::infinity();
     const auto& tri = prepared.surface.triangles[triangles[hit.triangle]];
     const std::vector<double>& h = prepared.geometric_sizes->node_size;
-    return hit.closest.barycentric.x() * h[tri[0]] + hit.closest.barycentric.y() * h[tri[1]] +
-           hit.closest.barycentric.z() * h[tri[2]];
+    return std::min(hit.closest.barycentric.x() * h[tri[0]] + hit.closest.barycentric.y() * h[tri[1]] +
+                        hit.closest.barycentric.z() * h[tri[2]],
+                    corner_size_at(corners, prepared.surface, p));
   }
 };
 
@@ -59,6 +62,11 @@ GroupSurface group_surface(const PreparedSurface& prepared, const FaceGroup& gro
     out.triangles.insert(out.triangles.end(), t.begin(), t.end());
   }
   std::sort(out.triangles.begin(), out.triangles.end());
+  if (prepared.geometric_sizes)
+    for (int f : group.faces) {
+      const std::vector<SharpCorner> corners = face_corners(prepared.geometric_sizes->corners, f);
+      out.corners.insert(out.corners.end(), corners.begin(), corners.end());
+    }
   std::vector<int> nodes;
   for (int t : out.triangles) nodes.insert(nodes.end(), s.triangles[t].begin(), s.triangles[t].end());
   std::sort(nodes.begin(), nodes.end());

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 
 #include "absl/strings/str_format.h"
@@ -296,8 +298,9 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
     // segments beside it see from their midpoints, facing the far side
     // squarely. Nodes that see a width keep theirs (a long segment's
     // midpoint is nearer a wedge's tip than its far end), and so do corners
-    // under 60 degrees (a wedge's tip, whose width goes to 0: refined there,
-    // its elements would only multiply the corner's thin ones). The sum of
+    // under 60 degrees (a wedge's tip, whose width goes to 0: its sides are
+    // graded towards it by sharp_corners instead, down to the tip's own
+    // element). The sum of
     // two unit inward normals is at least 1 long exactly at corners of 60
     // degrees and more.
     const auto takes_midpoints = [&](int node) { return own.at(node) >= cap && inward.at(node).norm() >= 1.0; };
@@ -349,6 +352,51 @@ absl::Status grade(const Surface& s, double g, std::vector<double>& h, const Can
   return absl::OkStatus();
 }
 
+// The convex corners of each face under kSharpCornerDeg: the face's angle at
+// a loop's vertex is the sum of its triangles' angles there. Vertices on a
+// seam (a cut through a closed face) are no corners.
+std::vector<SharpCorner> sharp_corners(const Surface& s, const Topology& topo, const std::vector<double>& h,
+                                       double ln_beta, double floor) {
+  std::vector<SharpCorner> out;
+  const double limit = kSharpCornerDeg * M_PI / 180.0;
+  for (std::size_t f = 0; f < topo.faces.size(); ++f) {
+    const TopoFace& face = topo.faces[f];
+    std::unordered_map<int, double> angle;  // vertex node -> the face's angle there
+    for (const FaceLoop& loop : face.loops)
+      for (std::size_t i = 0; i < loop.uses.size(); ++i) {
+        const EdgeUse& in = loop.uses[i];
+        const EdgeUse& next = loop.uses[(i + 1) % loop.uses.size()];
+        const TopoEdge& edge = topo.edges[in.edge];
+        if (edge.seam || topo.edges[next.edge].seam) continue;
+        angle.emplace(in.forward ? edge.nodes.back() : edge.nodes.front(), 0.0);
+      }
+    if (angle.empty()) continue;
+    for (int t : face.triangles) {
+      const auto& tri = s.triangles[t];
+      for (int k = 0; k < 3; ++k) {
+        const auto it = angle.find(tri[k]);
+        if (it == angle.end()) continue;
+        const Vec3 u = s.nodes[tri[(k + 1) % 3]] - s.nodes[tri[k]], v = s.nodes[tri[(k + 2) % 3]] - s.nodes[tri[k]];
+        it->second += std::atan2(u.cross(v).norm(), u.dot(v));
+      }
+    }
+    for (const auto& [node, a] : angle) {
+      if (!(a > 0) || a >= limit) continue;
+      SharpCorner c;
+      c.node = node;
+      c.face = static_cast<int>(f);
+      c.angle = a;
+      c.slope = std::min(2 * std::sin(a / 2), ln_beta);
+      c.tip_size = std::max(h[node], floor);
+      out.push_back(c);
+    }
+  }
+  // The maps' order is not the input's: sort, so the output does not depend on it.
+  std::sort(out.begin(), out.end(),
+            [](const SharpCorner& a, const SharpCorner& b) { return std::tie(a.face, a.node) < std::tie(b.face, b.node); });
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<GeometricSizes> geometric_sizes(const Surface& surface, const Topology& topology,
@@ -374,6 +422,21 @@ absl::StatusOr<GeometricSizes> geometric_sizes(const Surface& surface, const Top
     x = std::min(x, sg);
     out.active = out.active || x < sg;
   }
+  out.corners = sharp_corners(surface, topology, h, std::log(options.beta), floor);
+  out.active = out.active || !out.corners.empty();
+  return out;
+}
+
+double corner_size_at(const std::vector<SharpCorner>& corners, const Surface& surface, const Vec3& p) {
+  double h = std::numeric_limits<double>::infinity();
+  for (const SharpCorner& c : corners) h = std::min(h, c.size_at((p - surface.nodes[c.node]).norm()));
+  return h;
+}
+
+std::vector<SharpCorner> face_corners(const std::vector<SharpCorner>& corners, int face) {
+  std::vector<SharpCorner> out;
+  for (const SharpCorner& c : corners)
+    if (c.face == face) out.push_back(c);
   return out;
 }
 

@@ -36,11 +36,39 @@ struct GeometricSizeOptions {
   double feature_angle_deg = 30;
 };
 
+// A convex face corner sharper than kSharpCornerDeg. A wedge is r·2 sin(a/2)
+// wide at r from its tip, so elements fit across it only if its sides are
+// graded towards the tip: the size there is slope·r down to r = tip_size,
+// and the last tip_size is one segment, so that only the tip's own element
+// carries the corner's angle (proximity alone sizes the sides by their width
+// but the tip by its neighbours: one long sliver band and a few thin ones).
+struct SharpCorner {
+  int node = -1;        // the tip, an input node
+  int face = -1;        // index into Topology::faces
+  double angle = 0;     // the face's angle there, radians
+  double slope = 0;     // min(2 sin(angle / 2), ln beta): across the wedge, or the H-shock gradient
+  double tip_size = 0;  // the graded geometric size at the tip, at least the floor
+
+  // The size the corner asks for at distance r from its tip.
+  double size_at(double r) const { return r < tip_size ? tip_size : slope * r; }
+};
+
+inline constexpr double kSharpCornerDeg = 30.0;
+
+// The finest size the corners ask for at p (infinity for none).
+double corner_size_at(const std::vector<SharpCorner>& corners, const Surface& surface, const Vec3& p);
+
+// The corners of one face (an index into Topology::faces).
+std::vector<SharpCorner> face_corners(const std::vector<SharpCorner>& corners, int face);
+
 struct GeometricSizes {
   // #Surface::nodes graded size at every input node (s_g where the geometry
   // asks for nothing finer, and on nodes no triangle uses).
   std::vector<double> node_size;
-  // Some node is finer than s_g.
+  // The sharp corners of the faces (node_size does not follow their sides'
+  // grading: it is linear between input nodes).
+  std::vector<SharpCorner> corners;
+  // Some node is finer than s_g, or some corner is sharp.
   bool active = false;
 };
 

@@ -467,6 +467,49 @@ TEST(MeshSurface, TheBracketsSmallHolesAreMeshedOnTheirCircles) {
   }
 }
 
+// Issue 20 / 21 item 4: the corpus wedge's 12-degree tip. Proximity sized
+// its sides by their width but the tip by its neighbours, so the spacing
+// grew towards the tip: one long sliver band (triangles of 16 and 28
+// degrees at s_g 4, p1 28). Now the sides are graded towards the tip at the
+// width across the wedge, and the tip's own triangle, one of them, is the
+// only element with the corner's angle.
+TEST(MeshSurface, TheWedgesSidesAreGradedTowardsItsSharpTip) {
+  for (const double sg : {2.0, 4.0, 8.0}) {
+    SCOPED_TRACE("s_g " + std::to_string(sg));
+    Meshed m = mesh_sample("cad/acute_wedge.msh", sg);
+    ASSERT_EQ(m.faces.size(), 1u);
+    const FaceMesh& mesh = m.faces[0].mesh;
+    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+    const SharpCorner corner = m.prepared->geometric_sizes->corners.at(0);
+    int at_tip = 0;
+    double worst = 180;
+    for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+      const Vec3 &a = mesh.nodes[mesh.elements[3 * e]], &b = mesh.nodes[mesh.elements[3 * e + 1]],
+                 &c = mesh.nodes[mesh.elements[3 * e + 2]];
+      if (a.norm() < 1e-9 || b.norm() < 1e-9 || c.norm() < 1e-9) {
+        ++at_tip;
+        continue;
+      }
+      if (std::max({a.norm(), b.norm(), c.norm()}) > sg / corner.slope) continue;  // past the grading
+      worst = std::min(worst, testing::min_angle(mesh, e));
+    }
+    EXPECT_EQ(at_tip, 1);
+    EXPECT_GE(worst, 38.0);
+    // The side along y = 0: node spacing against the law slope * r, between
+    // the tip's segment and where the law reaches s_g.
+    std::vector<double> side;
+    for (const Vec3& p : mesh.nodes)
+      if (std::abs(p.y()) < 1e-9 && p.x() < sg / corner.slope) side.push_back(p.x());
+    std::sort(side.begin(), side.end());
+    ASSERT_GE(side.size(), 6u);
+    EXPECT_NEAR(side[1], corner.tip_size, 0.2 * corner.tip_size);
+    for (std::size_t i = 2; i + 1 < side.size(); ++i) {
+      const double spacing = side[i + 1] - side[i], law = corner.slope * 0.5 * (side[i] + side[i + 1]);
+      EXPECT_NEAR(spacing / law, 1.0, 0.2) << "at x = " << side[i];
+    }
+  }
+}
+
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
   ASSERT_TRUE(surface.ok());

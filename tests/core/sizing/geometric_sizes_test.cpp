@@ -126,6 +126,33 @@ TEST(GeometricSizes, TheCorpusStripsGetTheirWidthAlongTheirWholeLength) {
   EXPECT_EQ(checked, 4 * 16);
 }
 
+// The corpus wedge: one corner of 12 degrees at the origin, two of 84, and
+// a hole. Only the tip is sharp; its sides grade at the width across the
+// wedge, 2 sin(6 degrees) = 0.209 per unit (under ln 1.4 = 0.336).
+TEST(GeometricSizes, TheWedgesTipIsItsOnlySharpCorner) {
+  auto s = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/acute_wedge.msh");
+  ASSERT_TRUE(s.ok()) << s.status();
+  const GeometricSizes g = sizes_of(*s, 4, 0);
+  ASSERT_EQ(g.corners.size(), 1u);
+  const SharpCorner& c = g.corners[0];
+  EXPECT_LT(s->nodes[c.node].norm(), 1e-9);
+  EXPECT_NEAR(c.angle * 180 / M_PI, 12.0, 1e-6);
+  EXPECT_NEAR(c.slope, 2 * std::sin(6 * M_PI / 180), 1e-9);
+  EXPECT_DOUBLE_EQ(c.tip_size, g.node_size[c.node]);
+  EXPECT_TRUE(g.active);
+  EXPECT_DOUBLE_EQ(c.size_at(0.5 * c.tip_size), c.tip_size);
+  EXPECT_DOUBLE_EQ(c.size_at(10), 10 * c.slope);
+  // A 25-degree corner grades at the H-shock bound, not across (0.433).
+  Surface fan;
+  fan.nodes = {Vec3(0, 0, 0), Vec3(50, 0, 0), Vec3(50 * std::cos(25 * M_PI / 180), 50 * std::sin(25 * M_PI / 180), 0)};
+  fan.triangles = {{0, 1, 2}};
+  const GeometricSizes f = sizes_of(fan, 4, 0);
+  ASSERT_EQ(f.corners.size(), 1u);
+  EXPECT_NEAR(f.corners[0].slope, std::log(1.4), 1e-12);
+  // Squares have no sharp corner.
+  EXPECT_TRUE(sizes_of(test::square(100), 4).corners.empty());
+}
+
 TEST(GeometricSizes, MinSizeFloorsTheSizes) {
   const GeometricSizes g = sizes_of(test::cylinder(2, 10, 0.2), 10, 16, 1.0);
   EXPECT_NEAR(range(g.node_size).first, 1.0, 1e-12);
