@@ -26,7 +26,9 @@ A meshed request is measured by bicameral_bench_measure --fidelity and is off
 target when an element is inverted or degenerate, faces do not conform, or
 the quality floors are missed: triangles min angle >= min(25 deg, the
 smallest input corner), 1st percentile >= 38 deg; quads only, scaled
-Jacobian min >= 0.3, 1st percentile >= 0.6. Each request runs under
+Jacobian min >= min(0.3, sin of the smallest input corner), 1st percentile
+>= 0.6; the percentiles over the elements with no node at an input corner
+under 45 degrees (cad_common.quality_floor). Each request runs under
 --timeout seconds (a timeout is off target).
 """
 import argparse
@@ -101,8 +103,9 @@ def check_mesh(part, mesh, sg, element, curvature, locals_):
     ok, floor = cc.quality_floor(m, element, d["input"]["smallest_corner_deg"])
     if not ok:
         q = m["scaled_jacobian"] if element == "quad" else m["min_angle"]
-        off.append(("quality " + element, "quality (%s): min %s, p1 %s, %d triangles, %d quads" % (
-            floor, bc.fmt(q and q["min"], ".3f"), bc.fmt(q and q["p1"], ".3f"), m["triangles"], m["quads"])))
+        away = m["scaled_jacobian_off_sharp_corners"] if element == "quad" else m["min_angle_off_sharp_corners"]
+        off.append(("quality " + element, "quality (%s): min %s, p1 away %s, %d triangles, %d quads" % (
+            floor, bc.fmt(q and q["min"], ".3f"), bc.fmt(away and away["p1"], ".3f"), m["triangles"], m["quads"])))
     return off
 
 

@@ -114,9 +114,15 @@ void find_corner_angles(const Surface& s, InputFeatures& f) {
       const double a = angle_deg(s.nodes[s.triangles[t][(k + 1) % 3]] - p, s.nodes[s.triangles[t][(k + 2) % 3]] - p);
       sum[fans.find(3 * t + k)] += a;
     }
+  std::vector<int> sharp;
   for (int c = 0; c < corners; ++c)
-    if (fans.find(c) == c && f.corner[s.triangles[c / 3][c % 3]])
+    if (fans.find(c) == c && f.corner[s.triangles[c / 3][c % 3]]) {
       f.smallest_corner_deg = std::min(f.smallest_corner_deg, sum[c]);
+      if (sum[c] < kSharpCornerDeg) sharp.push_back(s.triangles[c / 3][c % 3]);
+    }
+  std::sort(sharp.begin(), sharp.end());
+  sharp.erase(std::unique(sharp.begin(), sharp.end()), sharp.end());
+  for (int node : sharp) f.sharp_corners.push_back(s.nodes[node]);
 }
 
 }  // namespace

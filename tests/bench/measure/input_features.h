@@ -32,6 +32,8 @@ struct InputEdge {
   bool feature() const { return kind != EdgeKind::kInterior; }
 };
 
+inline constexpr double kSharpCornerDeg = 45.0;
+
 struct InputFeatures {
   double diagonal = 0;  // of the input's bounding box
   std::vector<InputEdge> edges;
@@ -50,6 +52,10 @@ struct InputFeatures {
   // The smallest corner angle of the input: at each corner, the angle sum
   // of each fan of triangles between two feature edges. 180 without corners.
   double smallest_corner_deg = 180;
+  // Corners with a fan under kSharpCornerDeg: an element there carries the
+  // corner's angle whatever the mesher does (issue 21 counts its targets
+  // without them).
+  std::vector<Vec3> sharp_corners;
   std::size_t count(EdgeKind kind) const;
   // Radius of curvature along feature edge e: the smaller of its ends' radii
   // (a corner end contributes nothing; +inf when both are corners).

@@ -79,6 +79,23 @@ TEST(BenchMeasure, MeshEqualToItsInputDeviatesNowhere) {
   EXPECT_EQ(f.far_conforming, 100u);
 }
 
+// A 12-degree tip and an equilateral triangle on its far side: the tip's
+// triangle holds the corner's angle and leaves the percentiles taken away
+// from sharp corners; the square corners of a grid are not sharp.
+TEST(BenchMeasure, ElementsAtASharpCornerAreLeftOutOfTheOffSharpPercentiles) {
+  Surface s;
+  const double a = 12 * kPi / 180;
+  const Vec3 p(10, 0, 0), q(10 * std::cos(a), 10 * std::sin(a), 0);
+  const Vec3 out = Vec3(std::cos(a / 2), std::sin(a / 2), 0);
+  s.nodes = {Vec3(0, 0, 0), p, q, 0.5 * (p + q) + std::sqrt(0.75) * (q - p).norm() * out};
+  s.triangles = {{0, 1, 2}, {1, 3, 2}};
+  const Fidelity f = measure(s, mesh_of(s), 10);
+  EXPECT_NEAR(f.min_angle_deg.min, 12, 1e-9);
+  EXPECT_EQ(f.min_angle_off_sharp.count, 1u);
+  EXPECT_NEAR(f.min_angle_off_sharp.min, 60, 1e-9);
+  EXPECT_EQ(measure(grid_surface(4, 4), mesh_of(grid_surface(4, 4))).min_angle_off_sharp.count, 32u);
+}
+
 TEST(BenchMeasure, OneNodeMovedByDIsDOffTheInput) {
   const Surface s = grid_surface(10, 10);
   MeshFile m = mesh_of(s);

@@ -46,7 +46,14 @@ void measure_quality(const MeshFile& mesh, const TriangleGrid3& input_grid, cons
     out.flipped_entities += flipped[entity];
   }
   out.entities = votes.size();
-  std::vector<double> angles, jacobians;
+  std::vector<double> angles, jacobians, angles_off, jacobians_off;
+  const double tolerance = 1e-9 * f.diagonal;
+  const auto at_sharp_corner = [&](const MeshFile::Element& e) {
+    for (int k = 0; k < e.corners; ++k)
+      for (const Vec3& c : f.sharp_corners)
+        if ((mesh.nodes[e.nodes[k]] - c).norm() <= tolerance) return true;
+    return false;
+  };
   double worst = INFINITY;
   auto note = [&](const MeshFile::Element& e, double quality, bool inverted) {
     if (quality < worst) worst = quality, out.worst_element = centroid(mesh, e);
@@ -65,6 +72,7 @@ void measure_quality(const MeshFile& mesh, const TriangleGrid3& input_grid, cons
       }
       out.inverted += m.inverted;
       angles.push_back(m.min_angle_deg);
+      if (!at_sharp_corner(e)) angles_off.push_back(m.min_angle_deg);
       note(e, m.min_angle_deg, m.inverted);
     } else {
       ++out.quads;
@@ -75,11 +83,14 @@ void measure_quality(const MeshFile& mesh, const TriangleGrid3& input_grid, cons
       }
       out.inverted += m.inverted;
       jacobians.push_back(m.scaled_jacobian);
+      if (!at_sharp_corner(e)) jacobians_off.push_back(m.scaled_jacobian);
       note(e, m.scaled_jacobian, m.inverted);
     }
   }
   out.min_angle_deg = distribution(std::move(angles));
   out.scaled_jacobian = distribution(std::move(jacobians));
+  out.min_angle_off_sharp = distribution(std::move(angles_off));
+  out.scaled_jacobian_off_sharp = distribution(std::move(jacobians_off));
 }
 
 // Edges of one element must end on the input's open boundary: anywhere
@@ -195,6 +206,8 @@ nlohmann::json to_json(const Fidelity& f) {
       {"inverted_element", {f.inverted_element.x(), f.inverted_element.y(), f.inverted_element.z()}},
       {"min_angle", json_of(f.min_angle_deg)},
       {"scaled_jacobian", json_of(f.scaled_jacobian)},
+      {"min_angle_off_sharp_corners", json_of(f.min_angle_off_sharp)},
+      {"scaled_jacobian_off_sharp_corners", json_of(f.scaled_jacobian_off_sharp)},
       {"free_edges", f.free_edges},
       {"nonconforming_edges", f.nonconforming_edges},
       {"nonmanifold_edges", f.nonmanifold_edges},

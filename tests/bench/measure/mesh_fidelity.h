@@ -24,7 +24,8 @@
 //     centroids to the input triangles; input nodes and triangle centroids
 //     to the mesh (a quad as four triangles about its centroid);
 //   * quality: per-triangle smallest angle, per-quad scaled Jacobian
-//     (core/quality's metrics);
+//     (core/quality's metrics), over all elements and over those away from
+//     the input's sharp corners;
 //   * size: share of mesh edges whose length over the reference size
 //     (reference_size.h) at the midpoint lies in [1/sqrt 2, sqrt 2], over
 //     the far field (edges farther from every local control than its reach).
@@ -74,6 +75,9 @@ struct Fidelity {
   std::size_t nodes = 0, elements = 0, triangles = 0, quads = 0, entities = 0;
   std::size_t degenerate = 0, inverted = 0, flipped_entities = 0;
   Distribution min_angle_deg, scaled_jacobian;
+  // The same over the elements with no node at a sharp input corner
+  // (InputFeatures::sharp_corners).
+  Distribution min_angle_off_sharp, scaled_jacobian_off_sharp;
   Vec3 worst_element = Vec3::Zero();     // centroid of the element of the smallest angle or SJ
   Vec3 inverted_element = Vec3::Zero();  // centroid of an inverted element, if any
   std::size_t free_edges = 0, nonconforming_edges = 0, nonmanifold_edges = 0;
