@@ -146,14 +146,15 @@ def fidelity(path, mesh, sg, curvature, locals_=(), beta=None, timeout=600):
 def quality_floor(m, element, smallest_corner):
     """Issue 20's quality floors: (passed, text). An element at a corner of a
     degrees has an angle of at most a there (a quad: a scaled Jacobian of at
-    most sin a), so the minimum floor is the corner's where it is sharper;
+    most sin a, for a up to 90), so the minimum floor is the corner's where it is sharper;
     the 1st percentile is over the elements away from the input's corners
     under 45 degrees (issue 21's count), since in a small mesh a sharp
     corner's own element alone can be 1 % of them."""
     if element == "quad":
         sj = m["scaled_jacobian"]
         off = m.get("scaled_jacobian_off_sharp_corners") or sj
-        floor = min(0.3, math.sin(math.radians(smallest_corner)))
+        # Past 90 degrees a corner takes two quads or more (180: no corner).
+        floor = min(0.3, math.sin(math.radians(min(smallest_corner, 90.0))))
         ok = (m["triangles"] == 0 and sj is not None and sj["min"] >= floor - 1e-9 and off is not None
               and off["p1"] >= 0.6)
         return ok, "quads only, SJ min >= %.3g, p1 away from sharp corners >= 0.6" % floor
