@@ -87,6 +87,41 @@ void extend_sides(LocalChamber& c, const LoopSegment& seg, int p, int loop_size,
   }
 }
 
+// Boundary spacing under this share of the control's law inside its zone
+// means the geometry (a curvature, a narrow face, a sharp corner, a short
+// edge) asked for finer sizes there than the chamber's: layered at its own
+// size, the chamber would meet those nodes with slivers.
+constexpr double kYieldShare = 0.6;
+
+// The zone's boundary, from the source along both sides of the segment, is
+// spaced as the control's law asks (not much finer).
+bool boundary_follows_law(const LoopSegment& seg, const std::vector<LoopNode>& loop, int p, const Vec3& source,
+                          const LocalControl& control, const EdgeSizeLaw& law, ElementType element) {
+  // A layered control spaces its edges by its fronts (LayeredLaw::boundary_spacing).
+  std::optional<LayeredLaw> layered;
+  if (has_layers(control, element)) {
+    auto l = layered_law(control, law, element);
+    if (!l.ok()) return true;  // refused later, where the layers are laid
+    layered = *std::move(l);
+  }
+  const auto spacing = [&](double r) { return layered ? layered->boundary_spacing(r) : law.size_at(r); };
+  const int n = static_cast<int>(seg.nodes.size());
+  for (const int step : {1, -1}) {
+    Vec3 previous = loop[seg.nodes[p]].point;
+    for (int k = 1; k < n; ++k) {
+      const int i = p + step * k;
+      const int pos = seg.whole_loop ? (i % n + n) % n : i;
+      if (pos < 0 || pos >= n) break;
+      const Vec3& q = loop[seg.nodes[pos]].point;
+      const double r = (0.5 * (previous + q) - source).norm();
+      if (r > control.radius) break;
+      if ((q - previous).norm() < kYieldShare * spacing(r)) return false;
+      previous = q;
+    }
+  }
+  return true;
+}
+
 // The chambers of the loop segments, in the face chart at their own size.
 std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segments,
                                            const std::vector<std::vector<LoopNode>>& loops,
@@ -106,6 +141,11 @@ std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segme
     const auto& loop = loops[seg.loop];
     const int p = source_position(seg, loop, source, control.radius);
     if (p < 0) continue;
+    // Where the geometry is finer, the chamber yields: its zone is left to
+    // the residual mesher, which follows the finer of the two.
+    if (!boundary_follows_law(seg, loop, p, source, control, vg.laws[seg.control],
+                              triangles ? ElementType::kTriangle : ElementType::kQuad))
+      continue;
     LocalChamber c = base_chamber(seg, control, source, chart);
     auto point_of = [&](int pos) { return first_point[seg.loop] + seg.nodes[pos]; };
     c.source_point = point_of(p);

@@ -510,6 +510,38 @@ TEST(MeshSurface, TheWedgesSidesAreGradedTowardsItsSharpTip) {
   }
 }
 
+// Random requests (issue 20): a control coarser than the geometry it sits
+// on. At the bracket's slot (a vertex where the arc of radius 4 meets the
+// straight side) s_l 5 with R 20 laid rows of 5 against the arc's nodes at
+// 1.56 (curvature 16): triangles of 5.5 and 8.9 degrees; beside the corpus
+// strip 0.8 wide, an edge point of s_l 4.5 with R 9 made 25-degree ones.
+// Where the zone's boundary is spaced much finer than the control's law
+// the chamber yields, and the residual mesher follows the finer of the two.
+TEST(MeshSurface, AChamberCoarserThanTheGeometryYieldsToIt) {
+  struct Case {
+    std::string part;
+    double sg;
+    LocalControl control;
+  };
+  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
+    LocalControl c;
+    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
+    return c;
+  };
+  for (const Case& c : {Case{"cad/bracket_small_holes.msh", 10, control(SourceKind::kFaceVertex, {59, 44, 0}, 5, 20)},
+                        Case{"cad/narrow_faces.msh", 3, control(SourceKind::kEdgePoint, {71.1, 4.47536, 0}, 4.5, 9)}}) {
+    SCOPED_TRACE(c.part);
+    MeshOptions options;
+    Meshed m = mesh_sample(c.part, c.sg, options, ElementType::kTriangle, {c.control});
+    ASSERT_FALSE(m.faces.empty());
+    for (const FaceResult& f : m.faces) {
+      EXPECT_EQ(f.quality.inverted, 0u);
+      EXPECT_EQ(f.quality.chamber_elements, 0u) << "face " << f.mesh.face_id;
+      EXPECT_GE(f.quality.triangle.min_angle_deg.min, 35.0) << "face " << f.mesh.face_id;
+    }
+  }
+}
+
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
   ASSERT_TRUE(surface.ok());
