@@ -97,7 +97,7 @@ void zone_intervals(const TopoEdge& edge, double length, const SourcePoint& src,
 
 // Soft points of one edge: interval ends inside the edge; two zones that
 // overlap give one soft point at the middle of the overlap; an end inside
-// another zone is dropped.
+// another interval is dropped.
 std::vector<SoftPoint> soft_points_on_edge(int edge, double length, std::vector<ZoneInterval> zones) {
   std::sort(zones.begin(), zones.end(), [](const ZoneInterval& a, const ZoneInterval& b) { return a.lo < b.lo; });
   const double tiny = 1e-12 * length;
@@ -110,16 +110,20 @@ std::vector<SoftPoint> soft_points_on_edge(int edge, double length, std::vector<
       hi_used[i] = lo_used[i + 1] = true;
     }
   }
-  auto inside_other = [&](double s, int control) {
-    for (const ZoneInterval& z : zones)
-      if (z.control != control && s > z.lo + tiny && s < z.hi - tiny) return true;
+  // Inside another interval: of another zone, or of the same zone reached
+  // from the edge's other end (an edge shorter than R whose far vertex is
+  // in the zone too: its interval from that side ends inside the one from
+  // the source's side, which is no end of the zone).
+  auto inside_other = [&](double s, std::size_t i) {
+    for (std::size_t j = 0; j < zones.size(); ++j)
+      if (j != i && s > zones[j].lo + tiny && s < zones[j].hi - tiny) return true;
     return false;
   };
   for (std::size_t i = 0; i < zones.size(); ++i)
     for (int end = 0; end < 2; ++end) {
       const double s = end == 0 ? zones[i].lo : zones[i].hi;
       if ((end == 0 ? lo_used[i] : hi_used[i]) || s <= tiny || s >= length - tiny) continue;
-      if (inside_other(s, zones[i].control)) continue;
+      if (inside_other(s, i)) continue;
       out.push_back({edge, s, {zones[i].control}});
     }
   std::sort(out.begin(), out.end(), [](const SoftPoint& a, const SoftPoint& b) { return a.arc < b.arc; });

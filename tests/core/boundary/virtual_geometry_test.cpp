@@ -153,6 +153,27 @@ TEST(VirtualGeometry, TwoVertexZonesOverlappingOnAShortEdgeGiveOneSoftPointInThe
   EXPECT_EQ(on_bottom, 1);
 }
 
+// Random requests (issue 20): a vertex zone of R 1.5 at the end of the
+// corpus strip 0.8 wide. The strip's end edge lies in the zone from the
+// source, and from its far vertex (0.8 away) the zone reached back 0.7:
+// a soft point 0.1 from the source, and 16-degree triangles there. Soft
+// points lie only where the zone ends: 0.7 down the strip's far side and
+// along the plate's edge beyond it, 1.5 down the near side.
+TEST(VirtualGeometry, AZoneReachingAShortEdgeFromBothEndsEndsNowhereOnIt) {
+  Sample s = load("cad/narrow_faces.msh");
+  SizingRequest sizing = request(3.0, {control(SourceKind::kFaceVertex, {70.3, 30, 0}, 1.5, 1.5)});
+  auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
+  ASSERT_TRUE(vg.ok()) << vg.status();
+  ASSERT_FALSE(vg->soft_points.empty());
+  for (const SoftPoint& sp : vg->soft_points) {
+    const Vec3 p = s.lines[sp.edge].point_at(sp.arc);
+    SCOPED_TRACE(absl::StrFormat("soft point at (%g, %g)", p.x(), p.y()));
+    EXPECT_FALSE(std::abs(p.y() - 30) < 1e-9 && p.x() > 70.3 && p.x() < 71.1);
+    const double along = std::abs(p.y() - 30) < 1e-9 ? std::abs(p.x() - 70.3) : 0.8 * (p.x() > 70.7) + 30 - p.y();
+    EXPECT_NEAR(along, 1.5, 1e-9);
+  }
+}
+
 TEST(VirtualGeometry, EdgePointSourceIsANodeWithSoftPointsOnBothSides) {
   Sample s = load("plate.msh");
   SizingRequest sizing = request(8.0, {control(SourceKind::kEdgePoint, {40, 0.2, 0}, 0.5, 5.0)});
