@@ -283,13 +283,23 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
   vg.edge_controls.resize(ne);
   for (std::size_t e = 0; e < ne; ++e) {
     const double length = lines[e].length();
+    std::vector<double> sources_on_edge;
+    for (const SourcePoint& src : vg.sources)
+      if (src.kind == SourceKind::kEdgePoint && src.edge == static_cast<int>(e)) sources_on_edge.push_back(src.arc);
     for (const SoftPoint& sp : soft_points_on_edge(static_cast<int>(e), length, zones[e])) {
+      // A zone ending just short of a vertex or a source would leave a sliver
+      // of a segment there: under half the law's size at R, the zone ends
+      // at that node instead.
+      double gap = kUnreached;
+      for (int c : sp.controls) gap = std::min(gap, 0.5 * vg.laws[c].chamber_size_at_radius());
+      bool near = sp.arc < gap || sp.arc > length - gap;
+      for (double arc : sources_on_edge) near = near || std::abs(sp.arc - arc) < gap;
+      if (near) continue;
       vg.soft_points.push_back(sp);
       vg.virtual_vertices[e].push_back({static_cast<int>(e), sp.arc, VirtualVertex::Kind::kSoftPoint});
     }
-    for (const SourcePoint& src : vg.sources)
-      if (src.kind == SourceKind::kEdgePoint && src.edge == static_cast<int>(e))
-        vg.virtual_vertices[e].push_back({static_cast<int>(e), src.arc, VirtualVertex::Kind::kSource});
+    for (double arc : sources_on_edge)
+      vg.virtual_vertices[e].push_back({static_cast<int>(e), arc, VirtualVertex::Kind::kSource});
     std::sort(vg.virtual_vertices[e].begin(), vg.virtual_vertices[e].end(),
               [](const VirtualVertex& a, const VirtualVertex& b) { return a.arc < b.arc; });
 

@@ -174,6 +174,26 @@ TEST(VirtualGeometry, AZoneReachingAShortEdgeFromBothEndsEndsNowhereOnIt) {
   }
 }
 
+// Random requests (issue 20): on the box's vertical edge x = 0, y = 40 an
+// edge point at z 1.5316 with R 1.5 ended its zone 0.03 above the corner
+// (0, 40, 0): a segment of 0.03 beside ones of 1.5, triangles of 3 degrees.
+// A zone ending within half the law's size at R of a vertex or a source
+// ends at that node instead: no soft point there.
+TEST(VirtualGeometry, AZoneEndingJustShortOfAVertexEndsAtIt) {
+  Sample s = load("box.msh");
+  SizingRequest sizing = request(1.0, {control(SourceKind::kEdgePoint, {0, 40, 1.5316}, 1.5, 1.5)});
+  auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
+  ASSERT_TRUE(vg.ok()) << vg.status();
+  for (const SoftPoint& sp : vg->soft_points) {
+    const double length = s.lines[sp.edge].length();
+    EXPECT_GE(std::min(sp.arc, length - sp.arc), 0.75) << "soft point at arc " << sp.arc << " of " << length;
+  }
+  for (const auto& on_edge : vg->virtual_vertices)
+    for (const VirtualVertex& v : on_edge)
+      if (v.kind == VirtualVertex::Kind::kSoftPoint)
+        EXPECT_GT((s.lines[v.edge].point_at(v.arc) - Vec3(0, 40, 0)).norm(), 0.75);
+}
+
 TEST(VirtualGeometry, EdgePointSourceIsANodeWithSoftPointsOnBothSides) {
   Sample s = load("plate.msh");
   SizingRequest sizing = request(8.0, {control(SourceKind::kEdgePoint, {40, 0.2, 0}, 0.5, 5.0)});

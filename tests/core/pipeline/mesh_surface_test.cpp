@@ -542,6 +542,26 @@ TEST(MeshSurface, AChamberCoarserThanTheGeometryYieldsToIt) {
   }
 }
 
+// Random requests (issue 20), seed 10 #144: the edge point on plate_hole's
+// hole with s_l 9 and R 9, beside two face points, made a triangle of 1.1
+// degrees where its zone ended just short of the hole's vertex.
+TEST(MeshSurface, AZoneEndingJustShortOfAVertexLeavesNoSliver) {
+  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
+    LocalControl c;
+    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
+    return c;
+  };
+  Meshed m = mesh_sample("plate_hole.msh", 6, {}, ElementType::kTriangle,
+                         {control(SourceKind::kFacePoint, {90.6829, 63.6012, 0}, 3, 6),
+                          control(SourceKind::kEdgePoint, {72.2398, 31.5218, 0}, 9, 9),
+                          control(SourceKind::kFacePoint, {17.7382, 27.1957, 0}, 1.8, 12)});
+  ASSERT_FALSE(m.faces.empty());
+  for (const FaceResult& f : m.faces) {
+    EXPECT_EQ(f.quality.inverted, 0u);
+    EXPECT_GE(f.quality.triangle.min_angle_deg.min, 30.0) << "face " << f.mesh.face_id;
+  }
+}
+
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
   ASSERT_TRUE(surface.ok());
