@@ -70,6 +70,10 @@ void add_geometric_sizes(const Surface& surface, const Topology& topology, const
       if (sizes->size[k] < cap) profile.kinks.push_back(sizes->arc[k]);
     std::function<double(double)> geometric_at = [sizes](double at) { return sizes->at(at); };
     if (!corners.empty()) {
+      // A control finer at the tip shortens the tip's segment to its size:
+      // kept at tip_size, the segment would be that many of the control's.
+      for (SharpCorner& c : corners.at_start) c.tip_size = std::min(c.tip_size, profile.size(0.0));
+      for (SharpCorner& c : corners.at_end) c.tip_size = std::min(c.tip_size, profile.size(length));
       for (const SharpCorner& c : corners.at_start) profile.kinks.push_back(c.tip_size);
       for (const SharpCorner& c : corners.at_end) profile.kinks.push_back(length - c.tip_size);
       // Within a tip's tip_size its own element; beyond it the finer of the

@@ -236,21 +236,6 @@ absl::StatusOr<std::shared_ptr<const PreparedSurface>> prepare_surface(Surface s
   geometric.feature_angle_deg = options.feature_angle_deg;
   BICAMERAL_ASSIGN_OR_RETURN(GeometricSizes geometric_sizes_,
                              geometric_sizes(surface, prepared->topology, geometric, cancel));
-  // A control at or about a sharp corner sizes it itself: its chamber's
-  // layers keep their own spacing.
-  auto& corners = geometric_sizes_.corners;
-  corners.erase(std::remove_if(corners.begin(), corners.end(),
-                               [&](const SharpCorner& c) {
-                                 for (const LocalControl& control : sizing.local_controls)
-                                   if ((surface.nodes[c.node] - control.location).norm() <
-                                       control.radius + control.local_size)
-                                     return true;
-                                 return false;
-                               }),
-                corners.end());
-  geometric_sizes_.active = !corners.empty() || std::any_of(geometric_sizes_.node_size.begin(),
-                                                            geometric_sizes_.node_size.end(),
-                                                            [&](double h) { return h < sizing.global_size; });
   if (geometric_sizes_.active) {
     add_geometric_sizes(surface, prepared->topology, geometric_sizes_, sizing.global_size, vg.profiles);
     prepared->geometric_sizes = std::make_shared<const GeometricSizes>(std::move(geometric_sizes_));

@@ -510,6 +510,40 @@ TEST(MeshSurface, TheWedgesSidesAreGradedTowardsItsSharpTip) {
   }
 }
 
+// Random requests (issue 20), seed 10 #178: a vertex control at the wedge's
+// tip, coarser (s_l 4, R 8 at s_g 8: p1 15.5, the control sized the corner)
+// or finer (s_l 0.3, R 3 at s_g 4: 20 triangles under 38 degrees, rows of
+// 0.3 where the wedge is narrower than 0.3). The finer of the control and
+// the corner's grading spaces the sides, the tip's segment is at most the
+// control's size there, and the chamber yields to the finer boundary.
+TEST(MeshSurface, AControlAtTheWedgesTipKeepsItsSidesGraded) {
+  struct Case {
+    double sg, size, radius;
+  };
+  for (const Case& c : {Case{8, 4, 8}, Case{4, 0.3, 3}}) {
+    SCOPED_TRACE("s_l " + std::to_string(c.size));
+    LocalControl control;
+    control.kind = SourceKind::kFaceVertex, control.location = Vec3::Zero();
+    control.local_size = c.size, control.radius = c.radius;
+    Meshed m = mesh_sample("cad/acute_wedge.msh", c.sg, {}, ElementType::kTriangle, {control});
+    ASSERT_EQ(m.faces.size(), 1u);
+    const FaceMesh& mesh = m.faces[0].mesh;
+    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+    int at_tip = 0;
+    double worst = 180;
+    for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+      const Vec3 &a = mesh.nodes[mesh.elements[3 * e]], &b = mesh.nodes[mesh.elements[3 * e + 1]],
+                 &p = mesh.nodes[mesh.elements[3 * e + 2]];
+      if (a.norm() < 1e-9 || b.norm() < 1e-9 || p.norm() < 1e-9)
+        ++at_tip;
+      else
+        worst = std::min(worst, testing::min_angle(mesh, e));
+    }
+    EXPECT_EQ(at_tip, 1);
+    EXPECT_GE(worst, 35.0);
+  }
+}
+
 // Random requests (issue 20): a control coarser than the geometry it sits
 // on. At the bracket's slot (a vertex where the arc of radius 4 meets the
 // straight side) s_l 5 with R 20 laid rows of 5 against the arc's nodes at
