@@ -300,9 +300,8 @@ absl::Status proximity_sizes(const Surface& s, const Topology& topo, double cap,
     // midpoint is nearer a wedge's tip than its far end), and so do corners
     // under 60 degrees (a wedge's tip, whose width goes to 0: its sides are
     // graded towards it by sharp_corners instead, down to the tip's own
-    // element). The sum of
-    // two unit inward normals is at least 1 long exactly at corners of 60
-    // degrees and more.
+    // element). The sum of two unit inward normals is at least 1 long
+    // exactly at corners of 60 degrees and more.
     const auto takes_midpoints = [&](int node) { return own.at(node) >= cap && inward.at(node).norm() >= 1.0; };
     for (std::size_t i = 0; i < segs.size(); ++i) {
       const BoundarySegment& seg = segs[i];
@@ -355,11 +354,13 @@ absl::Status grade(const Surface& s, double g, std::vector<double>& h, const Can
 // The convex corners of each face under kSharpCornerDeg: the face's angle at
 // a loop's vertex is the sum of its triangles' angles there. Vertices on a
 // seam (a cut through a closed face) are no corners.
-std::vector<SharpCorner> sharp_corners(const Surface& s, const Topology& topo, const std::vector<double>& h,
-                                       double ln_beta, double floor) {
+absl::StatusOr<std::vector<SharpCorner>> sharp_corners(const Surface& s, const Topology& topo,
+                                                       const std::vector<double>& h, double ln_beta, double floor,
+                                                       const CancelToken* cancel) {
   std::vector<SharpCorner> out;
   const double limit = kSharpCornerDeg * M_PI / 180.0;
   for (std::size_t f = 0; f < topo.faces.size(); ++f) {
+    if (cancel) BICAMERAL_RETURN_IF_ERROR(cancel->check());
     const TopoFace& face = topo.faces[f];
     std::unordered_map<int, double> angle;  // vertex node -> the face's angle there
     for (const FaceLoop& loop : face.loops)
@@ -422,7 +423,7 @@ absl::StatusOr<GeometricSizes> geometric_sizes(const Surface& surface, const Top
     x = std::min(x, sg);
     out.active = out.active || x < sg;
   }
-  out.corners = sharp_corners(surface, topology, h, std::log(options.beta), floor);
+  BICAMERAL_ASSIGN_OR_RETURN(out.corners, sharp_corners(surface, topology, h, std::log(options.beta), floor, cancel));
   out.active = out.active || !out.corners.empty();
   return out;
 }
