@@ -435,10 +435,10 @@ double corner_size_at(const std::vector<SharpCorner>& corners, const Surface& su
 }
 
 std::vector<SharpCorner> face_corners(const std::vector<SharpCorner>& corners, int face) {
-  std::vector<SharpCorner> out;
-  for (const SharpCorner& c : corners)
-    if (c.face == face) out.push_back(c);
-  return out;
+  const auto by_face = [](const SharpCorner& c, int f) { return c.face < f; };
+  const auto first = std::lower_bound(corners.begin(), corners.end(), face, by_face);
+  const auto last = std::lower_bound(first, corners.end(), face + 1, by_face);
+  return std::vector<SharpCorner>(first, last);
 }
 
 }  // namespace bicameral

@@ -58,15 +58,16 @@ inline constexpr double kSharpCornerDeg = 30.0;
 // The finest size the corners ask for at p (infinity for none).
 double corner_size_at(const std::vector<SharpCorner>& corners, const Surface& surface, const Vec3& p);
 
-// The corners of one face (an index into Topology::faces).
+// The corners of one face (an index into Topology::faces), from corners
+// sorted by face (GeometricSizes::corners).
 std::vector<SharpCorner> face_corners(const std::vector<SharpCorner>& corners, int face);
 
 struct GeometricSizes {
   // #Surface::nodes graded size at every input node (s_g where the geometry
   // asks for nothing finer, and on nodes no triangle uses).
   std::vector<double> node_size;
-  // The sharp corners of the faces (node_size does not follow their sides'
-  // grading: it is linear between input nodes).
+  // The sharp corners of the faces, by face then node (node_size does not
+  // follow their sides' grading: it is linear between input nodes).
   std::vector<SharpCorner> corners;
   // Some node is finer than s_g, or some corner is sharp.
   bool active = false;
