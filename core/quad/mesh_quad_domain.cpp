@@ -2,6 +2,7 @@
 #include "core/quad/mesh_quad_domain.h"
 
 #include <algorithm>
+#include <array>
 
 #include "absl/strings/str_format.h"
 #include "core/mesh/status_macros.h"
@@ -66,11 +67,22 @@ absl::StatusOr<QuadMesh2> mesh_quad_domain(const ZonedMesh2& tri, int boundary_p
   }
   BICAMERAL_RETURN_IF_ERROR(settle_chamber_split_nodes(q, settle, options.settle_passes, cancel));
   if (options.smoothing) BICAMERAL_RETURN_IF_ERROR(smooth_quads(q, fixed, options.smoothing_passes, cancel));
-  for (std::size_t k = 0; k < q.quads.size(); ++k) {
-    const auto& Q = q.quads[k];
-    if (!(quad_scaled_jacobian2({q.points[Q[0]], q.points[Q[1]], q.points[Q[2]], q.points[Q[3]]}) > 0.0))
-      return absl::InternalError(absl::StrFormat("all-quad split left quad %d inverted", k));
+  const auto inverted = [&](const std::array<int, 4>& Q) {
+    return !(quad_scaled_jacobian2({q.points[Q[0]], q.points[Q[1]], q.points[Q[2]], q.points[Q[3]]}) > 0.0);
+  };
+  if (!options.smoothing) {
+    // The split can leave a quad folded at a sharp or uneven boundary
+    // (the smoothing opens it). Without the final smoothing, only the free
+    // nodes of folded quads move, as far as it takes to open them.
+    std::vector<bool> frozen(q.points.size(), true);
+    bool any = false;
+    for (const auto& Q : q.quads)
+      if (inverted(Q))
+        for (int v : Q) frozen[v] = fixed[v], any = true;
+    if (any) BICAMERAL_RETURN_IF_ERROR(smooth_quads(q, frozen, options.smoothing_passes, cancel));
   }
+  for (std::size_t k = 0; k < q.quads.size(); ++k)
+    if (inverted(q.quads[k])) return absl::InternalError(absl::StrFormat("all-quad split left quad %d inverted", k));
   return q;
 }
 

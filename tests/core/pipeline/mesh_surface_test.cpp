@@ -596,6 +596,29 @@ TEST(MeshSurface, AZoneEndingJustShortOfAVertexLeavesNoSliver) {
   }
 }
 
+// The quad route's split can fold a quad where the smoothing would open it;
+// with smoothing off (options.smoothing false) the corpus wedge at s_g 8
+// was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
+// own nodes are moved now. What is left is NOTES.md's collapsed split node
+// beside a boundary node: refused as thin elements, not a mesher bug.
+TEST(MeshSurface, AQuadFaceWithoutSmoothingIsNeverLeftFolded) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/acute_wedge.msh");
+  ASSERT_TRUE(surface.ok()) << surface.status();
+  SizingRequest sizing;
+  sizing.global_size = 8;
+  sizing.element_type = ElementType::kQuad;
+  sizing.curvature_segments = 0;
+  MeshOptions options;
+  options.smoothing = false;
+  auto prepared = prepare_surface(*surface, sizing, options, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  std::vector<FaceResult> faces;
+  const absl::Status st =
+      mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) { faces.push_back(std::move(f)); });
+  EXPECT_NE(st.code(), absl::StatusCode::kInternal) << st;
+  for (const FaceResult& f : faces) EXPECT_EQ(f.quality.inverted, 0u);
+}
+
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
   ASSERT_TRUE(surface.ok());
