@@ -262,7 +262,8 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
     vg.laws.push_back(std::move(law));
   }
   vg.side_factors = corner_side_factors(surface, topology, sizing, vg.sources);
-  BICAMERAL_ASSIGN_OR_RETURN(const auto layered, layered_laws(sizing, vg.laws));
+  BICAMERAL_ASSIGN_OR_RETURN(vg.layered, layered_laws(sizing, vg.laws));
+  const auto& layered = vg.layered;
   const std::size_t ne = topology.edges.size(), nc = vg.sources.size();
   std::vector<std::vector<ZoneInterval>> zones(ne);
   vg.edge_end_distance.assign(nc, std::vector<std::array<double, 2>>(ne, {kUnreached, kUnreached}));

@@ -12,10 +12,12 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "core/boundary/boundary_discretization.h"
 #include "core/mesh/sizing_request.h"
+#include "core/sizing/chamber_size_field.h"
 #include "core/sizing/edge_size_law.h"
 
 namespace bicameral {
@@ -59,6 +61,13 @@ struct SubEdge {
 struct VirtualGeometry {
   std::vector<SourcePoint> sources;            // one per control, same order
   std::vector<EdgeSizeLaw> laws;               // one per control, same order
+  // One per control: its layered chamber's law (chamber_size_field.h), null
+  // for a control without layers.
+  std::vector<std::shared_ptr<const LayeredLaw>> layered;
+  // layered[control], null past its end (a geometry built by hand).
+  const LayeredLaw* layered_of(int control) const {
+    return control >= 0 && static_cast<std::size_t>(control) < layered.size() ? layered[control].get() : nullptr;
+  }
   // One per control: the spacing of a square-grid corner chamber's sides
   // inside R, in units of its local size (quad_corner.h); 1 elsewhere.
   std::vector<double> side_factors;

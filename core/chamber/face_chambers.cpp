@@ -2,7 +2,6 @@
 #include "core/chamber/face_chambers.h"
 
 #include <cmath>
-#include <optional>
 
 #include "core/sizing/chamber_size_field.h"
 #include "core/sizing/element_sizes.h"
@@ -96,14 +95,8 @@ constexpr double kYieldShare = 0.6;
 // The zone's boundary, from the source along both sides of the segment, is
 // spaced as the control's law asks (not much finer).
 bool boundary_follows_law(const LoopSegment& seg, const std::vector<LoopNode>& loop, int p, const Vec3& source,
-                          const LocalControl& control, const EdgeSizeLaw& law, ElementType element) {
+                          const LocalControl& control, const EdgeSizeLaw& law, const LayeredLaw* layered) {
   // A layered control spaces its edges by its fronts (LayeredLaw::boundary_spacing).
-  std::optional<LayeredLaw> layered;
-  if (has_layers(control, element)) {
-    auto l = layered_law(control, law, element);
-    if (!l.ok()) return true;  // refused later, where the layers are laid
-    layered = *std::move(l);
-  }
   const auto spacing = [&](double r) { return layered ? layered->boundary_spacing(r) : law.size_at(r); };
   const int n = static_cast<int>(seg.nodes.size());
   for (const int step : {1, -1}) {
@@ -143,8 +136,7 @@ std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segme
     if (p < 0) continue;
     // Where the geometry is finer, the chamber yields: its zone is left to
     // the residual mesher, which follows the finer of the two.
-    if (!boundary_follows_law(seg, loop, p, source, control, vg.laws[seg.control],
-                              triangles ? ElementType::kTriangle : ElementType::kQuad))
+    if (!boundary_follows_law(seg, loop, p, source, control, vg.laws[seg.control], vg.layered_of(seg.control)))
       continue;
     LocalChamber c = base_chamber(seg, control, source, chart);
     auto point_of = [&](int pos) { return first_point[seg.loop] + seg.nodes[pos]; };
@@ -217,12 +209,8 @@ void face_point_transition(LocalChamber& c, const SizingRequest& sizing, const V
                            const FaceChart& chart) {
   const LocalControl& control = sizing.local_controls[c.control];
   if (control.transition_layers <= 0) return;
-  const EdgeSizeLaw* law = &vg.laws[c.control];
-  std::optional<LayeredLaw> layered;
-  if (has_layers(control, sizing.element_type)) {
-    auto l = layered_law(control, vg.laws[c.control], sizing.element_type);
-    if (l.ok()) layered = *std::move(l), law = &*layered->beyond;
-  }
+  const LayeredLaw* layered = vg.layered_of(c.control);
+  const EdgeSizeLaw* law = layered ? &*layered->beyond : &vg.laws[c.control];
   const double factor = triangle_size_factor(sizing.element_type);
   const double stretch = chart.stretch_at(c.source);
   const double beta = sizing.beta > 1 ? sizing.beta : 1.4;

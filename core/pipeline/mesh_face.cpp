@@ -87,14 +87,13 @@ std::unique_ptr<NodeSizeField2> face_geometric_sizes(const PreparedSurface& prep
 
 // Quality against the size the face was meshed for (with the geometric
 // sizes underneath), fidelity for a curved face.
-void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result,
+void measure_into(const PreparedSurface& prepared, int face_index, const FaceChart& chart, FaceResult& result,
                   const CancelToken* cancel) {
+  const TopoFace& face = prepared.topology.faces[face_index];
   const SizeField3& target = prepared.target_size_field();
   const std::unique_ptr<NodeSizeField2> geometric = face_geometric_sizes(prepared, face, chart, 1.0);
-  // `face` is one of prepared.topology.faces (both callers).
-  const std::ptrdiff_t index = &face - prepared.topology.faces.data();
   const std::vector<SharpCorner> corners = prepared.geometric_sizes
-                                               ? face_corners(prepared.geometric_sizes->corners, static_cast<int>(index))
+                                               ? face_corners(prepared.geometric_sizes->corners, face_index)
                                                : std::vector<SharpCorner>{};
   const auto size = [&](const Vec3& p) {
     const double h = std::min(target.size_at(p), corner_size_at(corners, prepared.surface, p));
@@ -245,7 +244,7 @@ absl::StatusOr<FaceResult> mesh_face(const PreparedSurface& prepared, int face_i
   BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   FaceResult result;
   result.mesh = std::move(meshed.mesh);
-  measure_into(prepared, prepared.topology.faces[face_index], *meshed.chart, result, cancel);
+  measure_into(prepared, face_index, *meshed.chart, result, cancel);
   BICAMERAL_RETURN_IF_ERROR(poll(cancel));
   BICAMERAL_RETURN_IF_ERROR(check_face_result(prepared, {face_index}, result));
   result.seconds = seconds_since(start);

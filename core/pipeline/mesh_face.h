@@ -51,9 +51,9 @@ struct MeshedFace {
 absl::StatusOr<MeshedFace> mesh_face_only(const PreparedSurface& prepared, int face_index,
                                           const CancelToken* cancel = nullptr);
 
-// The statistics of one topology face's mesh, as mesh_face gives them.
-// Polls `cancel` (may be null): once it fired, the figures are partial.
-void measure_into(const PreparedSurface& prepared, const TopoFace& face, const FaceChart& chart, FaceResult& result,
+// The statistics of topology face `face_index`'s mesh, as mesh_face gives
+// them. Polls `cancel` (may be null): once it fired, the figures are partial.
+void measure_into(const PreparedSurface& prepared, int face_index, const FaceChart& chart, FaceResult& result,
                   const CancelToken* cancel = nullptr);
 
 }  // namespace bicameral

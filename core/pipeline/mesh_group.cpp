@@ -272,7 +272,7 @@ absl::StatusOr<FaceResult> measure_face(const PreparedSurface& prepared, FaceMes
   FaceResult result;
   if (single(group)) {
     result.mesh = std::move(mesh);
-    measure_into(prepared, prepared.topology.faces[group.faces[0]], *charts[0], result);
+    measure_into(prepared, group.faces[0], *charts[0], result);
   } else {
     result = measure_output_face(prepared, group, group_surface(prepared, group), charts, std::move(mesh), nullptr);
   }

@@ -189,9 +189,11 @@ TEST(VirtualGeometry, AZoneEndingJustShortOfAVertexEndsAtIt) {
     EXPECT_GE(std::min(sp.arc, length - sp.arc), 0.75) << "soft point at arc " << sp.arc << " of " << length;
   }
   for (const auto& on_edge : vg->virtual_vertices)
-    for (const VirtualVertex& v : on_edge)
-      if (v.kind == VirtualVertex::Kind::kSoftPoint)
+    for (const VirtualVertex& v : on_edge) {
+      if (v.kind == VirtualVertex::Kind::kSoftPoint) {
         EXPECT_GT((s.lines[v.edge].point_at(v.arc) - Vec3(0, 40, 0)).norm(), 0.75);
+      }
+    }
 }
 
 TEST(VirtualGeometry, EdgePointSourceIsANodeWithSoftPointsOnBothSides) {
