@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <tuple>
@@ -232,6 +233,49 @@ absl::Status check_coincident_nodes(const Surface& s, const CancelToken* cancel)
   return absl::OkStatus();
 }
 
+// A face that lies in one plane (every node within 1e-5 of its extent
+// from the plane of its area-weighted normal, as the planar charts judge)
+// has every triangle facing one way; one facing the other way folds over
+// the face (the fuzzer's triangle spanning the plate, turned over, sharing
+// no edge with it): the same tie of reference normals as a fold.
+absl::Status check_planar_faces_face_one_way(const Surface& s, const CancelToken* cancel) {
+  struct Face {
+    Vec3 normal = Vec3::Zero(), weighted = Vec3::Zero(), lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    double area = 0;
+    std::vector<int> triangles;
+  };
+  std::map<int, Face> faces;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    BICAMERAL_RETURN_IF_ERROR(poll(cancel, t));
+    Face& f = faces[s.face_ids.empty() ? 0 : s.face_ids[t]];
+    const Vec3 n = triangle_cross(s, static_cast<int>(t));
+    const auto& v = s.triangles[t];
+    f.normal += n;
+    f.weighted += n.norm() * (s.nodes[v[0]] + s.nodes[v[1]] + s.nodes[v[2]]) / 3.0;
+    f.area += n.norm();
+    for (int k = 0; k < 3; ++k) f.lo = f.lo.cwiseMin(s.nodes[v[k]]), f.hi = f.hi.cwiseMax(s.nodes[v[k]]);
+    f.triangles.push_back(static_cast<int>(t));
+  }
+  for (const auto& [id, f] : faces) {
+    const double extent = (f.hi - f.lo).norm();
+    const double length = f.normal.norm();
+    if (!(extent > 0) || !(f.area > 0)) continue;
+    const Vec3 centre = f.weighted / f.area;
+    bool planar = length > 1e-12 * f.area;
+    for (std::size_t i = 0; planar && i < f.triangles.size(); ++i)
+      for (int node : s.triangles[f.triangles[i]])
+        planar = planar && std::abs((s.nodes[node] - centre).dot(f.normal)) <= 1e-5 * extent * length;
+    if (!planar) continue;
+    for (int t : f.triangles)
+      if (triangle_cross(s, t).dot(f.normal) <= 0)
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "%s faces against the rest of %s, which lies in one plane: the face folds over itself there (a "
+            "flipped triangle?)",
+            tri(t), s.face_ids.empty() ? std::string("the surface") : absl::StrCat("face ", id)));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::Status validate_surface(const Surface& s, const SurfaceLimits& limits, const CancelToken* cancel) {
@@ -240,7 +284,8 @@ absl::Status validate_surface(const Surface& s, const SurfaceLimits& limits, con
   BICAMERAL_RETURN_IF_ERROR(check_triangles(s, cancel));
   BICAMERAL_RETURN_IF_ERROR(check_duplicates(s, cancel));
   BICAMERAL_RETURN_IF_ERROR(check_edges(s, cancel));
-  return check_coincident_nodes(s, cancel);
+  BICAMERAL_RETURN_IF_ERROR(check_coincident_nodes(s, cancel));
+  return check_planar_faces_face_one_way(s, cancel);
 }
 
 }  // namespace bicameral

@@ -37,7 +37,9 @@ struct SurfaceLimits {
 //       triangles (inconsistent orientation);
 //     * two triangles of a face folded back onto each other across their
 //       edge (normals within 1 degree of opposite: the face overlaps itself);
-//     * two used nodes with exactly the same coordinates.
+//     * two used nodes with exactly the same coordinates;
+//     * a triangle facing against the rest of its face where the face lies
+//       in one plane (nodes within 1e-5 of its extent of the plane).
 // Without face ids the whole surface counts as one face for orientation,
 // but 3+ triangles on an edge are accepted (faces are not known yet).
 // O(n log n) time; polls `cancel` (may be null) and returns its status.

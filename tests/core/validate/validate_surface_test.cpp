@@ -160,6 +160,25 @@ TEST(ValidateSurface, TrianglesFoldedBackOntoEachOtherInsideAFace) {
   EXPECT_TRUE(validate_surface(s, SurfaceLimits{}).ok()) << validate_surface(s, SurfaceLimits{});
 }
 
+// The fuzzer's second find: a plate's triangle re-pointed to span the plate
+// turned over, sharing no edge with the rest (so no fold across an edge):
+// in a face that lies in one plane, every triangle faces one way.
+TEST(ValidateSurface, ATriangleFacingAgainstItsPlanarFaceIsRefused) {
+  Surface s = strip();
+  s.nodes.insert(s.nodes.end(), {Vec3(0.2, 0.5, 0), Vec3(0.4, 0.9, 0), Vec3(0.6, 0.5, 0)});
+  s.triangles.push_back({6, 7, 8});  // clockwise seen from +z, over triangles 0 and 1
+  s.face_ids.push_back(1);
+  expect_error(s, absl::StatusCode::kInvalidArgument,
+               "surface.triangles[4] faces against the rest of face 1, which lies in one plane");
+  // Counter-clockwise it overlaps but faces the same way: not this rule's.
+  s.triangles.back() = {6, 8, 7};
+  EXPECT_TRUE(validate_surface(s, SurfaceLimits{}).ok()) << validate_surface(s, SurfaceLimits{});
+  // Lifted out of the plane (a curved face), the face is not planar: accepted.
+  s.triangles.back() = {6, 7, 8};
+  s.nodes[7].z() = 0.5;
+  EXPECT_TRUE(validate_surface(s, SurfaceLimits{}).ok()) << validate_surface(s, SurfaceLimits{});
+}
+
 TEST(ValidateSurface, CoincidentUsedNodes) {
   Surface s = strip();
   s.nodes.push_back(Vec3(1, 1, 0));  // same place as node 4
