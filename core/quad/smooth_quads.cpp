@@ -52,10 +52,13 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
     int moved = 0;
     std::vector<char> next(n, 0);
     for (int i = 0; i < n; ++i) {
-      if (fixed[i] || neighbours[i].empty() || !active[i]) continue;
-      if (cancel != nullptr && (i & 4095) == 0) {
+      // Every 64 nodes, moved or not: a node's compass search can cost
+      // milliseconds under the fuzzers' instrumentation (a 700-node face ran
+      // 1 s past its deadline between polls that skipped nodes never reached).
+      if (cancel != nullptr && (i & 63) == 0) {
         if (absl::Status s = cancel->check(); !s.ok()) return s;
       }
+      if (fixed[i] || neighbours[i].empty() || !active[i]) continue;
       const Vec2 p = m.points[i];
       Vec2 sum(0.0, 0.0);
       double wsum = 0.0;
