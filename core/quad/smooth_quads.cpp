@@ -52,9 +52,9 @@ absl::Status smooth_quads(QuadMesh2& m, const std::vector<bool>& fixed, int pass
     int moved = 0;
     std::vector<char> next(n, 0);
     for (int i = 0; i < n; ++i) {
-      // Every 64 nodes, moved or not: a node's compass search can cost
-      // milliseconds under the fuzzers' instrumentation (a 700-node face ran
-      // 1 s past its deadline between polls that skipped nodes never reached).
+      // Every 64 nodes, skipped or not: a node's compass search can cost
+      // milliseconds under the fuzzers' instrumentation, and a poll after the
+      // skip below never came round on a 700-node face (1 s past its deadline).
       if (cancel != nullptr && (i & 63) == 0) {
         if (absl::Status s = cancel->check(); !s.ok()) return s;
       }
