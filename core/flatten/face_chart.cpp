@@ -5,13 +5,10 @@
 #include "core/flatten/face_chart.h"
 #include "core/flatten/flattened_chart.h"
 #include "core/flatten/planar_frame.h"
+#include "core/mesh/planar_tolerance.h"
 
 namespace bicameral {
 namespace {
-
-// A face whose nodes lie within this share of its size from its plane is
-// planar: STL input carries float coordinates (relative error ~6e-8).
-constexpr double kPlanarTolerance = 1e-5;
 
 class PlanarChart final : public FaceChart {
  public:
@@ -29,7 +26,7 @@ class PlanarChart final : public FaceChart {
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<FaceChart>> chart_face(const Surface& surface, const TopoFace& face) {
-  auto frame = fit_planar_frame(surface, face.triangles, kPlanarTolerance);
+  auto frame = fit_planar_frame(surface, face.triangles, kPlanarRelativeTolerance);
   if (frame.ok()) return std::unique_ptr<FaceChart>(new PlanarChart(*frame));
   if (frame.status().code() != absl::StatusCode::kFailedPrecondition)
     return absl::Status(frame.status().code(), absl::StrFormat("face %d: %s", face.id, frame.status().message()));

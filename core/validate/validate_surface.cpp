@@ -16,6 +16,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/geom/predicates.h"
+#include "core/mesh/planar_tolerance.h"
 #include "core/mesh/sort_polling.h"
 #include "core/mesh/status_macros.h"
 
@@ -233,8 +234,8 @@ absl::Status check_coincident_nodes(const Surface& s, const CancelToken* cancel)
   return absl::OkStatus();
 }
 
-// A face that lies in one plane (every node within 1e-5 of its extent
-// from the plane of its area-weighted normal, as the planar charts judge)
+// A face that lies in one plane (every node within kPlanarRelativeTolerance
+// of its extent from the plane of its area-weighted normal, as the charts judge)
 // has every triangle facing one way; one facing the other way folds over
 // the face (the fuzzer's triangle spanning the plate, turned over, sharing
 // no edge with it): the same tie of reference normals as a fold.
@@ -264,7 +265,7 @@ absl::Status check_planar_faces_face_one_way(const Surface& s, const CancelToken
     bool planar = length > 1e-12 * f.area;
     for (std::size_t i = 0; planar && i < f.triangles.size(); ++i)
       for (int node : s.triangles[f.triangles[i]])
-        planar = planar && std::abs((s.nodes[node] - centre).dot(f.normal)) <= 1e-5 * extent * length;
+        planar = planar && std::abs((s.nodes[node] - centre).dot(f.normal)) <= kPlanarRelativeTolerance * extent * length;
     if (!planar) continue;
     for (int t : f.triangles)
       if (triangle_cross(s, t).dot(f.normal) <= 0)
