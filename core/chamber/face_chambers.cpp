@@ -58,6 +58,14 @@ void trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec
       side.resize(k);
       return;
     }
+    // The boundary itself turns at side[k - 1] (a corner inside R, as an
+    // edge point's zone wrapping the face's corner): the side ends there.
+    const Vec2 in = points[side[k - 1]] - (k >= 2 ? points[side[k - 2]] : source);
+    const Vec2 out = points[side[k]] - points[side[k - 1]];
+    if (in.dot(out) < limit * in.norm() * out.norm()) {
+      side.resize(k);
+      return;
+    }
   }
 }
 

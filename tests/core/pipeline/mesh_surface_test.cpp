@@ -596,6 +596,30 @@ TEST(MeshSurface, AZoneEndingJustShortOfAVertexLeavesNoSliver) {
   }
 }
 
+// Random requests (issue 20), the largest class left on the paper's plates:
+// an edge point 7.5 from the plate's corner with R 16. The chamber's side
+// ran on past the corner (still within 30 degrees seen from the source), so
+// its rays swung with the top edge and every front past the corner was
+// squeezed into a sheared band: 52 chamber triangles under 30 degrees
+// (worst 23.8). The side ends at the corner now; the lattice is clipped by
+// the top edge and the residual fills the band.
+TEST(MeshSurface, AnEdgePointsZoneWrappingTheFacesCornerKeepsItsLattice) {
+  LocalControl c;
+  c.kind = SourceKind::kEdgePoint, c.location = {100, 92.468, 0}, c.local_size = 1.6, c.radius = 16;
+  Meshed m = mesh_sample("plate.msh", 8, {}, ElementType::kTriangle, {c});
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& mesh = m.faces[0].mesh;
+  int chamber = 0, near_ideal = 0;
+  for (std::size_t e = 0; e < mesh.zones.size(); ++e) {
+    if (mesh.zones[e] != Zone::kChamber) continue;
+    ++chamber;
+    near_ideal += testing::min_angle(mesh, e) >= 50.0;
+  }
+  EXPECT_GT(chamber, 200);  // the half disc clipped by the top edge, about 280
+  EXPECT_GE(near_ideal, 0.95 * chamber);
+  EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 38.0);
+}
+
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
