@@ -48,25 +48,34 @@ int source_position(const LoopSegment& seg, const std::vector<LoopNode>& loop, c
 // would fold. The nodes beyond are left to the residual.
 constexpr double kSideTurnDeg = 30.0;
 
-void trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec2>& points) {
-  if (side.empty()) return;
+// Trims `side` (nearest node first) where it stops being straight; the face
+// interior lies to the left of the side's walk when interior_left (side_b),
+// to its right otherwise (side_a).
+// @return true if the side was cut where the boundary curves away from the
+//         interior (round a hole): the rows along such a side are sheared
+//         before it ends and the gap it leaves widens, so the chamber yields.
+bool trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec2>& points, bool interior_left) {
+  if (side.empty()) return false;
   const Vec2 first = points[side[0]] - source;
   const double limit = std::cos(kSideTurnDeg * M_PI / 180);
   for (std::size_t k = 1; k < side.size(); ++k) {
     const Vec2 d = points[side[k]] - source;
     if (first.dot(d) < limit * first.norm() * d.norm()) {
       side.resize(k);
-      return;
+      const double turn = first.x() * d.y() - first.y() * d.x();  // > 0: d turned left of first
+      return interior_left ? turn < 0 : turn > 0;
     }
     // The boundary itself turns at side[k - 1] (a corner inside R, as an
-    // edge point's zone wrapping the face's corner): the side ends there.
+    // edge point's zone wrapping the face's corner): the side ends there,
+    // and the lattice beyond it is clipped by the boundary.
     const Vec2 in = points[side[k - 1]] - (k >= 2 ? points[side[k - 2]] : source);
     const Vec2 out = points[side[k]] - points[side[k - 1]];
     if (in.dot(out) < limit * in.norm() * out.norm()) {
       side.resize(k);
-      return;
+      return false;
     }
   }
+  return false;
 }
 
 // Transition rows about a boundary source (triangle faces): each side goes
@@ -158,9 +167,9 @@ std::vector<LocalChamber> segment_chambers(const std::vector<LoopSegment>& segme
       for (int i = p + 1; i < n; ++i) c.side_b.push_back(point_of(i));
       for (int i = p - 1; i >= 0; --i) c.side_a.push_back(point_of(i));
     }
-    trim_side(c.side_a, c.source, points);
-    trim_side(c.side_b, c.source, points);
-    if (c.side_a.empty() || c.side_b.empty()) continue;
+    const bool a_curves_away = trim_side(c.side_a, c.source, points, false);
+    const bool b_curves_away = trim_side(c.side_b, c.source, points, true);
+    if (a_curves_away || b_curves_away || c.side_a.empty() || c.side_b.empty()) continue;
     if (!seg.whole_loop && triangles)
       extend_sides(c, seg, p, static_cast<int>(loop.size()), first_point[seg.loop], control.transition_layers, points);
     out.push_back(std::move(c));

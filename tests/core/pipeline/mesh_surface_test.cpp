@@ -620,6 +620,37 @@ TEST(MeshSurface, AnEdgePointsZoneWrappingTheFacesCornerKeepsItsLattice) {
   EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 38.0);
 }
 
+// Random requests (issue 20), the largest class left on the corpus wedge:
+// an edge point on its hole of radius 2 with R 6. The sides follow the hole
+// round until they turn 30 degrees seen from the source; the rows along
+// them were sheared (chamber triangles of 23 and 24 degrees) and left a
+// widening gap to the hole beyond. Where a side is cut because the boundary
+// curves away from the face, the chamber yields and the residual mesher
+// follows the control's law (p1 34.4 -> 41.4).
+TEST(MeshSurface, AnEdgeChamberOnASmallHoleYieldsToTheResidual) {
+  LocalControl c;
+  c.kind = SourceKind::kEdgePoint, c.location = {61.6431, 4.92827, 0}, c.local_size = 0.6, c.radius = 6;
+  Meshed m = mesh_sample("cad/acute_wedge.msh", 6, {}, ElementType::kTriangle, {c});
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& mesh = m.faces[0].mesh;
+  EXPECT_EQ(m.faces[0].quality.chamber_elements, 0u);
+  double worst = 180;
+  int near_hole = 0;
+  for (std::size_t e = 0; e < mesh.zones.size(); ++e) {
+    bool at_tip = false, at_hole = false;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = mesh.nodes[mesh.elements[3 * e + k]];
+      at_tip |= p.head<2>().norm() < 1;
+      at_hole |= (p - c.location).norm() < c.radius;
+    }
+    if (at_tip) continue;  // the wedge's 12-degree tip grades down on its own
+    near_hole += at_hole;
+    worst = std::min(worst, testing::min_angle(mesh, e));
+  }
+  EXPECT_GT(near_hole, 150);  // the control's law is followed
+  EXPECT_GE(worst, 38.0);
+}
+
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
