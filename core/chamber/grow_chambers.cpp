@@ -108,6 +108,13 @@ bool ClusterState::in_zone(int c, int t, const IdTriangle& g) const {
   return in_chamber_zone(chambers[c], (g[0].p + g[1].p + g[2].p) / 3);
 }
 
+bool ClusterState::coarser_than_finer_law(int c, const IdTriangle& g) const {
+  // Graded layers are laid as asked: their rings grow on purpose, and a
+  // ring cut by another's law would leave cells the quad split cannot pair.
+  if (!finer_size || graded_layers(chambers[c].layer_function, chambers[c].end_size)) return false;
+  return finer_size(chambers[c].control, (g[0].p + g[1].p + g[2].p) / 3) < finer_share * size_of(g);
+}
+
 bool ClusterState::own_segment(int c, int a, int b) const { return own_[c].count(pair_key(a, b)) > 0; }
 
 bool ClusterState::clear_of_boundary(int c, const IdTriangle& t, const IdTriangle* partner) const {
@@ -196,7 +203,8 @@ std::vector<Proposal> proposals(const ClusterState& s, const std::vector<std::ve
       if (min_angle_deg(g[0].p, g[1].p, g[2].p) < s.min_angle[c]) continue;  // never a sliver
       const int partner = s.templates[ci].triangles[t].partner;
       const IdTriangle cell = s.triangle(ci, partner >= 0 ? partner : t);
-      if (!s.in_zone(ci, t, g) || !s.clear_of_boundary(ci, g, partner >= 0 ? &cell : nullptr) || !s.clear_of_kept(ci, g))
+      if (!s.in_zone(ci, t, g) || s.coarser_than_finer_law(ci, g) ||
+          !s.clear_of_boundary(ci, g, partner >= 0 ? &cell : nullptr) || !s.clear_of_kept(ci, g))
         continue;
       out.push_back({ci, t, g});
     }
@@ -319,6 +327,8 @@ absl::StatusOr<ChamberMesh> grow_chambers(const PlanarDomain& domain, const std:
   if (chambers.size() != templates.size())
     return absl::InvalidArgumentError("grow_chambers: one template per chamber is needed");
   ClusterState state(domain, chambers, templates, options.clearance_factor);
+  state.finer_size = options.finer_size;
+  state.finer_share = options.finer_share;
   // Template triangles by layer, per chamber.
   std::vector<std::vector<std::vector<int>>> by_layer(chambers.size());
   int last = 0;

@@ -15,6 +15,7 @@
 // bounded by simple loops.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -26,6 +27,14 @@ namespace bicameral {
 
 struct GrowOptions {
   double clearance_factor = 0.6;
+  // Where zones overlap the finer law wins (combined_size.h): the finest
+  // size the other controls ask at a chart point, in the chambers' units
+  // (chart lengths, a quad face's triangles), for the chamber of `control`;
+  // +inf where none asks under s_g. Empty: no other control is looked at.
+  std::function<double(int control, const Vec2& point)> finer_size;
+  // A triangle is kept only where finer_size is at least this share of its
+  // size: coarser, the residual beside it could not grade down to the law.
+  double finer_share = 0.8;
 };
 
 // @param[in] domain     the face's loops in its chart (outer CCW, holes CW)

@@ -51,7 +51,7 @@ void embed_lost_sources(const std::vector<LocalChamber>& chambers, const Chamber
 absl::StatusOr<LaidChambers> lay_chambers(const PlanarDomain& face, const std::vector<LocalChamber>& chambers,
                                           const FaceChart& chart,
                                           const std::vector<std::unique_ptr<FaceChart>>& own_charts,
-                                          const CancelToken* cancel) {
+                                          const CancelToken* cancel, const GrowOptions& grow) {
   std::vector<ChamberTemplate> templates;
   for (std::size_t i = 0; i < chambers.size(); ++i) {
     const LocalChamber& c = chambers[i];
@@ -62,7 +62,7 @@ absl::StatusOr<LaidChambers> lay_chambers(const PlanarDomain& face, const std::v
                           absl::StrFormat("sizing.local_controls[%d]: %s", c.control, t.status().message()));
     templates.push_back(*std::move(t));
   }
-  BICAMERAL_ASSIGN_OR_RETURN(ChamberMesh cm, grow_chambers(face, chambers, templates, GrowOptions{}, cancel));
+  BICAMERAL_ASSIGN_OR_RETURN(ChamberMesh cm, grow_chambers(face, chambers, templates, grow, cancel));
   // Relaxed chambers, unless their fronts no longer bound simple loops (a
   // front node moved across a narrow notch): then the chambers as laid.
   ChamberMesh relaxed = cm;

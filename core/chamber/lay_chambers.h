@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/chamber/grow_chambers.h"
 #include "core/chamber/local_chamber.h"
 #include "core/chamber/residual_domains.h"
 #include "core/flatten/face_chart.h"
@@ -35,12 +36,13 @@ struct LaidChambers {
 // @param[in] chambers    face_chambers() of the face
 // @param[in] chart       the face's chart
 // @param[in] own_charts  chamber_charts() of the face (#chambers, nulls allowed)
+// @param[in] grow        the advance's options (the other controls' finer laws)
 // @return the laid chambers; InvalidArgument/Unimplemented naming the control
 //         (sizing.local_controls[i]) whose template cannot be built; the
 //         errors of grow_chambers and residual_domains; the cancel token's status.
 absl::StatusOr<LaidChambers> lay_chambers(const PlanarDomain& face, const std::vector<LocalChamber>& chambers,
                                           const FaceChart& chart,
                                           const std::vector<std::unique_ptr<FaceChart>>& own_charts,
-                                          const CancelToken* cancel = nullptr);
+                                          const CancelToken* cancel = nullptr, const GrowOptions& grow = {});
 
 }  // namespace bicameral

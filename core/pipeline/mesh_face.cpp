@@ -138,7 +138,14 @@ absl::StatusOr<ZonedMesh2> mesh_chambers_and_residual(const PreparedSurface& pre
   } else {
     BICAMERAL_ASSIGN_OR_RETURN(const auto own,
                                chamber_charts(prepared.surface, face, chart, chambers, boundary.points, cancel));
-    auto l = lay_chambers(boundary, chambers, chart, own, cancel);
+    // The chambers' units: chart lengths, a quad face's triangles.
+    const double factor = triangle_size_factor(prepared.sizing.element_type);
+    GrowOptions grow;
+    if (prepared.sizing.local_controls.size() > 1)
+      grow.finer_size = [&](int control, const Vec2& q) {
+        return factor * prepared.finest_refining_without(chart.to_3d(q), control) / chart.stretch_at(q);
+      };
+    auto l = lay_chambers(boundary, chambers, chart, own, cancel, grow);
     if (!l.ok()) return on_face(face, l.status());
     laid = *std::move(l);
   }

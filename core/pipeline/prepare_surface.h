@@ -61,6 +61,12 @@ struct PreparedSurface {
   const SizeField3& target_size_field() const {
     return chamber_size_field ? static_cast<const SizeField3&>(*chamber_size_field) : *size_field;
   }
+  // The finest size under s_g the controls other than `control` ask at p
+  // in the target's terms (+inf where none does).
+  double finest_refining_without(const Vec3& p, int control) const {
+    return chamber_size_field ? chamber_size_field->finest_refining_without(p, control)
+                              : size_field->finest_refining_without(p, control);
+  }
   // What was changed in the request to mesh it (controls moved onto the
   // topology they were meant for), for the caller.
   std::vector<RequestWarning> warnings;

@@ -99,18 +99,27 @@ absl::StatusOr<std::unique_ptr<ChamberSizeField>> ChamberSizeField::create(const
   return f;
 }
 
+double ChamberSizeField::size_of(std::size_t k, const Vec3& p) const {
+  const double d = (p - sources_[k]).norm();
+  const LayeredLaw* l = layered_of_[k];
+  if (l != nullptr && d <= l->radius()) return l->size_inside(d);
+  return d < reach_[k] ? laws_[k].size_at(d) : global_size_;
+}
+
 double ChamberSizeField::size_at(const Vec3& p) const {
   SizeCombiner combiner(global_size_);
-  for (std::size_t k = 0; k < laws_.size(); ++k) {
-    const double d = (p - sources_[k]).norm();
-    const LayeredLaw* l = layered_of_[k];
-    if (l != nullptr && d <= l->radius()) {
-      combiner.add(l->size_inside(d));
-      continue;
-    }
-    if (d < reach_[k]) combiner.add(laws_[k].size_at(d));
-  }
+  for (std::size_t k = 0; k < laws_.size(); ++k) combiner.add(size_of(k, p));
   return combiner.result();
+}
+
+double ChamberSizeField::finest_refining_without(const Vec3& p, std::size_t control) const {
+  double fine = INFINITY;
+  for (std::size_t k = 0; k < laws_.size(); ++k) {
+    if (k == control) continue;
+    const double h = size_of(k, p);
+    if (h < global_size_) fine = std::min(fine, h);
+  }
+  return fine;
 }
 
 }  // namespace bicameral

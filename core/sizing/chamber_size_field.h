@@ -79,11 +79,14 @@ class ChamberSizeField final : public SizeField3 {
                                                                   const std::vector<Vec3>& sources);
 
   double size_at(const Vec3& p) const override;
+  // As SourceSizeField::finest_refining_without, with the layered laws.
+  double finest_refining_without(const Vec3& p, std::size_t control) const;
   // Beyond this distance from its source, control k's law is s_g.
   double reach(std::size_t k) const { return reach_.at(k); }
 
  private:
   ChamberSizeField() = default;
+  double size_of(std::size_t k, const Vec3& p) const;  // control k's law alone (s_g beyond its reach)
 
   std::vector<EdgeSizeLaw> laws_;  // one per control (layered ones continued from their last spacing)
   std::vector<Vec3> sources_;

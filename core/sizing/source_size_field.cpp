@@ -83,27 +83,40 @@ void SourceSizeField::build_locator() {
   for_each_cell([&](std::size_t c, std::uint32_t k) { cell_items_[fill[c]++] = k; });
 }
 
+template <typename F>
+void SourceSizeField::visit_candidates(const Vec3& p, F&& test) const {
+  for (std::uint32_t k : unbounded_) test(k);
+  if (cell_start_.empty()) return;
+  long long idx[3];
+  for (int a = 0; a < 3; ++a) {
+    const double t = (p[a] - origin_[a]) / cell_;
+    if (!(t >= 0 && t < static_cast<double>(dims_[a]))) return;  // false for NaN
+    idx[a] = std::min(static_cast<long long>(t), dims_[a] - 1);
+  }
+  const std::size_t c = static_cast<std::size_t>((idx[2] * dims_[1] + idx[1]) * dims_[0] + idx[0]);
+  for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) test(cell_items_[i]);
+}
+
 double SourceSizeField::size_at(const Vec3& p) const {
   SizeCombiner combiner(global_size_);
-  auto test = [&](std::uint32_t k) {
+  visit_candidates(p, [&](std::uint32_t k) {
     const double d = (p - sources_[k]).norm();
     if (d < reach_[k]) combiner.add(laws_[k].size_at(d));
-  };
-  for (std::uint32_t k : unbounded_) test(k);
-  if (!cell_start_.empty()) {
-    long long idx[3];
-    bool inside = true;
-    for (int a = 0; a < 3 && inside; ++a) {
-      const double t = (p[a] - origin_[a]) / cell_;
-      inside = t >= 0 && t < static_cast<double>(dims_[a]);  // false for NaN
-      if (inside) idx[a] = std::min(static_cast<long long>(t), dims_[a] - 1);
-    }
-    if (inside) {
-      const std::size_t c = static_cast<std::size_t>((idx[2] * dims_[1] + idx[1]) * dims_[0] + idx[0]);
-      for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) test(cell_items_[i]);
-    }
-  }
+  });
   return combiner.result();
+}
+
+double SourceSizeField::finest_refining_without(const Vec3& p, std::size_t control) const {
+  double fine = INFINITY;
+  visit_candidates(p, [&](std::uint32_t k) {
+    if (k == control) return;
+    const double d = (p - sources_[k]).norm();
+    if (d < reach_[k]) {
+      const double h = laws_[k].size_at(d);
+      if (h < global_size_) fine = std::min(fine, h);
+    }
+  });
+  return fine;
 }
 
 }  // namespace bicameral

@@ -32,8 +32,14 @@ class SourceSizeField final : public SizeField3 {
 
   double size_at(const Vec3& p) const override;
   double global_size() const { return global_size_; }
+  // The finest size under s_g that the controls other than `control` ask
+  // at p (+inf where none does): what a chamber of `control` must not be
+  // coarser than, since the finer law wins where zones overlap.
+  double finest_refining_without(const Vec3& p, std::size_t control) const;
 
  private:
+  template <typename F>
+  void visit_candidates(const Vec3& p, F&& test) const;  // test(k) for every control that may reach p
   void build_locator();
 
   std::vector<EdgeSizeLaw> laws_;

@@ -651,6 +651,41 @@ TEST(MeshSurface, AnEdgeChamberOnASmallHoleYieldsToTheResidual) {
   EXPECT_GE(worst, 38.0);
 }
 
+// Random requests (issue 20), seed 10 #167: a reverse face point (s_l 12,
+// R 24) whose zone overlaps the slowly growing law of an edge point (s_l
+// 2.4, R 16): the finer law wins there (combined_size.h), but the lattice
+// was laid at 12 wherever it fitted, and the residual beside it, at 3 to 6,
+// met its 12-long sides with 18-degree triangles. A chamber triangle is kept
+// only where no other control asks for less than 0.8 of its size.
+TEST(MeshSurface, AChamberIsNotLaidWhereAnotherControlsLawIsFiner) {
+  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
+    LocalControl c;
+    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
+    return c;
+  };
+  MeshOptions options;
+  Meshed m = mesh_sample("plate.msh", 8, options, ElementType::kTriangle,
+                         {control(SourceKind::kFacePoint, {53.8643, 40.0069, 0}, 12, 24),
+                          control(SourceKind::kEdgePoint, {0, 27.4164, 0}, 2.4, 16),
+                          control(SourceKind::kFacePoint, {69.9929, 94.8122, 0}, 12, 12)});
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& mesh = m.faces[0].mesh;
+  int coarse = 0, finer_law_wins = 0;
+  for (std::size_t e = 0; e < mesh.zones.size(); ++e) {
+    if (mesh.zones[e] != Zone::kChamber) continue;
+    const Vec3 &a = mesh.nodes[mesh.elements[3 * e]], &b = mesh.nodes[mesh.elements[3 * e + 1]],
+               &c = mesh.nodes[mesh.elements[3 * e + 2]];
+    const double size = ((a - b).norm() + (b - c).norm() + (c - a).norm()) / 3;
+    if (size < 6) continue;  // the edge point's own chamber
+    ++coarse;
+    finer_law_wins += m.prepared->finest_refining_without((a + b + c) / 3, 0) < 0.8 * size * 0.999;
+  }
+  EXPECT_GT(coarse, 10);  // the reverse lattice is still laid where nothing finer asks
+  // A notch the tidying closes (no new node) may reach a little farther.
+  EXPECT_LE(finer_law_wins, 2);
+  EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 25.0);
+}
+
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
