@@ -232,10 +232,15 @@ std::vector<RequestWarning> snap_controls(const Surface& surface, const Topology
         const EdgePoint edge = nearest_on_edges(topology, edge_lines, c.location, -1);
         if (edge.edge < 0) break;
         const double length = edge_lines[edge.edge].length();
-        if (edge.at.distance <= tol && std::min(edge.at.s, length - edge.at.s) < 1e-3 * c.local_size) {
+        const double to_end = std::min(edge.at.s, length - edge.at.s);
+        if (edge.at.distance <= tol && to_end < 0.5 * c.local_size) {
+          // Closer to an end than half its size, as a face point is to an
+          // edge: the corner and the source would share one element.
           const auto [v, dv] = nearest_vertex(surface, topology, edge.at.point);
-          if (v < 0) break;
-          why = "on a CAD vertex, not inside an edge";
+          if (v < 0 || dv >= 0.5 * c.local_size) break;
+          why = to_end < 1e-3 * c.local_size
+                    ? std::string("on a CAD vertex, not inside an edge")
+                    : absl::StrFormat("%g from a CAD vertex along its edge, closer than half its local_size", to_end);
           c.kind = SourceKind::kFaceVertex;
           c.location = surface.nodes[topology.vertices[v].node];
         } else if (edge.at.distance > tol) {

@@ -686,6 +686,35 @@ TEST(MeshSurface, AChamberIsNotLaidWhereAnotherControlsLawIsFiner) {
   EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 25.0);
 }
 
+// Random requests (issue 20), seed 13 #4: an edge point 2.7 from the
+// plate's corner with s_l 9 made the corner's triangle out of a 2.7 edge
+// and a 6.3 one (23.5 degrees). Closer to a CAD vertex than half its local
+// size, as a face point is to an edge, it is that vertex, with a warning.
+TEST(MeshSurface, AnEdgePointCloserToAVertexThanHalfItsSizeIsThatVertex) {
+  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
+  ASSERT_TRUE(surface.ok()) << surface.status();
+  SizingRequest sizing;
+  sizing.global_size = 6;
+  sizing.curvature_segments = 0;
+  LocalControl c;
+  c.kind = SourceKind::kEdgePoint, c.location = {2.72711, 100, 0}, c.local_size = 9, c.radius = 9;
+  LocalControl fine = c;  // the same place with a size it is more than half of away: kept inside the edge
+  fine.location = {2.72711, 0, 0}, fine.local_size = 5, fine.radius = 5;
+  sizing.local_controls = {c, fine};
+  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+  ASSERT_TRUE(prepared.ok()) << prepared.status();
+  ASSERT_EQ((*prepared)->warnings.size(), 1u);
+  EXPECT_EQ((*prepared)->warnings[0].field, "sizing.local_controls[0]");
+  EXPECT_NE((*prepared)->warnings[0].message.find("meshed as a vertex control at (0, 100, 0)"), std::string::npos)
+      << (*prepared)->warnings[0].message;
+  EXPECT_EQ((*prepared)->virtual_geometry.sources[0].kind, SourceKind::kFaceVertex);
+  EXPECT_EQ((*prepared)->virtual_geometry.sources[1].kind, SourceKind::kEdgePoint);
+  std::vector<FaceResult> faces;
+  ASSERT_TRUE(mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) { faces.push_back(std::move(f)); }).ok());
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_GE(faces[0].quality.triangle.min_angle_deg.min, 25.0);
+}
+
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
