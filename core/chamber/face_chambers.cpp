@@ -47,32 +47,50 @@ int source_position(const LoopSegment& seg, const std::vector<LoopNode>& loop, c
 // are laid on rays from the source, and past a corner of the boundary they
 // would fold. The nodes beyond are left to the residual.
 constexpr double kSideTurnDeg = 30.0;
+// A side along an arc that turns away from the interior by more than this
+// within R (a slot's end: 73 degrees in 6) shears the rows beside it even
+// while each node and the view from the source stay under kSideTurn.
+constexpr double kSideAwayDeg = 45.0;
 
 // Trims `side` (nearest node first) where it stops being straight; the face
 // interior lies to the left of the side's walk when interior_left (side_b),
 // to its right otherwise (side_a).
-// @return true if the side was cut where the boundary curves away from the
-//         interior (round a hole): the rows along such a side are sheared
-//         before it ends and the gap it leaves widens, so the chamber yields.
+// @return true if the side was cut where the boundary curves or turns away
+//         from the interior (round a hole or a slot's end): the rows along
+//         such a side are sheared before it ends and the gap it leaves
+//         widens from nothing, so the chamber yields.
 bool trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec2>& points, bool interior_left) {
   if (side.empty()) return false;
   const Vec2 first = points[side[0]] - source;
   const double limit = std::cos(kSideTurnDeg * M_PI / 180);
+  // Turns to the left (> 0) seen along the walk, signed so that > 0 is away from the interior.
+  const auto away_of = [&](const Vec2& u, const Vec2& v) {
+    const double left = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+    return interior_left ? -left : left;
+  };
+  double away = 0;  // the boundary's turn away from the interior so far, radians
   for (std::size_t k = 1; k < side.size(); ++k) {
+    // The boundary's turn at side[k - 1].
+    const Vec2 in = points[side[k - 1]] - (k >= 2 ? points[side[k - 2]] : source);
+    const Vec2 out = points[side[k]] - points[side[k - 1]];
+    const double turn = away_of(in, out);
+    away += turn;
+    if (away > kSideAwayDeg * M_PI / 180) {
+      side.resize(k);
+      return true;
+    }
     const Vec2 d = points[side[k]] - source;
     if (first.dot(d) < limit * first.norm() * d.norm()) {
       side.resize(k);
-      const double turn = first.x() * d.y() - first.y() * d.x();  // > 0: d turned left of first
-      return interior_left ? turn < 0 : turn > 0;
+      return away_of(first, d) > 0;
     }
-    // The boundary itself turns at side[k - 1] (a corner inside R, as an
-    // edge point's zone wrapping the face's corner): the side ends there,
-    // and the lattice beyond it is clipped by the boundary.
-    const Vec2 in = points[side[k - 1]] - (k >= 2 ? points[side[k - 2]] : source);
-    const Vec2 out = points[side[k]] - points[side[k - 1]];
+    // A corner inside R (an edge point's zone wrapping the face's corner):
+    // the side ends there, and the lattice beyond it is clipped by the
+    // boundary. A corner turning away from the interior would leave a thin
+    // wedge between the lattice and the boundary instead: the chamber yields.
     if (in.dot(out) < limit * in.norm() * out.norm()) {
       side.resize(k);
-      return false;
+      return turn > 0;
     }
   }
   return false;

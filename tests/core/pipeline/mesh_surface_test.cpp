@@ -715,6 +715,41 @@ TEST(MeshSurface, AnEdgePointCloserToAVertexThanHalfItsSizeIsThatVertex) {
   EXPECT_GE(faces[0].quality.triangle.min_angle_deg.min, 25.0);
 }
 
+// Random requests (issue 20), seed 13 #26: an edge point on the bracket's
+// slot 3.3 before the slot's rounded end (radius 4, three chords without
+// curvature sizing) with R 10. Its side ran round the end, which turns 73
+// degrees away from the face while every chord turned under 30 and the
+// view from the source stayed under 30: the rows beside it were sheared and
+// the residual put a node 0.35 from an arc node (8.8 degrees). A side whose
+// boundary turns away from the face by more than 45 degrees makes the
+// chamber yield; plate_hole's hole of radius 15 (19 degrees within R 5)
+// keeps its chamber.
+TEST(MeshSurface, AnEdgeChamberRunningRoundASlotsEndYields) {
+  const auto edge_point = [](Vec3 at, double size, double radius) {
+    LocalControl c;
+    c.kind = SourceKind::kEdgePoint, c.location = at, c.local_size = size, c.radius = radius;
+    return c;
+  };
+  {
+    auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/bracket_small_holes.msh");
+    ASSERT_TRUE(surface.ok()) << surface.status();
+    SizingRequest sizing;
+    sizing.global_size = 10;
+    sizing.curvature_segments = 0;
+    sizing.local_controls = {edge_point({71.7198, 44, 0}, 2, 10)};
+    auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
+    ASSERT_TRUE(prepared.ok()) << prepared.status();
+    std::vector<FaceResult> faces;
+    ASSERT_TRUE(mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) { faces.push_back(std::move(f)); }).ok());
+    ASSERT_EQ(faces.size(), 1u);
+    EXPECT_EQ(faces[0].quality.chamber_elements, 0u);
+    EXPECT_GE(faces[0].quality.triangle.min_angle_deg.min, 30.0);
+  }
+  Meshed hole = mesh_sample("plate_hole.msh", 6, {}, ElementType::kTriangle, {edge_point({60, 55, 0}, 0.5, 5)});
+  ASSERT_EQ(hole.faces.size(), 1u);
+  EXPECT_GT(hole.faces[0].quality.chamber_elements, 300u);
+}
+
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
