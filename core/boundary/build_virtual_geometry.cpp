@@ -287,15 +287,31 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
     std::vector<double> sources_on_edge;
     for (const SourcePoint& src : vg.sources)
       if (src.kind == SourceKind::kEdgePoint && src.edge == static_cast<int>(e)) sources_on_edge.push_back(src.arc);
-    for (const SoftPoint& sp : soft_points_on_edge(static_cast<int>(e), length, zones[e])) {
-      // A zone ending just short of a vertex or a source would leave a sliver
-      // of a segment there: under half the law's size at R, the zone ends
-      // at that node instead.
+    // A zone ending just short of a vertex, a source or another zone's end
+    // would leave a sliver of a segment there: under half the law's size at
+    // R, the zone ends at that node instead (two zones' ends 0.04 apart on
+    // the corpus strip made 8-degree triangles: they meet at one point).
+    const auto gap_of = [&](const SoftPoint& sp) {
       double gap = kUnreached;
       for (int c : sp.controls) gap = std::min(gap, 0.5 * vg.laws[c].chamber_size_at_radius());
+      return gap;
+    };
+    std::vector<SoftPoint> kept;
+    for (const SoftPoint& sp : soft_points_on_edge(static_cast<int>(e), length, zones[e])) {
+      const double gap = gap_of(sp);
       bool near = sp.arc < gap || sp.arc > length - gap;
       for (double arc : sources_on_edge) near = near || std::abs(sp.arc - arc) < gap;
       if (near) continue;
+      if (!kept.empty() && sp.arc - kept.back().arc < std::min(gap, gap_of(kept.back()))) {
+        SoftPoint& last = kept.back();
+        last.arc = 0.5 * (last.arc + sp.arc);
+        for (int c : sp.controls)
+          if (std::find(last.controls.begin(), last.controls.end(), c) == last.controls.end()) last.controls.push_back(c);
+        continue;
+      }
+      kept.push_back(sp);
+    }
+    for (const SoftPoint& sp : kept) {
       vg.soft_points.push_back(sp);
       vg.virtual_vertices[e].push_back({static_cast<int>(e), sp.arc, VirtualVertex::Kind::kSoftPoint});
     }

@@ -196,6 +196,27 @@ TEST(VirtualGeometry, AZoneEndingJustShortOfAVertexEndsAtIt) {
     }
 }
 
+// Random requests (issue 20), seed 14 #98: a vertex control's zone ended
+// 0.04 before an edge point's zone began on the corpus strip's edge; the
+// two soft points made 8-degree triangles. Zone ends of two controls closer
+// than half the finer law's size at R are one soft point of both.
+TEST(VirtualGeometry, TwoZonesEndingCloseTogetherShareOneSoftPoint) {
+  Sample s = load("plate.msh");
+  SizingRequest sizing = request(8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 4, 10),
+                                       control(SourceKind::kEdgePoint, {26.04, 0, 0}, 0.8, 16)});
+  auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
+  ASSERT_TRUE(vg.ok()) << vg.status();
+  int between = 0;
+  for (const SoftPoint& sp : vg->soft_points) {
+    const Vec3 p = s.lines[sp.edge].point_at(sp.arc);
+    if (std::abs(p.y()) > 1e-9 || p.x() < 5 || p.x() > 15) continue;
+    ++between;
+    EXPECT_NEAR(p.x(), 10.02, 1e-9);
+    EXPECT_EQ(sp.controls.size(), 2u);
+  }
+  EXPECT_EQ(between, 1);
+}
+
 TEST(VirtualGeometry, EdgePointSourceIsANodeWithSoftPointsOnBothSides) {
   Sample s = load("plate.msh");
   SizingRequest sizing = request(8.0, {control(SourceKind::kEdgePoint, {40, 0.2, 0}, 0.5, 5.0)});
