@@ -130,7 +130,7 @@ absl::StatusOr<ZonedMesh2> mesh_chambers_and_residual(const PreparedSurface& pre
                                                       const FaceChart& chart, const FaceLoops& loops,
                                                       const std::vector<LocalChamber>& chambers,
                                                       const ResidualSizing& residual, const FrontOptions& front,
-                                                      const CancelToken* cancel) {
+                                                      const GrowOptions& grow, const CancelToken* cancel) {
   const PlanarDomain boundary = loops.boundary();
   LaidChambers laid;
   if (chambers.empty()) {
@@ -138,13 +138,6 @@ absl::StatusOr<ZonedMesh2> mesh_chambers_and_residual(const PreparedSurface& pre
   } else {
     BICAMERAL_ASSIGN_OR_RETURN(const auto own,
                                chamber_charts(prepared.surface, face, chart, chambers, boundary.points, cancel));
-    // The chambers' units: chart lengths, a quad face's triangles.
-    const double factor = triangle_size_factor(prepared.sizing.element_type);
-    GrowOptions grow;
-    if (prepared.sizing.local_controls.size() > 1)
-      grow.finer_size = [&](int control, const Vec2& q) {
-        return factor * prepared.finest_refining_without(chart.to_3d(q), control) / chart.stretch_at(q);
-      };
     auto l = lay_chambers(boundary, chambers, chart, own, cancel, grow);
     if (!l.ok()) return on_face(face, l.status());
     laid = *std::move(l);
@@ -194,8 +187,22 @@ absl::StatusOr<MeshedFace> mesh_face_only(const PreparedSurface& prepared, int f
   FrontOptions front;
   front.smoothing_passes = prepared.options.smoothing ? kFrontSmoothingPasses : 0;
   if (quads) front = right_angled_front(front);
+  // Finer wins where zones overlap, and where the geometry asks for less
+  // (a small hole's curvature): no chamber triangle is laid much coarser
+  // than the other controls' laws or the geometric sizes (chamber units:
+  // chart lengths, a quad face's triangles).
+  GrowOptions grow;
+  if (sizing.local_controls.size() > 1 || geometric)
+    grow.finer_size = [&](int control, const Vec2& q) {
+      double h = prepared.finest_refining_without(chart->to_3d(q), control);
+      if (geometric) {
+        const double g = geometric->model_size_at(q);
+        if (g < sizing.global_size) h = std::min(h, g);
+      }
+      return triangle_size_factor(sizing.element_type) * h / chart->stretch_at(q);
+    };
   const MeshPart mesh_part = [&](const FaceLoops& part, const std::vector<LocalChamber>& part_chambers) {
-    return mesh_chambers_and_residual(prepared, face, *chart, part, part_chambers, residual, front, cancel);
+    return mesh_chambers_and_residual(prepared, face, *chart, part, part_chambers, residual, front, grow, cancel);
   };
   const MeshDomains mesh_domains = [&](const std::vector<ResidualDomain>& domains, ZonedMesh2& out) {
     return mesh_residual(domains, residual, front, cancel, out);

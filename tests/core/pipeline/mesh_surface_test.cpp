@@ -750,6 +750,26 @@ TEST(MeshSurface, AnEdgeChamberRunningRoundASlotsEndYields) {
   EXPECT_GT(hole.faces[0].quality.chamber_elements, 300u);
 }
 
+// Random requests (issue 20), seed 10 #147: a face point of s_l 3 with R 10
+// beside the bracket's hole of radius 1.5, whose curvature sizing (0.59 on
+// the hole, graded at beta) is finer than 3 over much of the zone. The
+// lattice was laid there at 3 and met the graded residual with 22.7-degree
+// triangles. Chamber triangles are kept only where the geometric sizes are
+// at least 0.8 of theirs too.
+TEST(MeshSurface, AFacePointsLatticeIsNotLaidWhereTheGeometryIsFiner) {
+  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
+    LocalControl c;
+    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
+    return c;
+  };
+  Meshed m = mesh_sample("cad/bracket_small_holes.msh", 10, {}, ElementType::kTriangle,
+                         {control(SourceKind::kEdgePoint, {100, 38.1295, 0}, 3, 10),
+                          control(SourceKind::kFacePoint, {26.3684, 5.85406, 0}, 3, 10)});
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_GT(m.faces[0].quality.chamber_elements, 50u);
+  EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 30.0);
+}
+
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
