@@ -19,6 +19,11 @@ inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
 inline int prv(int i) { return i == 0 ? 2 : i - 1; }
 
 constexpr double kSqrt3Half = 0.86602540378443864676;
+// No new point lower over a boundary segment than this share of its length
+// (its triangle there would have angles under about 11 degrees at the
+// segment's ends): a quad face's coarse front put one 0.11 over a segment
+// 14.8 long (a 0.8-degree triangle, quads of 1 degree after the split).
+constexpr double kMinHeightOverSegments = 0.1;
 
 // Triangles created or removed between two cancel polls, at most (plus one
 // step's worth).
@@ -208,7 +213,9 @@ absl::Status FrontalRefiner::step(const HeapEntry& e) {
   if (!(h > 0.0) || !std::isfinite(h))
     return absl::InvalidArgumentError(absl::StrCat("the size field returned ", h, " at (", p.x(), ", ", p.y(), ")"));
   const int v = tri_.add_vertex(p);
-  const bool inserted = tri_.insert_vertex(v, loc.tri);
+  // A point that would make a sliver on a boundary segment (the segment
+  // stays) is not inserted: the triangle is accepted as it is.
+  const bool inserted = tri_.insert_vertex(v, loc.tri, 0.0, kMinHeightOverSegments);
   work_ += tri_.cavity().size();  // also filled when the insertion is refused
   if (!inserted) {
     tri_.pop_vertex();

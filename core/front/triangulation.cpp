@@ -198,7 +198,7 @@ double Triangulation::min_angle_sine(const Vec2& a, const Vec2& b, const Vec2& c
   return p > 0.0 ? area2 / std::sqrt(p) : 0.0;
 }
 
-bool Triangulation::insert_vertex(int v, int containing, double min_sin) {
+bool Triangulation::insert_vertex(int v, int containing, double min_sin, double min_height_constrained) {
   const Vec2 p = points_[v];
   const std::uint32_t ep = next_epoch();
   const std::uint32_t in_mark = 2 * ep, out_mark = 2 * ep + 1;
@@ -242,6 +242,16 @@ bool Triangulation::insert_vertex(int v, int containing, double min_sin) {
   if (min_sin > 0.0) {
     for (const CavityEdge& e : boundary_)
       if (min_angle_sine(points_[e.a], points_[e.b], p) < min_sin) return false;
+  }
+  if (min_height_constrained > 0.0) {
+    for (const CavityEdge& e : boundary_) {
+      if (!e.cons) continue;
+      const Vec2 ab = points_[e.b] - points_[e.a], ap = p - points_[e.a];
+      const double len2 = ab.squaredNorm(), u = ap.dot(ab);
+      // Over the segment (not beyond its ends) and flatter than asked.
+      const double cross = ab.x() * ap.y() - ab.y() * ap.x();
+      if (u > 0 && u < len2 && cross < min_height_constrained * len2) return false;
+    }
   }
   // No vertex may be swallowed by the cavity (it would leave the mesh).
   for (int t : cavity_) {

@@ -83,8 +83,12 @@ class Triangulation {
   // point (the point lies on a constrained edge or on a vertex).
   // On success created() lists the new triangles.
   // With min_sin > 0 the insertion is also refused if a new triangle would
-  // have a smallest angle whose sine is below min_sin.
-  bool insert_vertex(int v, int containing, double min_sin = 0.0);
+  // have a smallest angle whose sine is below min_sin. With
+  // min_height_constrained > 0 it is refused if the point stands over a
+  // constrained cavity edge (projecting inside it) lower than that share of
+  // the edge's length: the sliver it would make there could never be
+  // flipped away.
+  bool insert_vertex(int v, int containing, double min_sin = 0.0, double min_height_constrained = 0.0);
   const std::vector<int>& created() const { return created_; }
   const std::vector<int>& cavity() const { return cavity_; }  // slots freed by the last insertion
 

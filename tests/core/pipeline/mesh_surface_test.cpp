@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/io/read_surface.h"
+#include "core/quality/quad_metrics.h"
 #include "tests/core/chamber/chamber_test_support.h"
 
 namespace bicameral {
@@ -773,8 +774,10 @@ TEST(MeshSurface, AFacePointsLatticeIsNotLaidWhereTheGeometryIsFiner) {
 // The quad route's split can fold a quad where the smoothing would open it;
 // with smoothing off (options.smoothing false) the corpus wedge at s_g 8
 // was INTERNAL ("all-quad split left quad 79 inverted"). The folded quads'
-// own nodes are moved now. What is left is NOTES.md's collapsed split node
-// beside a boundary node: refused as thin elements, not a mesher bug.
+// own nodes are moved now. Then the split's node 0.005 from a boundary node
+// (random requests: quads of SJ 0.34 with smoothing, refused as thin
+// without) came from the coarse front: a point 0.11 over a boundary segment
+// 14.8 long, a 0.8-degree triangle; such points are not inserted now.
 TEST(MeshSurface, AQuadFaceWithoutSmoothingIsNeverLeftFolded) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/acute_wedge.msh");
   ASSERT_TRUE(surface.ok()) << surface.status();
@@ -789,8 +792,23 @@ TEST(MeshSurface, AQuadFaceWithoutSmoothingIsNeverLeftFolded) {
   std::vector<FaceResult> faces;
   const absl::Status st =
       mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) { faces.push_back(std::move(f)); });
-  EXPECT_NE(st.code(), absl::StatusCode::kInternal) << st;
+  EXPECT_TRUE(st.ok()) << st;
   for (const FaceResult& f : faces) EXPECT_EQ(f.quality.inverted, 0u);
+  // Smoothed, every quad away from the 12-degree tip is fair.
+  Meshed m = mesh_sample("cad/acute_wedge.msh", 8, {}, ElementType::kQuad);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const FaceMesh& mesh = m.faces[0].mesh;
+  double worst = 1;
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+    bool at_tip = false;
+    std::array<Vec3, 4> q;
+    for (int k = 0; k < 4; ++k) {
+      q[k] = mesh.nodes[mesh.elements[4 * e + k]];
+      at_tip |= q[k].norm() < 0.01;
+    }
+    if (!at_tip) worst = std::min(worst, quad_metrics(q, Vec3::UnitZ()).scaled_jacobian);
+  }
+  EXPECT_GE(worst, 0.6);
 }
 
 TEST(MeshSurface, ElementBudgetIsEnforcedBeforeMeshing) {
