@@ -306,7 +306,8 @@ absl::StatusOr<VirtualGeometry> build_virtual_geometry(const Surface& surface, c
         SoftPoint& last = kept.back();
         last.arc = 0.5 * (last.arc + sp.arc);
         for (int c : sp.controls)
-          if (std::find(last.controls.begin(), last.controls.end(), c) == last.controls.end()) last.controls.push_back(c);
+          if (std::find(last.controls.begin(), last.controls.end(), c) == last.controls.end())
+            last.controls.push_back(c);
         continue;
       }
       kept.push_back(sp);

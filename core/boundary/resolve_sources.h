@@ -29,8 +29,9 @@ absl::StatusOr<std::vector<SourcePoint>> resolve_sources(const Surface& surface,
 // than half its local size to its face's boundary becomes an edge point at
 // its projection there (a vertex control where that projection is within
 // half a local size of a CAD vertex); an edge point closer than half its
-// local size to a CAD vertex (on it, or a little off) becomes that vertex; a vertex control with no CAD vertex within its local size but
-// an edge there becomes an edge point, else a face point. Controls with a
+// local size to a CAD vertex (on it, or a little off) becomes that vertex;
+// a vertex control with no CAD vertex within its local size but an edge
+// there becomes an edge point, else a face point. Controls with a
 // topology_ref are left as given. Each change is reported as a warning
 // naming the control. What none of these fit is left for resolve_sources to
 // refuse.

@@ -5,11 +5,11 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <unordered_set>
 #include <vector>
 
 #include "core/chamber/chamber_clearance.h"
+#include "core/chamber/grow_chambers.h"
 #include "core/chamber/local_chamber.h"
 #include "core/mesh/planar_domain.h"
 
@@ -34,8 +34,7 @@ struct ClusterState {
   const std::vector<LocalChamber>& chambers;
   const std::vector<ChamberTemplate>& templates;
   double clearance_factor;
-  std::function<double(int control, const Vec2& point)> finer_size;  // GrowOptions::finer_size
-  double finer_share = 0.8;
+  const GrowOptions* grow = nullptr;  // the finer laws (GrowOptions::finer_size), if any
   double largest_size = 0;  // of any template triangle: bounds every clearance
   std::vector<double> min_angle;  // [chamber] smallest angle (degrees) a kept triangle may have
 
@@ -60,7 +59,7 @@ struct ClusterState {
   double size_of(const IdTriangle& t) const;  // mean edge length
   bool uses_forbidden(int c, int t) const;
   bool in_zone(int c, int t, const IdTriangle& g) const;  // template triangle t of chamber c, at g
-  // Another control asks for less than finer_share × g's size at its centroid.
+  // Another control asks for less than grow->finer_share × g's size at its centroid.
   bool coarser_than_finer_law(int c, const IdTriangle& g) const;
   // The segment a→b is part of chamber c's own loop segment.
   bool own_segment(int c, int a, int b) const;

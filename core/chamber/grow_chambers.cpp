@@ -111,8 +111,9 @@ bool ClusterState::in_zone(int c, int t, const IdTriangle& g) const {
 bool ClusterState::coarser_than_finer_law(int c, const IdTriangle& g) const {
   // Graded layers are laid as asked: their rings grow on purpose, and a
   // ring cut by another's law would leave cells the quad split cannot pair.
-  if (!finer_size || graded_layers(chambers[c].layer_function, chambers[c].end_size)) return false;
-  return finer_size(chambers[c].control, (g[0].p + g[1].p + g[2].p) / 3) < finer_share * size_of(g);
+  if (grow == nullptr || !grow->finer_size || graded_layers(chambers[c].layer_function, chambers[c].end_size))
+    return false;
+  return grow->finer_size(chambers[c].control, (g[0].p + g[1].p + g[2].p) / 3) < grow->finer_share * size_of(g);
 }
 
 bool ClusterState::own_segment(int c, int a, int b) const { return own_[c].count(pair_key(a, b)) > 0; }
@@ -327,8 +328,7 @@ absl::StatusOr<ChamberMesh> grow_chambers(const PlanarDomain& domain, const std:
   if (chambers.size() != templates.size())
     return absl::InvalidArgumentError("grow_chambers: one template per chamber is needed");
   ClusterState state(domain, chambers, templates, options.clearance_factor);
-  state.finer_size = options.finer_size;
-  state.finer_share = options.finer_share;
+  state.grow = &options;
   // Template triangles by layer, per chamber.
   std::vector<std::vector<std::vector<int>>> by_layer(chambers.size());
   int last = 0;

@@ -20,20 +20,25 @@ struct Meshed {
   std::vector<FaceResult> faces;
 };
 
-Meshed mesh_sample(const std::string& name, double size, const MeshOptions& options = {},
-                   ElementType element = ElementType::kTriangle, const std::vector<LocalControl>& controls = {}) {
+// A sample part meshed on two threads as `sizing` asks.
+Meshed mesh_request(const std::string& name, const SizingRequest& sizing, const MeshOptions& options = {}) {
   auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/" + name);
   EXPECT_TRUE(surface.ok()) << surface.status();
-  SizingRequest sizing;
-  sizing.global_size = size;
-  sizing.element_type = element;
-  sizing.local_controls = controls;
   auto prepared = prepare_surface(*surface, sizing, options, PipelineLimits{});
   EXPECT_TRUE(prepared.ok()) << prepared.status();
   Meshed out{*prepared, {}};
   absl::Status st = mesh_all_faces(**prepared, 2, nullptr, [&](FaceResult&& f) { out.faces.push_back(std::move(f)); });
   EXPECT_TRUE(st.ok()) << st;
   return out;
+}
+
+Meshed mesh_sample(const std::string& name, double size, const MeshOptions& options = {},
+                   ElementType element = ElementType::kTriangle, const std::vector<LocalControl>& controls = {}) {
+  SizingRequest sizing;
+  sizing.global_size = size;
+  sizing.element_type = element;
+  sizing.local_controls = controls;
+  return mesh_request(name, sizing, options);
 }
 
 // Area enclosed by a face's discretized boundary loops (planar faces): the
@@ -558,13 +563,9 @@ TEST(MeshSurface, AChamberCoarserThanTheGeometryYieldsToIt) {
     double sg;
     LocalControl control;
   };
-  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
-    LocalControl c;
-    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
-    return c;
-  };
-  for (const Case& c : {Case{"cad/bracket_small_holes.msh", 10, control(SourceKind::kFaceVertex, {59, 44, 0}, 5, 20)},
-                        Case{"cad/narrow_faces.msh", 3, control(SourceKind::kEdgePoint, {71.1, 4.47536, 0}, 4.5, 9)}}) {
+  for (const Case& c :
+       {Case{"cad/bracket_small_holes.msh", 10, testing::control(SourceKind::kFaceVertex, {59, 44, 0}, 5, 20)},
+        Case{"cad/narrow_faces.msh", 3, testing::control(SourceKind::kEdgePoint, {71.1, 4.47536, 0}, 4.5, 9)}}) {
     SCOPED_TRACE(c.part);
     MeshOptions options;
     Meshed m = mesh_sample(c.part, c.sg, options, ElementType::kTriangle, {c.control});
@@ -581,15 +582,10 @@ TEST(MeshSurface, AChamberCoarserThanTheGeometryYieldsToIt) {
 // hole with s_l 9 and R 9, beside two face points, made a triangle of 1.1
 // degrees where its zone ended just short of the hole's vertex.
 TEST(MeshSurface, AZoneEndingJustShortOfAVertexLeavesNoSliver) {
-  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
-    LocalControl c;
-    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
-    return c;
-  };
   Meshed m = mesh_sample("plate_hole.msh", 6, {}, ElementType::kTriangle,
-                         {control(SourceKind::kFacePoint, {90.6829, 63.6012, 0}, 3, 6),
-                          control(SourceKind::kEdgePoint, {72.2398, 31.5218, 0}, 9, 9),
-                          control(SourceKind::kFacePoint, {17.7382, 27.1957, 0}, 1.8, 12)});
+                         {testing::control(SourceKind::kFacePoint, {90.6829, 63.6012, 0}, 3, 6),
+                          testing::control(SourceKind::kEdgePoint, {72.2398, 31.5218, 0}, 9, 9),
+                          testing::control(SourceKind::kFacePoint, {17.7382, 27.1957, 0}, 1.8, 12)});
   ASSERT_FALSE(m.faces.empty());
   for (const FaceResult& f : m.faces) {
     EXPECT_EQ(f.quality.inverted, 0u);
@@ -659,16 +655,11 @@ TEST(MeshSurface, AnEdgeChamberOnASmallHoleYieldsToTheResidual) {
 // met its 12-long sides with 18-degree triangles. A chamber triangle is kept
 // only where no other control asks for less than 0.8 of its size.
 TEST(MeshSurface, AChamberIsNotLaidWhereAnotherControlsLawIsFiner) {
-  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
-    LocalControl c;
-    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
-    return c;
-  };
   MeshOptions options;
   Meshed m = mesh_sample("plate.msh", 8, options, ElementType::kTriangle,
-                         {control(SourceKind::kFacePoint, {53.8643, 40.0069, 0}, 12, 24),
-                          control(SourceKind::kEdgePoint, {0, 27.4164, 0}, 2.4, 16),
-                          control(SourceKind::kFacePoint, {69.9929, 94.8122, 0}, 12, 12)});
+                         {testing::control(SourceKind::kFacePoint, {53.8643, 40.0069, 0}, 12, 24),
+                          testing::control(SourceKind::kEdgePoint, {0, 27.4164, 0}, 2.4, 16),
+                          testing::control(SourceKind::kFacePoint, {69.9929, 94.8122, 0}, 12, 12)});
   ASSERT_EQ(m.faces.size(), 1u);
   const FaceMesh& mesh = m.faces[0].mesh;
   int coarse = 0, finer_law_wins = 0;
@@ -692,8 +683,6 @@ TEST(MeshSurface, AChamberIsNotLaidWhereAnotherControlsLawIsFiner) {
 // and a 6.3 one (23.5 degrees). Closer to a CAD vertex than half its local
 // size, as a face point is to an edge, it is that vertex, with a warning.
 TEST(MeshSurface, AnEdgePointCloserToAVertexThanHalfItsSizeIsThatVertex) {
-  auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/plate.msh");
-  ASSERT_TRUE(surface.ok()) << surface.status();
   SizingRequest sizing;
   sizing.global_size = 6;
   sizing.curvature_segments = 0;
@@ -702,18 +691,16 @@ TEST(MeshSurface, AnEdgePointCloserToAVertexThanHalfItsSizeIsThatVertex) {
   LocalControl fine = c;  // the same place with a size it is more than half of away: kept inside the edge
   fine.location = {2.72711, 0, 0}, fine.local_size = 5, fine.radius = 5;
   sizing.local_controls = {c, fine};
-  auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
-  ASSERT_TRUE(prepared.ok()) << prepared.status();
-  ASSERT_EQ((*prepared)->warnings.size(), 1u);
-  EXPECT_EQ((*prepared)->warnings[0].field, "sizing.local_controls[0]");
-  EXPECT_NE((*prepared)->warnings[0].message.find("meshed as a vertex control at (0, 100, 0)"), std::string::npos)
-      << (*prepared)->warnings[0].message;
-  EXPECT_EQ((*prepared)->virtual_geometry.sources[0].kind, SourceKind::kFaceVertex);
-  EXPECT_EQ((*prepared)->virtual_geometry.sources[1].kind, SourceKind::kEdgePoint);
-  std::vector<FaceResult> faces;
-  ASSERT_TRUE(mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) { faces.push_back(std::move(f)); }).ok());
-  ASSERT_EQ(faces.size(), 1u);
-  EXPECT_GE(faces[0].quality.triangle.min_angle_deg.min, 25.0);
+  Meshed m = mesh_request("plate.msh", sizing);
+  ASSERT_TRUE(m.prepared);
+  ASSERT_EQ(m.prepared->warnings.size(), 1u);
+  EXPECT_EQ(m.prepared->warnings[0].field, "sizing.local_controls[0]");
+  EXPECT_NE(m.prepared->warnings[0].message.find("meshed as a vertex control at (0, 100, 0)"), std::string::npos)
+      << m.prepared->warnings[0].message;
+  EXPECT_EQ(m.prepared->virtual_geometry.sources[0].kind, SourceKind::kFaceVertex);
+  EXPECT_EQ(m.prepared->virtual_geometry.sources[1].kind, SourceKind::kEdgePoint);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 25.0);
 }
 
 // Random requests (issue 20), seed 13 #26: an edge point on the bracket's
@@ -726,27 +713,16 @@ TEST(MeshSurface, AnEdgePointCloserToAVertexThanHalfItsSizeIsThatVertex) {
 // chamber yield; plate_hole's hole of radius 15 (19 degrees within R 5)
 // keeps its chamber.
 TEST(MeshSurface, AnEdgeChamberRunningRoundASlotsEndYields) {
-  const auto edge_point = [](Vec3 at, double size, double radius) {
-    LocalControl c;
-    c.kind = SourceKind::kEdgePoint, c.location = at, c.local_size = size, c.radius = radius;
-    return c;
-  };
-  {
-    auto surface = read_surface_file(std::string(BICAMERAL_TEST_DATA) + "/cad/bracket_small_holes.msh");
-    ASSERT_TRUE(surface.ok()) << surface.status();
-    SizingRequest sizing;
-    sizing.global_size = 10;
-    sizing.curvature_segments = 0;
-    sizing.local_controls = {edge_point({71.7198, 44, 0}, 2, 10)};
-    auto prepared = prepare_surface(*surface, sizing, {}, PipelineLimits{});
-    ASSERT_TRUE(prepared.ok()) << prepared.status();
-    std::vector<FaceResult> faces;
-    ASSERT_TRUE(mesh_all_faces(**prepared, 1, nullptr, [&](FaceResult&& f) { faces.push_back(std::move(f)); }).ok());
-    ASSERT_EQ(faces.size(), 1u);
-    EXPECT_EQ(faces[0].quality.chamber_elements, 0u);
-    EXPECT_GE(faces[0].quality.triangle.min_angle_deg.min, 30.0);
-  }
-  Meshed hole = mesh_sample("plate_hole.msh", 6, {}, ElementType::kTriangle, {edge_point({60, 55, 0}, 0.5, 5)});
+  SizingRequest sizing;
+  sizing.global_size = 10;
+  sizing.curvature_segments = 0;
+  sizing.local_controls = {testing::control(SourceKind::kEdgePoint, {71.7198, 44, 0}, 2, 10)};
+  Meshed slot = mesh_request("cad/bracket_small_holes.msh", sizing);
+  ASSERT_EQ(slot.faces.size(), 1u);
+  EXPECT_EQ(slot.faces[0].quality.chamber_elements, 0u);
+  EXPECT_GE(slot.faces[0].quality.triangle.min_angle_deg.min, 30.0);
+  Meshed hole = mesh_sample("plate_hole.msh", 6, {}, ElementType::kTriangle,
+                            {testing::control(SourceKind::kEdgePoint, {60, 55, 0}, 0.5, 5)});
   ASSERT_EQ(hole.faces.size(), 1u);
   EXPECT_GT(hole.faces[0].quality.chamber_elements, 300u);
 }
@@ -758,14 +734,9 @@ TEST(MeshSurface, AnEdgeChamberRunningRoundASlotsEndYields) {
 // triangles. Chamber triangles are kept only where the geometric sizes are
 // at least 0.8 of theirs too.
 TEST(MeshSurface, AFacePointsLatticeIsNotLaidWhereTheGeometryIsFiner) {
-  const auto control = [](SourceKind kind, Vec3 at, double size, double radius) {
-    LocalControl c;
-    c.kind = kind, c.location = at, c.local_size = size, c.radius = radius;
-    return c;
-  };
   Meshed m = mesh_sample("cad/bracket_small_holes.msh", 10, {}, ElementType::kTriangle,
-                         {control(SourceKind::kEdgePoint, {100, 38.1295, 0}, 3, 10),
-                          control(SourceKind::kFacePoint, {26.3684, 5.85406, 0}, 3, 10)});
+                         {testing::control(SourceKind::kEdgePoint, {100, 38.1295, 0}, 3, 10),
+                          testing::control(SourceKind::kFacePoint, {26.3684, 5.85406, 0}, 3, 10)});
   ASSERT_EQ(m.faces.size(), 1u);
   EXPECT_GT(m.faces[0].quality.chamber_elements, 50u);
   EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 30.0);
