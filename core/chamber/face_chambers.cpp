@@ -47,18 +47,19 @@ int source_position(const LoopSegment& seg, const std::vector<LoopNode>& loop, c
 // are laid on rays from the source, and past a corner of the boundary they
 // would fold. The nodes beyond are left to the residual.
 constexpr double kSideTurnDeg = 30.0;
-// A side along an arc that turns away from the interior by more than this
-// within R (a slot's end: 73 degrees in 6) shears the rows beside it even
-// while each node and the view from the source stay under kSideTurn.
-constexpr double kSideAwayDeg = 45.0;
+// A side along an arc that bends by more than this within R, either way (a
+// slot's end: 73 degrees in 6; a tube's rim), shears the rows beside it
+// even while each node and the view from the source stay under kSideTurn.
+constexpr double kSideBendDeg = 45.0;
 
 // Trims `side` (nearest node first) where it stops being straight; the face
 // interior lies to the left of the side's walk when interior_left (side_b),
 // to its right otherwise (side_a).
-// @return true if the side was cut where the boundary curves or turns away
-//         from the interior (round a hole or a slot's end): the rows along
-//         such a side are sheared before it ends and the gap it leaves
-//         widens from nothing, so the chamber yields.
+// @return true if the side was cut along an arc that bends either way (round
+//         a hole or a slot's end, along a tube's rim) or at a corner turning
+//         away from the interior: the rows along such a side are sheared
+//         before it ends and the gap it leaves widens from nothing, so the
+//         chamber yields.
 bool trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec2>& points, bool interior_left) {
   if (side.empty()) return false;
   const Vec2 first = points[side[0]] - source;
@@ -68,22 +69,12 @@ bool trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec
     const double left = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
     return interior_left ? -left : left;
   };
-  double away = 0;  // the boundary's turn away from the interior so far, radians
+  double bend = 0;  // the boundary's turn so far (corners end the side), radians; > 0 away from the interior
   for (std::size_t k = 1; k < side.size(); ++k) {
     // The boundary's turn at side[k - 1].
     const Vec2 in = points[side[k - 1]] - (k >= 2 ? points[side[k - 2]] : source);
     const Vec2 out = points[side[k]] - points[side[k - 1]];
     const double turn = away_of(in, out);
-    away += turn;
-    if (away > kSideAwayDeg * M_PI / 180) {
-      side.resize(k);
-      return true;
-    }
-    const Vec2 d = points[side[k]] - source;
-    if (first.dot(d) < limit * first.norm() * d.norm()) {
-      side.resize(k);
-      return away_of(first, d) > 0;
-    }
     // A corner inside R (an edge point's zone wrapping the face's corner):
     // the side ends there, and the lattice beyond it is clipped by the
     // boundary. A corner turning away from the interior would leave a thin
@@ -91,6 +82,20 @@ bool trim_side(std::vector<int>& side, const Vec2& source, const std::vector<Vec
     if (in.dot(out) < limit * in.norm() * out.norm()) {
       side.resize(k);
       return turn > 0;
+    }
+    // Along an arc either way (round a hole or a slot's end, along a tube's
+    // rim) the rows beside the side shear and the gap left between them and
+    // the arc widens from nothing, long before the view from the source
+    // turns 30 degrees: past kSideBend the chamber yields.
+    bend += turn;
+    if (std::abs(bend) > kSideBendDeg * M_PI / 180) {
+      side.resize(k);
+      return true;
+    }
+    const Vec2 d = points[side[k]] - source;
+    if (first.dot(d) < limit * first.norm() * d.norm()) {
+      side.resize(k);
+      return away_of(first, d) > 0;
     }
   }
   return false;

@@ -727,6 +727,23 @@ TEST(MeshSurface, AnEdgeChamberRunningRoundASlotsEndYields) {
   EXPECT_GT(hole.faces[0].quality.chamber_elements, 300u);
 }
 
+// Random requests (issue 20), seed 16 #100: a vertex control of s_l 1.6
+// with R 16 on the tube's rim (radius 8), a coarsening one of 12 at the same
+// vertex and a face point near it. The chamber's sides followed the rim
+// round, which bends towards the face in the tube's chart, until the view
+// from the source reached 30 degrees (58 degrees of arc): the rows beside
+// them sheared, and the face kept triangles of 13.7 and 18.8 degrees at
+// the sides' ends. Past 45 degrees of bend either way the chamber yields.
+TEST(MeshSurface, AChamberAlongATubesRimYields) {
+  Meshed m = mesh_sample("cad/tube.msh", 8, {}, ElementType::kTriangle,
+                         {testing::control(SourceKind::kFacePoint, {1.93444, -7.72128, 30.1866}, 2.4, 8),
+                          testing::control(SourceKind::kFaceVertex, {8, 0, 40}, 1.6, 16),
+                          testing::control(SourceKind::kFaceVertex, {8, 0, 40}, 12, 24)});
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+  EXPECT_GE(m.faces[0].quality.triangle.min_angle_deg.min, 35.0);
+}
+
 // Random requests (issue 20), seed 10 #147: a face point of s_l 3 with R 10
 // beside the bracket's hole of radius 1.5, whose curvature sizing (0.59 on
 // the hole, graded at beta) is finer than 3 over much of the zone. The
