@@ -601,9 +601,8 @@ TEST(MeshSurface, AZoneEndingJustShortOfAVertexLeavesNoSliver) {
 // (worst 23.8). The side ends at the corner now; the lattice is clipped by
 // the top edge and the residual fills the band.
 TEST(MeshSurface, AnEdgePointsZoneWrappingTheFacesCornerKeepsItsLattice) {
-  LocalControl c;
-  c.kind = SourceKind::kEdgePoint, c.location = {100, 92.468, 0}, c.local_size = 1.6, c.radius = 16;
-  Meshed m = mesh_sample("plate.msh", 8, {}, ElementType::kTriangle, {c});
+  Meshed m = mesh_sample("plate.msh", 8, {}, ElementType::kTriangle,
+                         {testing::control(SourceKind::kEdgePoint, {100, 92.468, 0}, 1.6, 16)});
   ASSERT_EQ(m.faces.size(), 1u);
   const FaceMesh& mesh = m.faces[0].mesh;
   int chamber = 0, near_ideal = 0;
@@ -625,8 +624,7 @@ TEST(MeshSurface, AnEdgePointsZoneWrappingTheFacesCornerKeepsItsLattice) {
 // curves away from the face, the chamber yields and the residual mesher
 // follows the control's law (p1 34.4 -> 41.4).
 TEST(MeshSurface, AnEdgeChamberOnASmallHoleYieldsToTheResidual) {
-  LocalControl c;
-  c.kind = SourceKind::kEdgePoint, c.location = {61.6431, 4.92827, 0}, c.local_size = 0.6, c.radius = 6;
+  const LocalControl c = testing::control(SourceKind::kEdgePoint, {61.6431, 4.92827, 0}, 0.6, 6);
   Meshed m = mesh_sample("cad/acute_wedge.msh", 6, {}, ElementType::kTriangle, {c});
   ASSERT_EQ(m.faces.size(), 1u);
   const FaceMesh& mesh = m.faces[0].mesh;
@@ -686,8 +684,7 @@ TEST(MeshSurface, AnEdgePointCloserToAVertexThanHalfItsSizeIsThatVertex) {
   SizingRequest sizing;
   sizing.global_size = 6;
   sizing.curvature_segments = 0;
-  LocalControl c;
-  c.kind = SourceKind::kEdgePoint, c.location = {2.72711, 100, 0}, c.local_size = 9, c.radius = 9;
+  const LocalControl c = testing::control(SourceKind::kEdgePoint, {2.72711, 100, 0}, 9, 9);
   LocalControl fine = c;  // the same place with a size it is more than half of away: kept inside the edge
   fine.location = {2.72711, 0, 0}, fine.local_size = 5, fine.radius = 5;
   sizing.local_controls = {c, fine};
