@@ -55,6 +55,22 @@ SizingRequest request(double global, std::vector<LocalControl> controls) {
   return r;
 }
 
+// Exactly one soft point lies on the edge y = 0 between x_lo and x_hi: at
+// x, shared by two controls' zones.
+void expect_one_shared_soft_point(const Sample& s, const SizingRequest& sizing, double x_lo, double x_hi, double x) {
+  auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
+  ASSERT_TRUE(vg.ok()) << vg.status();
+  int found = 0;
+  for (const SoftPoint& sp : vg->soft_points) {
+    const Vec3 p = s.lines[sp.edge].point_at(sp.arc);
+    if (std::abs(p.y()) > 1e-9 || p.x() < x_lo || p.x() > x_hi) continue;
+    ++found;
+    EXPECT_NEAR(p.x(), x, 1e-9);
+    EXPECT_EQ(sp.controls.size(), 2u);
+  }
+  EXPECT_EQ(found, 1);
+}
+
 // Arc position of the corner (100, 0, 0) along edge e: 0 or its length.
 bool edge_starts_at(const Sample& s, int e, const Vec3& p) {
   return (s.surface.nodes[s.topology.edges[e].nodes.front()] - p).norm() < 1e-9;
@@ -137,20 +153,10 @@ TEST_F(Fig19, SpacingFollowsTheLawOnBothIncidentEdges) {
 TEST(VirtualGeometry, TwoVertexZonesOverlappingOnAShortEdgeGiveOneSoftPointInTheMiddle) {
   // The plate_hole outer loop: edge from (0,0) to (120,0). Zones of 70 from
   // each end overlap on [50, 70]: one soft point at 60.
-  Sample s = load("plate_hole.msh");
-  SizingRequest sizing = request(8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 1.0, 70.0),
-                                       control(SourceKind::kFaceVertex, {120, 0, 0}, 1.0, 70.0)});
-  auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
-  ASSERT_TRUE(vg.ok()) << vg.status();
-  int on_bottom = 0;
-  for (const SoftPoint& sp : vg->soft_points) {
-    const Vec3 p = s.lines[sp.edge].point_at(sp.arc);
-    if (std::abs(p.y()) > 1e-9) continue;
-    ++on_bottom;
-    EXPECT_NEAR(p.x(), 60.0, 1e-9);
-    EXPECT_EQ(sp.controls.size(), 2u);
-  }
-  EXPECT_EQ(on_bottom, 1);
+  expect_one_shared_soft_point(load("plate_hole.msh"),
+                               request(8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 1.0, 70.0),
+                                             control(SourceKind::kFaceVertex, {120, 0, 0}, 1.0, 70.0)}),
+                               0, 120, 60.0);
 }
 
 // Random requests (issue 20): a vertex zone of R 1.5 at the end of the
@@ -201,20 +207,10 @@ TEST(VirtualGeometry, AZoneEndingJustShortOfAVertexEndsAtIt) {
 // two soft points made 8-degree triangles. Zone ends of two controls closer
 // than half the finer law's size at R are one soft point of both.
 TEST(VirtualGeometry, TwoZonesEndingCloseTogetherShareOneSoftPoint) {
-  Sample s = load("plate.msh");
-  SizingRequest sizing = request(8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 4, 10),
-                                       control(SourceKind::kEdgePoint, {26.04, 0, 0}, 0.8, 16)});
-  auto vg = build_virtual_geometry(s.surface, s.topology, s.lines, sizing);
-  ASSERT_TRUE(vg.ok()) << vg.status();
-  int between = 0;
-  for (const SoftPoint& sp : vg->soft_points) {
-    const Vec3 p = s.lines[sp.edge].point_at(sp.arc);
-    if (std::abs(p.y()) > 1e-9 || p.x() < 5 || p.x() > 15) continue;
-    ++between;
-    EXPECT_NEAR(p.x(), 10.02, 1e-9);
-    EXPECT_EQ(sp.controls.size(), 2u);
-  }
-  EXPECT_EQ(between, 1);
+  expect_one_shared_soft_point(load("plate.msh"),
+                               request(8.0, {control(SourceKind::kFaceVertex, {0, 0, 0}, 4, 10),
+                                             control(SourceKind::kEdgePoint, {26.04, 0, 0}, 0.8, 16)}),
+                               5, 15, 10.02);
 }
 
 TEST(VirtualGeometry, EdgePointSourceIsANodeWithSoftPointsOnBothSides) {
