@@ -8,6 +8,7 @@
 #include "absl/strings/str_format.h"
 #include "core/io/file_bytes.h"
 #include "core/io/global_nodes.h"
+#include "core/io/text_out.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -32,7 +33,8 @@ std::string nastran_real(double v) {
   return s;
 }
 
-absl::Status write_bdf(const std::vector<FaceMesh>& faces, std::ostream& out) {
+absl::Status write_bdf(const std::vector<FaceMesh>& faces, std::ostream& stream) {
+  TextOut out(stream);
   BICAMERAL_RETURN_IF_ERROR(check_unique_face_ids(faces));
   BICAMERAL_ASSIGN_OR_RETURN(const GlobalNodes g, collect_global_nodes(faces));
   std::size_t elements = 0;
@@ -66,7 +68,8 @@ absl::Status write_bdf(const std::vector<FaceMesh>& faces, std::ostream& out) {
   }
   for (const FaceMesh& m : faces) out << "PSHELL," << m.face_id << ",1,1.,1,,1\n";
   out << "ENDDATA\n";
-  if (!out) return absl::DataLossError("writing the BDF output failed");
+  out.flush();
+  if (!stream) return absl::DataLossError("writing the BDF output failed");
   return absl::OkStatus();
 }
 

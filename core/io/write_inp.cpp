@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <unordered_map>
 
-#include "absl/strings/str_format.h"
 #include "core/geom/edge_key.h"
 #include "core/io/file_bytes.h"
 #include "core/io/global_nodes.h"
+#include "core/io/text_out.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -18,7 +18,7 @@ namespace bicameral {
 namespace {
 
 // Abaqus reads at most 16 entries on a data line.
-void write_id_lines(const std::vector<std::size_t>& ids, std::ostream& out) {
+void write_id_lines(const std::vector<std::size_t>& ids, TextOut& out) {
   for (std::size_t i = 0; i < ids.size(); ++i) {
     out << ids[i];
     out << ((i % 16 == 15 || i + 1 == ids.size()) ? ",\n" : ", ");
@@ -44,7 +44,8 @@ std::vector<std::size_t> boundary_nodes(const FaceMesh& m, const std::vector<int
 
 }  // namespace
 
-absl::Status write_inp(const std::vector<FaceMesh>& faces, std::ostream& out) {
+absl::Status write_inp(const std::vector<FaceMesh>& faces, std::ostream& stream) {
+  TextOut out(stream);
   BICAMERAL_RETURN_IF_ERROR(check_unique_face_ids(faces));
   BICAMERAL_ASSIGN_OR_RETURN(const GlobalNodes g, collect_global_nodes(faces));
   std::size_t elements = 0;
@@ -55,7 +56,7 @@ absl::Status write_inp(const std::vector<FaceMesh>& faces, std::ostream& out) {
   out << "*NODE, NSET=NALL\n";
   for (std::size_t i = 0; i < g.points.size(); ++i) {
     const Vec3& p = g.points[i];
-    out << absl::StrFormat("%d, %.17g, %.17g, %.17g\n", i + 1, p.x(), p.y(), p.z());
+    out << i + 1 << ", " << Real{p.x()} << ", " << Real{p.y()} << ", " << Real{p.z()} << '\n';
   }
   std::vector<std::size_t> chamber, residual;
   std::size_t tag = 0;
@@ -85,7 +86,8 @@ absl::Status write_inp(const std::vector<FaceMesh>& faces, std::ostream& out) {
     out << "*NSET, NSET=FACE" << faces[f].face_id << "_BOUNDARY\n";
     write_id_lines(nodes, out);
   }
-  if (!out) return absl::DataLossError("writing the INP output failed");
+  out.flush();
+  if (!stream) return absl::DataLossError("writing the INP output failed");
   return absl::OkStatus();
 }
 

@@ -9,9 +9,9 @@
 #include <cstdint>
 
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_format.h"
 #include "core/io/file_bytes.h"
 #include "core/io/global_nodes.h"
+#include "core/io/text_out.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -24,9 +24,9 @@ class MshSink {
  public:
   MshSink(std::ostream& out, bool binary) : out_(out), binary_(binary) {}
 
-  MshSink& i32(int v) { return binary_ ? raw(static_cast<std::int32_t>(v)) : token(absl::StrCat(v)); }
-  MshSink& size(std::size_t v) { return binary_ ? raw(static_cast<std::uint64_t>(v)) : token(absl::StrCat(v)); }
-  MshSink& real(double v) { return binary_ ? raw(v) : token(absl::StrFormat("%.17g", v)); }
+  MshSink& i32(int v) { return binary_ ? raw(static_cast<std::int32_t>(v)) : token(v); }
+  MshSink& size(std::size_t v) { return binary_ ? raw(static_cast<std::uint64_t>(v)) : token(v); }
+  MshSink& real(double v) { return binary_ ? raw(v) : token(Real{v}); }
   void end() {
     if (!binary_) out_ << '\n';
     first_ = true;
@@ -40,21 +40,23 @@ class MshSink {
   void close_binary() {
     if (binary_) out_ << '\n';
   }
+  void flush() { out_.flush(); }
 
  private:
   template <typename T>
   MshSink& raw(T v) {
-    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+    out_.bytes(&v, sizeof v);
     return *this;
   }
-  MshSink& token(const std::string& s) {
+  template <typename T>
+  MshSink& token(T v) {
     if (!first_) out_ << ' ';
-    out_ << s;
+    out_ << v;
     first_ = false;
     return *this;
   }
 
-  std::ostream& out_;
+  TextOut out_;
   bool binary_;
   bool first_ = true;
 };
@@ -160,6 +162,7 @@ absl::Status write_msh41(const std::vector<FaceMesh>& faces, std::ostream& out, 
   write_nodes(faces, g, sink);
   write_elements(faces, g, sink);
   write_zones(faces, sink, options.binary);
+  sink.flush();
   if (!out) return absl::DataLossError("writing the MSH output failed");
   return absl::OkStatus();
 }

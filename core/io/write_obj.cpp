@@ -2,17 +2,18 @@
 // See write_obj.h.
 #include "core/io/write_obj.h"
 
-#include "absl/strings/str_format.h"
 #include "core/io/file_bytes.h"
 #include "core/io/global_nodes.h"
+#include "core/io/text_out.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
 
-absl::Status write_obj(const std::vector<FaceMesh>& faces, std::ostream& out) {
+absl::Status write_obj(const std::vector<FaceMesh>& faces, std::ostream& stream) {
+  TextOut out(stream);
   BICAMERAL_ASSIGN_OR_RETURN(const GlobalNodes g, collect_global_nodes(faces));
   out << "# bicameral surface mesh: " << g.points.size() << " nodes, " << faces.size() << " faces\n";
-  for (const Vec3& p : g.points) out << absl::StrFormat("v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const Vec3& p : g.points) out << "v " << Real{p.x()} << ' ' << Real{p.y()} << ' ' << Real{p.z()} << '\n';
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const FaceMesh& m = faces[f];
     const int k = m.nodes_per_element();
@@ -23,7 +24,8 @@ absl::Status write_obj(const std::vector<FaceMesh>& faces, std::ostream& out) {
       out << "\n";
     }
   }
-  if (!out) return absl::DataLossError("writing the OBJ output failed");
+  out.flush();
+  if (!stream) return absl::DataLossError("writing the OBJ output failed");
   return absl::OkStatus();
 }
 

@@ -4,14 +4,15 @@
 // only the former.
 #include "core/io/write_vtk.h"
 
-#include "absl/strings/str_format.h"
 #include "core/io/file_bytes.h"
 #include "core/io/global_nodes.h"
+#include "core/io/text_out.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
 
-absl::Status write_vtk(const std::vector<FaceMesh>& faces, std::ostream& out) {
+absl::Status write_vtk(const std::vector<FaceMesh>& faces, std::ostream& stream) {
+  TextOut out(stream);
   BICAMERAL_ASSIGN_OR_RETURN(const GlobalNodes g, collect_global_nodes(faces));
   std::size_t cells = 0, cell_ints = 0;
   for (const FaceMesh& m : faces) {
@@ -20,7 +21,7 @@ absl::Status write_vtk(const std::vector<FaceMesh>& faces, std::ostream& out) {
   }
   out << "# vtk DataFile Version 3.0\nbicameral surface mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n";
   out << "POINTS " << g.points.size() << " double\n";
-  for (const Vec3& p : g.points) out << absl::StrFormat("%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const Vec3& p : g.points) out << Real{p.x()} << ' ' << Real{p.y()} << ' ' << Real{p.z()} << '\n';
   out << "CELLS " << cells << " " << cell_ints << "\n";
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const FaceMesh& m = faces[f];
@@ -45,7 +46,8 @@ absl::Status write_vtk(const std::vector<FaceMesh>& faces, std::ostream& out) {
       out << (!m.zones.empty() && m.zones[e] == Zone::kChamber ? 1 : 0) << "\n";
     }
   }
-  if (!out) return absl::DataLossError("writing the VTK output failed");
+  out.flush();
+  if (!stream) return absl::DataLossError("writing the VTK output failed");
   return absl::OkStatus();
 }
 

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "absl/strings/str_format.h"
 #include "core/io/file_bytes.h"
 #include "core/io/global_nodes.h"
+#include "core/io/text_out.h"
 #include "core/mesh/status_macros.h"
 
 namespace bicameral {
@@ -25,18 +25,19 @@ double corner_angle_deg(const Vec3& prev, const Vec3& at, const Vec3& next) {
   return std::atan2(sine, cosine) * (180.0 / M_PI);
 }
 
-void open_array(std::ostream& out, const char* type, const char* name, int components) {
+void open_array(TextOut& out, const char* type, const char* name, int components) {
   out << "        <DataArray type=\"" << type << "\"";
   if (name[0] != '\0') out << " Name=\"" << name << "\"";
   if (components > 1) out << " NumberOfComponents=\"" << components << "\"";
   out << " format=\"ascii\">\n";
 }
 
-void close_array(std::ostream& out) { out << "        </DataArray>\n"; }
+void close_array(TextOut& out) { out << "        </DataArray>\n"; }
 
 }  // namespace
 
-absl::Status write_vtu(const std::vector<FaceMesh>& faces, std::ostream& out) {
+absl::Status write_vtu(const std::vector<FaceMesh>& faces, std::ostream& stream) {
+  TextOut out(stream);
   BICAMERAL_ASSIGN_OR_RETURN(const GlobalNodes g, collect_global_nodes(faces));
   std::size_t cells = 0;
   for (const FaceMesh& m : faces) cells += m.element_count();
@@ -46,7 +47,7 @@ absl::Status write_vtu(const std::vector<FaceMesh>& faces, std::ostream& out) {
   out << "    <Piece NumberOfPoints=\"" << g.points.size() << "\" NumberOfCells=\"" << cells << "\">\n";
   out << "      <Points>\n";
   open_array(out, "Float64", "", 3);
-  for (const Vec3& p : g.points) out << absl::StrFormat("%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const Vec3& p : g.points) out << Real{p.x()} << ' ' << Real{p.y()} << ' ' << Real{p.z()} << '\n';
   close_array(out);
   out << "      </Points>\n      <Cells>\n";
   open_array(out, "Int64", "connectivity", 1);
@@ -90,12 +91,13 @@ absl::Status write_vtu(const std::vector<FaceMesh>& faces, std::ostream& out) {
         const Vec3& next = g.points[g.of_local[f][m.elements[e * k + (j + 1) % k]]];
         smallest = std::min(smallest, corner_angle_deg(prev, at, next));
       }
-      out << absl::StrFormat("%.9g\n", smallest);
+      out << Real{smallest, 9} << '\n';
     }
   }
   close_array(out);
   out << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  if (!out) return absl::DataLossError("writing the VTU output failed");
+  out.flush();
+  if (!stream) return absl::DataLossError("writing the VTU output failed");
   return absl::OkStatus();
 }
 
