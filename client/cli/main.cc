@@ -115,6 +115,7 @@ bicameral::OutputFiles output_files(const MeshArgs& a, const bicameral::RenderOp
   bicameral::OutputFiles files;
   files.msh = a.output;
   files.binary = a.binary;
+  files.threads = a.threads;
   files.vtk = a.vtk;
   files.vtu = a.vtu;
   files.obj = a.obj;

@@ -12,6 +12,7 @@
 #include "core/io/write_obj.h"
 #include "core/io/write_vtk.h"
 #include "core/io/write_vtu.h"
+#include "core/pipeline/mesh_surface.h"
 
 namespace bicameral {
 
@@ -38,6 +39,11 @@ absl::Status claim_outputs(const OutputFiles& files, StagedFiles* staged) {
 
 absl::Status write_outputs(const OutputFiles& files, const MeshOutcome& outcome, StagedFiles* staged) {
   const std::vector<FaceMesh>& faces = outcome.faces;
+  MshWriteOptions msh;
+  msh.binary = files.binary;
+  msh.parallel = [&](int count, const std::function<void(int)>& body) {
+    parallel_for_each(count, files.threads, body);
+  };
   // Each output has a stream writer, or (cairo's) a writer that opens a path.
   struct Output {
     const char* flag;
@@ -46,7 +52,7 @@ absl::Status write_outputs(const OutputFiles& files, const MeshOutcome& outcome,
     std::function<absl::Status(const std::string&)> file;
   };
   const Output outputs[] = {
-      {"-o", files.msh, [&](std::ostream& o) { return write_msh41(faces, o, MshWriteOptions{files.binary}); }, {}},
+      {"-o", files.msh, [&](std::ostream& o) { return write_msh41(faces, o, msh); }, {}},
       {"--vtk", files.vtk, [&](std::ostream& o) { return write_vtk(faces, o); }, {}},
       {"--vtu", files.vtu, [&](std::ostream& o) { return write_vtu(faces, o); }, {}},
       {"--obj", files.obj, [&](std::ostream& o) { return write_obj(faces, o); }, {}},

@@ -21,6 +21,7 @@ struct OutputFiles {
   std::string input;     // for the report
   std::string mode;      // "embedded" or the server list, for the report
   RenderOptions render;  // --png / --svg
+  int threads = 0;       // formatting the MSH text (0 = one per core)
 
   // Every requested output as (flag, path), in the order they are written.
   std::vector<std::pair<std::string, std::string>> requested() const;

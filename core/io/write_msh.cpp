@@ -41,6 +41,9 @@ class MshSink {
     if (binary_) out_ << '\n';
   }
   void flush() { out_.flush(); }
+  bool binary() const { return binary_; }
+  // The text stream itself, for whole lines (after end()).
+  TextOut& text() { return out_; }
 
  private:
   template <typename T>
@@ -83,21 +86,34 @@ void write_entities(const std::vector<FaceMesh>& faces, MshSink& out) {
 // Node tag of global node position i: dense, 1-based.
 std::size_t tag_of(int i) { return static_cast<std::size_t>(i) + 1; }
 
-void write_nodes(const std::vector<FaceMesh>& faces, const GlobalNodes& g, MshSink& out) {
+void write_nodes(const std::vector<FaceMesh>& faces, const GlobalNodes& g, MshSink& out,
+                 const ParallelRunner& parallel) {
   std::vector<std::vector<int>> owned(faces.size());
   for (std::size_t i = 0; i < g.ids.size(); ++i) owned[g.owner_face[i]].push_back(static_cast<int>(i));
   out.text("$Nodes\n");
   out.size(faces.size()).size(g.ids.size()).size(g.ids.empty() ? 0 : 1).size(g.ids.size()).end();
   for (std::size_t f = 0; f < faces.size(); ++f) {
-    out.i32(2).i32(faces[f].face_id).i32(0).size(owned[f].size()).end();
-    for (int i : owned[f]) out.size(tag_of(i)).end();
-    for (int i : owned[f]) out.real(g.points[i].x()).real(g.points[i].y()).real(g.points[i].z()).end();
+    const std::vector<int>& nodes = owned[f];
+    out.i32(2).i32(faces[f].face_id).i32(0).size(nodes.size()).end();
+    if (out.binary()) {
+      for (int i : nodes) out.size(tag_of(i)).end();
+      for (int i : nodes) out.real(g.points[i].x()).real(g.points[i].y()).real(g.points[i].z()).end();
+      continue;
+    }
+    // The same lines as the sink's tokens, formatted in blocks.
+    write_text_blocks(out.text(), nodes.size(), parallel,
+                      [&](TextBuffer& b, std::size_t k) { b << tag_of(nodes[k]) << '\n'; });
+    write_text_blocks(out.text(), nodes.size(), parallel, [&](TextBuffer& b, std::size_t k) {
+      const Vec3& p = g.points[static_cast<std::size_t>(nodes[k])];
+      b << Real{p.x()} << ' ' << Real{p.y()} << ' ' << Real{p.z()} << '\n';
+    });
   }
   out.close_binary();
   out.text("$EndNodes\n");
 }
 
-void write_elements(const std::vector<FaceMesh>& faces, const GlobalNodes& g, MshSink& out) {
+void write_elements(const std::vector<FaceMesh>& faces, const GlobalNodes& g, MshSink& out,
+                    const ParallelRunner& parallel) {
   std::size_t total = 0;
   for (const FaceMesh& m : faces) total += m.element_count();
   out.text("$Elements\n");
@@ -107,11 +123,21 @@ void write_elements(const std::vector<FaceMesh>& faces, const GlobalNodes& g, Ms
     const FaceMesh& m = faces[f];
     const int k = m.nodes_per_element();
     out.i32(2).i32(m.face_id).i32(k == 4 ? 3 : 2).size(m.element_count()).end();
-    for (std::size_t e = 0; e < m.element_count(); ++e) {
-      out.size(++tag);
-      for (int j = 0; j < k; ++j) out.size(tag_of(g.of_local[f][m.elements[e * k + j]]));
-      out.end();
+    if (out.binary()) {
+      for (std::size_t e = 0; e < m.element_count(); ++e) {
+        out.size(++tag);
+        for (int j = 0; j < k; ++j) out.size(tag_of(g.of_local[f][m.elements[e * k + j]]));
+        out.end();
+      }
+      continue;
     }
+    const std::size_t first_tag = tag + 1;
+    write_text_blocks(out.text(), m.element_count(), parallel, [&](TextBuffer& b, std::size_t e) {
+      b << first_tag + e;
+      for (int j = 0; j < k; ++j) b << ' ' << tag_of(g.of_local[f][m.elements[e * k + j]]);
+      b << '\n';
+    });
+    tag += m.element_count();
   }
   out.close_binary();
   out.text("$EndElements\n");
@@ -159,8 +185,8 @@ absl::Status write_msh41(const std::vector<FaceMesh>& faces, std::ostream& out, 
     sink.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
   }
   write_entities(faces, sink);
-  write_nodes(faces, g, sink);
-  write_elements(faces, g, sink);
+  write_nodes(faces, g, sink, options.parallel);
+  write_elements(faces, g, sink, options.parallel);
   write_zones(faces, sink, options.binary);
   sink.flush();
   if (!out) return absl::DataLossError("writing the MSH output failed");

@@ -10,6 +10,7 @@
 
 #include "absl/status/status.h"
 #include "core/mesh/face_mesh.h"
+#include "core/mesh/parallel_runner.h"
 
 namespace bicameral {
 
@@ -17,6 +18,9 @@ struct MshWriteOptions {
   // MSH 4.1 binary (file type 1, data size 8, this machine's byte order,
   // which the endianness word after the header tells readers).
   bool binary = false;
+  // Formats the ASCII nodes and elements in blocks on these threads (may be
+  // empty); the bytes are the same with any runner.
+  ParallelRunner parallel;
 };
 
 // Layout:

@@ -20,6 +20,7 @@
 #include "core/pipeline/face_loops.h"
 #include "core/pipeline/face_pieces.h"
 #include "core/pipeline/mesh_pieces.h"
+#include "core/pipeline/parallel_within.h"
 #include "core/quad/coarse_loops.h"
 #include "core/quad/mesh_quad_domain.h"
 #include "core/quality/measure_quality.h"
@@ -99,7 +100,10 @@ void measure_into(const PreparedSurface& prepared, int face_index, const FaceCha
     const double h = std::min(target.size_at(p), corner_size_at(corners, prepared.surface, p));
     return geometric ? std::min(h, geometric->model_size_at(chart.to_2d(p))) : h;
   };
-  result.quality = measure_quality(result.mesh, size, [&](const Vec3& p) { return chart.normal_at(p); }, cancel);
+  // The element metrics in blocks on the face job's arena: one large face
+  // would measure on one core while the others wait.
+  result.quality = measure_quality(result.mesh, size, [&](const Vec3& p) { return chart.normal_at(p); }, cancel,
+                                   parallel_within);
   if (cancel != nullptr && !cancel->check().ok()) return;
   if (!chart.planar()) {
     result.curved = true;

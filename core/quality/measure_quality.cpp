@@ -74,11 +74,61 @@ bool stopped(const CancelToken* cancel, std::size_t i) {
   return cancel != nullptr && (i & 65535) == 65535 && !cancel->check().ok();
 }
 
+// Elements measured per block: the metrics of a block are computed in
+// sub-blocks (in parallel when a runner is given) and then recorded in
+// element order, so every figure is the one a single pass gives.
+constexpr std::size_t kMeasureBlock = 1 << 16;
+constexpr std::size_t kMeasureSubBlock = 1 << 12;
+
+template <class Metrics, class Compute, class Record>
+void measure_in_blocks(const FaceMesh& mesh, const ParallelRunner& parallel, const CancelToken* cancel,
+                       QualityStats& stats, ElementInfo& info, Compute&& compute, Record&& record) {
+  const int k = mesh.nodes_per_element();
+  const std::size_t ne = info.valid.size();
+  const auto nn = static_cast<long long>(mesh.nodes.size());
+  std::vector<Metrics> block(std::min(ne, kMeasureBlock));
+  for (std::size_t first = 0; first < ne; first += kMeasureBlock) {
+    if (first > 0 && cancel != nullptr && !cancel->check().ok()) break;
+    const std::size_t count = std::min(kMeasureBlock, ne - first);
+    const int subs = static_cast<int>((count + kMeasureSubBlock - 1) / kMeasureSubBlock);
+    run_blocks(parallel, subs, [&](int sub) {
+      const std::size_t lo = static_cast<std::size_t>(sub) * kMeasureSubBlock;
+      const std::size_t hi = std::min(count, lo + kMeasureSubBlock);
+      for (std::size_t i = lo; i < hi; ++i) {
+        const std::size_t e = first + i;
+        const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
+        bool valid = true;
+        for (int j = 0; j < k; ++j) valid = valid && v[j] >= 0 && v[j] < nn;
+        info.valid[e] = valid ? 1 : 0;
+        if (!valid) continue;
+        std::array<Vec3, 4> p;
+        Vec3 centroid = Vec3::Zero();
+        for (int j = 0; j < k; ++j) centroid += (p[j] = mesh.nodes[static_cast<std::size_t>(v[j])]);
+        block[i] = compute(p, centroid / k);
+      }
+    });
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t e = first + i;
+      if (!info.valid[e]) {
+        ++stats.degenerate;
+        continue;
+      }
+      const Metrics& m = block[i];
+      if (m.degenerate) {
+        ++stats.degenerate;
+        continue;
+      }
+      record(m);
+      if (m.inverted) ++stats.inverted;
+      info.size[e] = std::sqrt(m.area);
+    }
+  }
+}
+
 ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(const Vec3&)>& normal_at,
-                             QualityStats& stats, const CancelToken* cancel) {
+                             QualityStats& stats, const CancelToken* cancel, const ParallelRunner& parallel) {
   const int k = mesh.nodes_per_element();
   const std::size_t ne = mesh.elements.size() / static_cast<std::size_t>(k);
-  const auto nn = static_cast<long long>(mesh.nodes.size());
   const bool quad = mesh.element_type == ElementType::kQuad;
   ElementInfo info{std::vector<double>(ne, kNaN), std::vector<char>(ne, 0)};
   Samples s;
@@ -93,37 +143,18 @@ ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(cons
   stats.chamber_elements = 0;
   for (Zone z : mesh.zones) stats.chamber_elements += z == Zone::kChamber;
   (quad ? stats.quads : stats.triangles) = ne;
-  for (std::size_t e = 0; e < ne; ++e) {
-    if (stopped(cancel, e)) break;
-    const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
-    bool valid = true;
-    for (int i = 0; i < k; ++i) valid = valid && v[i] >= 0 && v[i] < nn;
-    if (!valid) {
-      ++stats.degenerate;
-      continue;
-    }
-    info.valid[e] = 1;
-    std::array<Vec3, 4> p;
-    Vec3 centroid = Vec3::Zero();
-    for (int i = 0; i < k; ++i) centroid += (p[i] = mesh.nodes[static_cast<std::size_t>(v[i])]);
-    const Vec3 reference = normal_at(centroid / k);
-    bool degenerate = false, inverted = false;
-    double area = 0.0;
-    if (quad) {
-      const QuadMetrics m = quad_metrics(p, reference);
-      degenerate = m.degenerate, inverted = m.inverted, area = m.area;
-      if (!degenerate) record_quad(m, stats, s);
-    } else {
-      const TriangleMetrics m = triangle_metrics(p[0], p[1], p[2], reference);
-      degenerate = m.degenerate, inverted = m.inverted, area = m.area;
-      if (!degenerate) record_triangle(m, stats, s);
-    }
-    if (degenerate) {
-      ++stats.degenerate;
-      continue;
-    }
-    if (inverted) ++stats.inverted;
-    info.size[e] = std::sqrt(area);
+  if (quad) {
+    measure_in_blocks<QuadMetrics>(
+        mesh, parallel, cancel, stats, info,
+        [&](const std::array<Vec3, 4>& p, const Vec3& centroid) { return quad_metrics(p, normal_at(centroid)); },
+        [&](const QuadMetrics& m) { record_quad(m, stats, s); });
+  } else {
+    measure_in_blocks<TriangleMetrics>(
+        mesh, parallel, cancel, stats, info,
+        [&](const std::array<Vec3, 4>& p, const Vec3& centroid) {
+          return triangle_metrics(p[0], p[1], p[2], normal_at(centroid));
+        },
+        [&](const TriangleMetrics& m) { record_triangle(m, stats, s); });
   }
   summarise(s.tri_min_angle, stats.triangle.min_angle_deg);
   summarise(s.tri_max_angle, stats.triangle.max_angle_deg);
@@ -255,9 +286,10 @@ void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)
 }  // namespace
 
 QualityStats measure_quality(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
-                             const std::function<Vec3(const Vec3&)>& normal_at, const CancelToken* cancel) {
+                             const std::function<Vec3(const Vec3&)>& normal_at, const CancelToken* cancel,
+                             const ParallelRunner& parallel) {
   QualityStats stats;
-  const ElementInfo info = measure_elements(mesh, normal_at, stats, cancel);
+  const ElementInfo info = measure_elements(mesh, normal_at, stats, cancel, parallel);
   if (cancel != nullptr && !cancel->check().ok()) return stats;
   measure_edges(mesh, target, info, stats, cancel);
   return stats;

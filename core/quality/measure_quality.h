@@ -8,6 +8,7 @@
 #include "core/geom/vec.h"
 #include "core/mesh/cancel.h"
 #include "core/mesh/face_mesh.h"
+#include "core/mesh/parallel_runner.h"
 #include "core/quality/quality_stats.h"
 
 namespace bicameral {
@@ -30,8 +31,11 @@ namespace bicameral {
 //         the rank, see QuantileSketch::add_all_exact). Elements with an out-of-range node index count as
 //         degenerate and are otherwise ignored. Never fails; once `cancel`
 //         (may be null) fires, the statistics stop where they are (the caller
-//         checks the token and discards them).
+//         checks the token and discards them). `parallel` (may be empty)
+//         runs the element metrics in blocks; the figures do not depend on
+//         it. normal_at must then be safe to call from several threads.
 QualityStats measure_quality(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
-                             const std::function<Vec3(const Vec3&)>& normal_at, const CancelToken* cancel = nullptr);
+                             const std::function<Vec3(const Vec3&)>& normal_at, const CancelToken* cancel = nullptr,
+                             const ParallelRunner& parallel = {});
 
 }  // namespace bicameral

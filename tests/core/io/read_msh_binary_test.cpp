@@ -16,6 +16,12 @@
 namespace bicameral {
 namespace {
 
+MshWriteOptions binary_msh() {
+  MshWriteOptions o;
+  o.binary = true;
+  return o;
+}
+
 using ::testing::HasSubstr;
 
 std::string sample(const std::string& name) {
@@ -66,7 +72,7 @@ TEST(ReadMshBinary, GmshsBinaryPlateReadsAsItsAsciiTwin) {
 TEST(ReadMshBinary, OurBinaryWriterRoundTripsLikeOurAsciiWriter) {
   std::ostringstream ascii, binary;
   ASSERT_TRUE(write_msh41(quad_and_triangles(), ascii).ok());
-  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, MshWriteOptions{true}).ok());
+  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, binary_msh()).ok());
   EXPECT_THAT(binary.str(), HasSubstr("$MeshFormat\n4.1 1 8\n"));
   EXPECT_THAT(binary.str(), HasSubstr("\n$EndElementData\n"));
   absl::StatusOr<Surface> a = read_msh41(ascii.str());
@@ -81,20 +87,22 @@ TEST(ReadMshBinary, OurBinaryWriterRoundTripsLikeOurAsciiWriter) {
 
 TEST(ReadMshBinary, EveryTruncationIsAnErrorAndNeverACrash) {
   std::ostringstream binary;
-  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, MshWriteOptions{true}).ok());
+  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, binary_msh()).ok());
   const std::string bytes = binary.str();
   // Up to the end of $Elements: after it, only the zone view is lost.
   const std::size_t elements_end = bytes.find("$EndElements\n") + 12;
   for (std::size_t n = 0; n < elements_end; ++n) {
     const absl::StatusOr<Surface> s = read_msh41(bytes.substr(0, n));
     EXPECT_FALSE(s.ok()) << "prefix of " << n << " bytes";
-    if (!s.ok()) EXPECT_NE(s.status().code(), absl::StatusCode::kInternal);
+    if (!s.ok()) {
+      EXPECT_NE(s.status().code(), absl::StatusCode::kInternal);
+    }
   }
 }
 
 TEST(ReadMshBinary, FlippedBytesGiveASurfaceOrAnErrorNeverACrash) {
   std::ostringstream binary;
-  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, MshWriteOptions{true}).ok());
+  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, binary_msh()).ok());
   const std::string bytes = binary.str();
   int errors = 0;
   for (std::size_t i = 0; i < bytes.size(); ++i) {
@@ -115,7 +123,7 @@ TEST(ReadMshBinary, FlippedBytesGiveASurfaceOrAnErrorNeverACrash) {
 
 TEST(ReadMshBinary, CountsBeyondTheFileAndTheOtherByteOrderAreRefused) {
   std::ostringstream binary;
-  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, MshWriteOptions{true}).ok());
+  ASSERT_TRUE(write_msh41(quad_and_triangles(), binary, binary_msh()).ok());
   const std::string bytes = binary.str();
   // The node count of $Nodes (its second size_t) set to 2^60.
   std::string huge = bytes;

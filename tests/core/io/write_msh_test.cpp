@@ -5,11 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "absl/strings/str_format.h"
 #include "core/io/read_msh.h"
+#include "tests/core/thread_runner.h"
 
 namespace bicameral {
 namespace {
@@ -59,6 +62,48 @@ TEST(WriteMsh41, TwoFacesSharingAnEdgeRoundTripWithSharedNodesOnce) {
     area += 0.5 * (s->nodes[t[1]] - s->nodes[t[0]]).cross(s->nodes[t[2]] - s->nodes[t[0]]).z();
   }
   EXPECT_DOUBLE_EQ(area, 1.0);  // both counter-clockwise: orientation kept
+}
+
+// A jittered n x n grid of triangles, or of quads: far more nodes and
+// elements than one formatting block.
+FaceMesh jittered_grid(int face_id, int n, bool quads) {
+  FaceMesh m;
+  m.face_id = face_id;
+  m.element_type = quads ? ElementType::kQuad : ElementType::kTriangle;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.nodes.emplace_back(i + 0.3 * std::sin(1.7 * i * j), j / 3.0 + 0.2 * std::cos(i + 0.1 * j), 1e-7 * i);
+      m.node_ids.push_back(face_id * 1000000 + j * n + i);
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      if (quads) {
+        m.elements.insert(m.elements.end(), {a, b, c, d});
+        m.zones.push_back((i + j) % 3 == 0 ? Zone::kChamber : Zone::kResidual);
+      } else {
+        m.elements.insert(m.elements.end(), {a, b, c, a, c, d});
+        m.zones.insert(m.zones.end(), {Zone::kResidual, Zone::kChamber});
+      }
+    }
+  return m;
+}
+
+TEST(WriteMsh41, TextFormattedInBlocksOnThreadsIsTheSameToTheByte) {
+  const std::vector<FaceMesh> faces = {jittered_grid(3, 120, false), jittered_grid(7, 95, true)};
+  std::ostringstream alone, threaded;
+  ASSERT_TRUE(write_msh41(faces, alone).ok());
+  MshWriteOptions options;
+  options.parallel = testing::thread_per_item();
+  ASSERT_TRUE(write_msh41(faces, threaded, options).ok());
+  EXPECT_EQ(alone.str(), threaded.str());
+  // The coordinates as printf's %.17g, node 1 first.
+  const Vec3& p = faces[0].nodes[5];
+  EXPECT_THAT(alone.str(), HasSubstr(absl::StrFormat("\n%.17g %.17g %.17g\n", p.x(), p.y(), p.z())));
+  // Every node and element came back.
+  auto back = read_msh41(alone.str());
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->nodes.size(), faces[0].nodes.size() + faces[1].nodes.size());
 }
 
 TEST(WriteMsh41, CoordinatesKeepFullDoublePrecision) {

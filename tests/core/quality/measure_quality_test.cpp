@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/quality/quality_json.h"
 #include "core/quality/triangle_metrics.h"
+#include "tests/core/thread_runner.h"
 #include "quality_test_meshes.h"
 
 namespace bicameral {
@@ -165,6 +167,18 @@ TEST(MeasureQuality, QuadFace) {
   EXPECT_EQ(s.far_field.edges, 12u);
   EXPECT_EQ(s.far_field.conforming, 12u);
   EXPECT_EQ(s.neighbour_pairs, 4u);
+}
+
+TEST(MeasureQuality, ElementMetricsInBlocksOnThreadsGiveTheSameFigures) {
+  // 81,608 triangles: past the first block of 65,536 elements.
+  FaceMesh m = grid_triangles(0, 202, 202, [](int i) { return i + 0.25 * std::sin(0.7 * i); }, no_chamber);
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) m.nodes[v].y() += 0.2 * std::sin(1.3 * static_cast<double>(v));
+  const auto target = [](const Vec3& p) { return 1.0 + 0.001 * p.x(); };
+  const QualityStats alone = measure_quality(m, target, up);
+  const QualityStats threaded = measure_quality(m, target, up, nullptr, testing::thread_per_item());
+  EXPECT_EQ(alone.triangles, m.elements.size() / 3);
+  EXPECT_GT(alone.triangle.min_angle_deg.max - alone.triangle.min_angle_deg.min, 5.0);
+  EXPECT_EQ(to_json(alone).dump(), to_json(threaded).dump());
 }
 
 }  // namespace
