@@ -65,8 +65,6 @@ constexpr double kGoodEnough = 0.8191520442889918 * 0.8191520442889918;
 // triangles trade their angles, and graded meshes are full of such stars.
 constexpr double kFloor = 0.5;
 
-// sin 60°, the largest sine of a triangle's smallest angle.
-constexpr double kSin60 = 0.86602540378443864676;
 // sin² 50°: the compass search works at nodes with a triangle below it.
 constexpr double kSin50Sq = 0.766044443118978 * 0.766044443118978;
 // How far the compass search may take a node, in its star's mean edges,
@@ -170,14 +168,10 @@ class StarMeasures {
     double longest = 0;       // squared length of the star's longest edge at v
   };
   // The score of v's star; false (score unfinished) as soon as its worst
-  // falls under `worst_below`, its longest edge passes `longest_above`, or
-  // the triangles left could no longer bring it to `good_at_least` good
-  // ones and a sum of at least `sum_at_least` (each adds at most sin 60°).
-  bool score(int v, double worst_below, double longest_above, Score* out, int good_at_least = 0,
-             double sum_at_least = -INFINITY) const {
+  // falls under `worst_below` or its longest edge passes `longest_above`.
+  bool score(int v, double worst_below, double longest_above, Score* out) const {
     Score s;
-    const int t0 = stars_.tri_start[v], t1 = stars_.tri_start[v + 1];
-    for (int k = t0; k < t1; ++k) {
+    for (int k = stars_.tri_start[v]; k < stars_.tri_start[v + 1]; ++k) {
       const auto& t = stars_.tris[k];
       const double q = of(t);
       s.worst = std::min(s.worst, q);
@@ -186,8 +180,6 @@ class StarMeasures {
       for (int w : t)
         if (w != v) s.longest = std::max(s.longest, (points_[w] - points_[v]).squaredNorm());
       if (s.worst < worst_below || s.longest > longest_above) return false;
-      const int left = t1 - 1 - k;
-      if (s.good + left < good_at_least || s.sum + kSin60 * left < sum_at_least) return false;
     }
     *out = s;
     return true;
@@ -364,9 +356,7 @@ bool polish_node(TriMesh2& mesh, const Stars& stars, const StarMeasures& star, i
     if ((p - origin).norm() > kCompassReach * edge) return false;
     mesh.points[v] = p;
     StarMeasures::Score q;
-    // A move must keep the good triangles and the sum (below), so a star
-    // that can no longer reach them is dropped before its last triangles.
-    if (!star.score(v, std::min(best.worst, kFloor), longest_above, &q, best.good, best.sum - 1e-12)) return false;
+    if (!star.score(v, std::min(best.worst, kFloor), longest_above, &q)) return false;
     if (q.good < best.good || q.sum < best.sum - 1e-12) return false;
     if (q.good == best.good && q.sum <= best.sum + 1e-9) return false;
     if (!star.valid(v)) return false;  // the exact test only for a move that would be kept
