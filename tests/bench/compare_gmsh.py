@@ -33,7 +33,8 @@ bicameral_bench_measure, measures both meshes the same way:
 A case our mesher refuses as UNIMPLEMENTED (quads, curved faces, chambers not
 built yet) is printed as "n/a (UNIMPLEMENTED)"; Gmsh's figures are still given.
 Below the table: Gmsh's conformity against its own Threshold field, the issue-5
-distance along the Fig. 19 diagonal, and the issue-7 targets for the large case.
+distance along the Fig. 19 diagonal, and the issue-22 targets for the large case
+(triangles against Frontal-Delaunay, quads against Blossom).
 """
 import argparse
 import json
@@ -66,21 +67,24 @@ def cases(out_dir):
         for element in ["tri", "quad"] if part != "box" else ["tri"]:
             c.append(dict(name=part, input=os.path.join(bc.DATA, part + ".msh"), geometry=part, sg=sg, locals=[],
                           element=element))
-    c.append(dict(name="large plate 1000", input=big, geometry="square", side=1000, sg=4,
-                  locals=bc.large_case_locals(), element="tri", large=True))
+    for element in ["tri", "quad"]:
+        c.append(dict(name="large plate 1000", input=big, geometry="square", side=1000, sg=4,
+                      locals=bc.large_case_locals(), element=element, large=True))
     return c
 
 
 def run_ours(case, sizing, out_dir, tag, runs):
-    walls, cpus = [], []
+    walls, cpus, procs = [], [], []
     timeout = 1800 if case.get("large") else 300
     for _ in range(runs):
         r = bc.mesh_ours(case["input"], sizing, out_dir, tag, extra=["--threads", "1"], keep_mesh=False, timeout=timeout)
         walls.append(r["report"]["summary"]["wall_seconds"])
         cpus.append(r["cpu"])
+        procs.append(r["wall"])
     r = bc.mesh_ours(case["input"], sizing, out_dir, tag, extra=["--threads", "1"], timeout=timeout)
     m = bc.measure(case["input"], sizing, mesh=r["mesh"])
-    return dict(wall=bc.median(walls), cpu=bc.median(cpus), measured=m, report=r["report"], mesh=r["mesh"])
+    return dict(wall=bc.median(walls), cpu=bc.median(cpus), process=bc.median(procs), measured=m, report=r["report"],
+                mesh=r["mesh"])
 
 
 def run_gmsh(case, controls, out_dir, tag, runs, sizing):
@@ -192,7 +196,7 @@ def main():
         if case["name"] == "fig19 plate" and case["element"] == "tri":
             rec["diagonal"] = diagonal(case, args.out, gm)
         if case.get("large") and isinstance(rec["ours"], list) and isinstance(rec["gmsh"], list):
-            rec["targets"] = large_targets(rec)
+            rec["targets"] = large_targets(rec, ours["process"])
         records.append(rec)
 
     print("Bicameral vs Gmsh %s, one thread each, median of %d runs; load average at start %.2f, at end %.2f (%d cores)"
@@ -252,17 +256,28 @@ def diagonal(case, out_dir, gm):
     return dict(text=text + verdict, plot=d)
 
 
-def large_targets(rec):
+def large_targets(rec, process_wall):
+    """Issue 22's targets for the large case: triangles against Frontal-Delaunay, quads against Blossom."""
     o, g = rec["ours"], rec["gmsh"]
     speed = o[3] / g[3] if g[3] else float("nan")
     better = all(a >= b for a, b in zip(o[4:7], g[4:7]))
     cpu_o, cpu_g = o[0] / o[2], g[0] / g[2]
-    text = ("large case (issue 7 targets): ours %.0f el/s vs Gmsh %.0f el/s (wall) = %.2fx; per CPU second %.0f vs "
-            "%.0f = %.2fx (target >= 10x; goal 10^6 el/s per core: %.2f of it by wall, %.2f by CPU); angles "
-            "min/p1/mean %s Gmsh's (%s vs %s)" % (
-                o[3], g[3], speed, cpu_o, cpu_g, cpu_o / cpu_g, o[3] / 1e6, cpu_o / 1e6,
-                "equal or better than" if better else "NOT all equal or better than",
-                "/".join("%.2f" % x for x in o[4:7]), "/".join("%.2f" % x for x in g[4:7])))
+    proc_rate = o[0] / process_wall if process_wall > 0 else float("nan")
+    f3 = lambda v: "/".join("%.3f" % x for x in v)
+    if rec["element"] == "quad":
+        text = ("large case in quads (issue 22 targets): ours %.0f quads/s (core wall; whole CLI process %.0f) vs "
+                "Gmsh's Blossom %.0f quads/s = %.2fx (target >= 5x); per CPU second %.2fx; scaled Jacobian "
+                "min/p1/mean %s vs %s: minimum %s (target: better)" % (
+                    o[3], proc_rate, g[3], speed, cpu_o / cpu_g, f3(o[4:7]), f3(g[4:7]),
+                    "better" if o[4] > g[4] else "NOT better"))
+        return dict(text=text, speedup=speed)
+    quality = o[4] >= 38 and o[5] >= 45 and o[6] >= 58
+    text = ("large case (issue 22 targets): whole CLI process %.0f triangles/s (target >= 300k), core wall %.0f el/s vs "
+            "Gmsh %.0f el/s (generate()) = %.2fx (target >= 10x), per CPU second %.2fx; angles min/p1/mean %s "
+            "(target >= 38/45/58: %s), %s Gmsh's (%s); far-field conformity %.4f (target >= 0.99)" % (
+                proc_rate, o[3], g[3], speed, cpu_o / cpu_g, "/".join("%.2f" % x for x in o[4:7]),
+                "met" if quality else "NOT met", "equal or better than" if better else "NOT all equal or better than",
+                "/".join("%.2f" % x for x in g[4:7]), o[8] if o[8] is not None else float("nan")))
     return dict(text=text, speedup=speed)
 
 

@@ -25,6 +25,18 @@ Needs build/release with bicameral, bicameral-server and bicameral_bench_measure
    (--fan-out 3: the cost of the face jobs alone) and spread over three
    servers on loopback; every server --threads 2. Median CLI process wall
    time; the fanned-out MSH must equal the single server's byte for byte.
+5. One face on every core (issue 22): the large case (one face, s_g 4) at
+   --threads 1 and 2, whole CLI process wall (median of --runs), writing the
+   MSH; both files must be the same byte for byte.
+6. Ten million elements (issue 22): a 4000 x 4000 plate with 100 interior
+   points (10 x 10 grid, s_l 0.25, R 6). Size sweep --huge-sizes (default
+   16,8,4,2: 1.6e5 ... 1.06e7 elements), embedded, one thread,
+   --statistics-only: elements, core and process time, peak memory, B/element
+   and the fitted time exponent. Then at the smallest size, --threads 2: the
+   outputs (--statistics-only, binary MSH, ASCII MSH: process wall, peak
+   memory, file size) and gRPC end to end vs embedded, both writing the binary
+   MSH, median of --huge-runs (the server --threads 2; its peak memory is its
+   VmHWM). The ASCII and binary files are deleted after they were measured.
 """
 import argparse
 import math
@@ -242,12 +254,108 @@ def fan_out(args, assembly):
             s.stop()
 
 
+def one_face_speedup(args, big):
+    print("\n5. one face on every core: large case s_g 4 (one face), embedded, writing the MSH, "
+          "median of %d CLI process wall times" % args.runs)
+    sizing = bc.sizing_args(4, bc.large_case_locals())
+    walls, cores, files = {}, {}, {}
+    for threads in [1, 2]:
+        w, c = [], []
+        for _ in range(args.runs):
+            cmd, report = mesh_cmd(big, sizing, args.out, "oneface_t%d" % threads, threads)
+            wall, _ = timed_cli(cmd, 1800)
+            w.append(wall)
+            c.append(read_report(report)["summary"]["wall_seconds"])
+        walls[threads], cores[threads] = bc.median(w), bc.median(c)
+        with open(os.path.join(args.out, "oneface_t%d.msh" % threads), "rb") as f:
+            files[threads] = f.read()
+    print("--threads 1: process %.3f s (core %.3f s); --threads 2: process %.3f s (core %.3f s); speed-up %.2fx "
+          "process, %.2fx core (issue-22 target >= 1.7x); meshes %s" % (
+              walls[1], cores[1], walls[2], cores[2], walls[1] / walls[2], cores[1] / cores[2],
+              "identical" if files[1] == files[2] else "DIFFERENT"))
+
+
+def server_peak_bytes(server):
+    try:
+        with open("/proc/%d/status" % server.proc.pid) as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return float("nan")
+
+
+def ten_million(args):
+    side = 4000
+    huge = os.path.join(args.out, "plate%d.msh" % side)
+    bc.write_square_msh(huge, side)
+    points = ["face@%g,%g,0:size=0.25,radius=6" % (200 + 400 * i, 200 + 400 * j) for i in range(10) for j in range(10)]
+    print("\n6. ten million elements: plate %d x %d, 100 interior points s_l 0.25 R 6, embedded, --threads 1, "
+          "--statistics-only, one run per size" % (side, side))
+    print("%6s %10s %9s %9s %10s %10s %9s" % ("s_g", "elements", "core s", "proc s", "el/s", "peak MB", "B/elem"))
+    rows = []
+    for sg in [float(x) for x in args.huge_sizes.split(",")]:
+        cmd, report = mesh_cmd(huge, bc.sizing_args(sg, points), args.out, "huge_sg%g" % sg, 1, keep=False)
+        wall, rss = timed_cli(cmd, 7200)
+        rep = read_report(report)
+        elements, core = int(rep["summary"]["elements"]), rep["summary"]["wall_seconds"]
+        rows.append((sg, elements, core, wall, rss))
+        print("%6g %10d %9.2f %9.2f %10.0f %10.1f %9.0f" % (sg, elements, core, wall, elements / core, rss / 2**20,
+                                                           rss / elements), flush=True)
+    ex_core = fit_exponent([r[1] for r in rows], [r[2] for r in rows])
+    ex_proc = fit_exponent([r[1] for r in rows], [r[3] for r in rows])
+    top = max(rows, key=lambda r: r[1])
+    print("fitted time exponent (%d sizes): core %.3f, process %.3f (issue-22 target <= 1.1); peak memory at %d "
+          "elements: %.0f B/element (target <= 300)" % (len(rows), ex_core, ex_proc, top[1], top[4] / top[1]))
+    sg = top[0]
+    sizing = bc.sizing_args(sg, points)
+    print("outputs at s_g %g, embedded, --threads 2 (one run each):" % sg)
+    for name, extra in [("--statistics-only", None), ("-o binary MSH", ["--binary"]), ("-o ASCII MSH", [])]:
+        tag = "huge_out"
+        cmd, _ = mesh_cmd(huge, sizing, args.out, tag, 2, keep=extra is not None)
+        wall, rss = timed_cli(cmd + (extra or []), 7200)
+        path = os.path.join(args.out, tag + ".msh")
+        size = os.path.getsize(path) if extra is not None and os.path.exists(path) else 0
+        print("  %-18s process %8.2f s  peak %8.1f MB  %6.0f B/element  file %8.1f MB" % (
+            name, wall, rss / 2**20, rss / top[1], size / 2**20), flush=True)
+        if os.path.exists(path):
+            os.remove(path)
+    server = Server(2, os.path.join(args.out, "huge_server.log"))
+    try:
+        address = "127.0.0.1:%d" % server.port
+        walls = {}
+        for mode in ["embedded", "grpc"]:
+            w = []
+            for _ in range(args.huge_runs):
+                cmd, _ = mesh_cmd(huge, sizing + ["--binary"], args.out, "huge_e2e", 2,
+                                  server=address if mode == "grpc" else None)
+                wall, rss = timed_cli(cmd, 7200)
+                w.append(wall)
+                if mode == "grpc":
+                    client_rss = rss
+            walls[mode] = bc.median(w)
+        server_rss = server_peak_bytes(server)
+        print("gRPC end to end vs embedded (binary MSH, --threads 2, median of %d): embedded %.2f s, gRPC %.2f s, "
+              "ratio %.3f (issue-22 target <= 1.15); peak memory through the server: server %.0f B/element, "
+              "client %.0f B/element" % (args.huge_runs, walls["embedded"], walls["grpc"],
+                                        walls["grpc"] / walls["embedded"], server_rss / top[1], client_rss / top[1]))
+    finally:
+        server.stop()
+        path = os.path.join(args.out, "huge_e2e.msh")
+        if os.path.exists(path):
+            os.remove(path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--sizes", default="16,8,4,2")
     ap.add_argument("--out", default=os.path.join(bc.ROOT, "out", "bench"))
-    ap.add_argument("--skip", default="", help="comma list of parts to skip: sweep,speedup,grpc,fanout")
+    ap.add_argument("--huge-sizes", default="16,8,4,2", help="s_g of the ten-million sweep (part 6)")
+    ap.add_argument("--huge-runs", type=int, default=5, help="runs of each mode of part 6's gRPC comparison")
+    ap.add_argument("--skip", default="",
+                    help="comma list of parts to skip: sweep,speedup,grpc,fanout,oneface,huge")
     args = ap.parse_args()
     bc.check_binaries(need_server=True)
     os.makedirs(args.out, exist_ok=True)
@@ -265,6 +373,10 @@ def main():
         grpc_vs_embedded(args, big)
     if "fanout" not in skip:
         fan_out(args, assembly)
+    if "oneface" not in skip:
+        one_face_speedup(args, big)
+    if "huge" not in skip:
+        ten_million(args)
     print("load average at end %.2f" % bc.load_average()[0])
     return 0
 
