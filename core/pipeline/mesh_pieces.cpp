@@ -2,7 +2,9 @@
 #include "core/pipeline/mesh_pieces.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "core/chamber/lay_chambers.h"
@@ -100,11 +102,10 @@ std::uint64_t directed(int a, int b) { return (static_cast<std::uint64_t>(a) << 
 // half-edges out (a pinch) or a node of the band's triangles outside the
 // band is on no loop (a source the band would swallow).
 std::optional<std::vector<ResidualDomain>> band_domains(const ZonedMesh2& z, const std::vector<char>& band,
-                                                        const std::vector<char>& removed) {
+                                                        const std::vector<int>& removed) {
   std::vector<std::uint64_t> edges;
-  for (std::size_t t = 0; t < removed.size(); ++t)
-    if (removed[t])
-      for (int k = 0; k < 3; ++k) edges.push_back(directed(z.mesh.triangles[t][k], z.mesh.triangles[t][(k + 1) % 3]));
+  for (int t : removed)
+    for (int k = 0; k < 3; ++k) edges.push_back(directed(z.mesh.triangles[t][k], z.mesh.triangles[t][(k + 1) % 3]));
   std::sort(edges.begin(), edges.end());
   std::vector<std::pair<int, int>> next;  // (from, to), sorted by from
   for (std::uint64_t e : edges) {
@@ -128,10 +129,9 @@ std::optional<std::vector<ResidualDomain>> band_domains(const ZonedMesh2& z, con
     if (v != start || band[start]) return std::nullopt;
     loops.push_back(std::move(loop));
   }
-  for (std::size_t t = 0; t < removed.size(); ++t)
-    if (removed[t])
-      for (int v : z.mesh.triangles[t])
-        if (!band[v] && !on_loop[v]) return std::nullopt;
+  for (int t : removed)
+    for (int v : z.mesh.triangles[t])
+      if (!band[v] && !on_loop[v]) return std::nullopt;
   std::vector<double> area(loops.size());
   std::vector<int> outer;
   for (std::size_t l = 0; l < loops.size(); ++l) {
@@ -166,55 +166,160 @@ std::optional<std::vector<ResidualDomain>> band_domains(const ZonedMesh2& z, con
   return domains;
 }
 
-// The band's triangles replaced by a fresh front mesh of their region, the
-// band's nodes dropped; the new nodes in *fresh. False (nothing changed)
-// when the region is no set of domains or the front mesher fails on it.
-absl::StatusOr<bool> remesh_band(ZonedMesh2& z, const std::vector<char>& frozen, std::vector<char> band,
-                                 const MeshDomains& mesh_domains, const CancelToken* cancel, std::vector<char>* fresh) {
+// The band is re-meshed and smoothed cell by cell, so that it runs on every
+// core: square cells of kBandCellEdges times the band's mean edge, coloured
+// by the parity of their column and row. Cells of one colour are a cell
+// apart, so their regions share no node and no triangle and are done at the
+// same time; colour after colour, each on the mesh the last one left. The
+// cells depend on the mesh only, so the result does not depend on the
+// thread count. Done as one region, the band of a ten-million-element face
+// took a third of its wall time on one core.
+constexpr double kBandCellEdges = 40;
+constexpr int kCellColours = 4;
+
+struct BandCells {
+  Vec2 origin = Vec2::Zero();
+  double side = 1;
+  // The cell of a point, as a sortable key, and its colour.
+  std::int64_t key(const Vec2& p) const {
+    const auto ix = static_cast<std::int64_t>(std::floor((p.x() - origin.x()) / side));
+    const auto iy = static_cast<std::int64_t>(std::floor((p.y() - origin.y()) / side));
+    return (iy << 32) + ix;
+  }
+  static int colour(std::int64_t key) { return static_cast<int>((key & 1) + 2 * ((key >> 32) & 1)); }
+};
+
+// Cells over the band's triangles (those with a band node).
+BandCells band_cells(const ZonedMesh2& z, const std::vector<char>& band) {
+  BandCells c;
+  double length = 0, longest = 0;
+  std::size_t edges = 0;
+  bool first = true;
+  for (const auto& t : z.mesh.triangles) {
+    if (!band[t[0]] && !band[t[1]] && !band[t[2]]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2& p = z.mesh.points[t[k]];
+      c.origin = first ? p : Vec2(c.origin.cwiseMin(p));
+      first = false;
+      const double l = (p - z.mesh.points[t[(k + 1) % 3]]).norm();
+      length += l, longest = std::max(longest, l);
+      ++edges;
+    }
+  }
+  // At least kMinCellLongest of the longest edge: a cell's triangles and
+  // their neighbours never reach the next cell of its colour.
+  constexpr double kMinCellLongest = 4;
+  if (edges > 0 && length > 0)
+    c.side = std::max(kBandCellEdges * length / static_cast<double>(edges), kMinCellLongest * longest);
+  return c;
+}
+
+Vec2 centroid(const ZonedMesh2& z, const std::array<int, 3>& t) {
+  return (z.mesh.points[t[0]] + z.mesh.points[t[1]] + z.mesh.points[t[2]]) / 3.0;
+}
+
+// One colour of the band re-meshed: the triangles with a pending node whose
+// centroid lies in a cell of that colour are replaced, cell by cell, by a
+// fresh front mesh of their region; the free nodes all of whose triangles
+// go with them are dropped (a pending node on a cell's border stays, as a
+// loop node). A cell whose region is no set of domains, or on which the
+// front mesher fails, stays as it was. `pending` and `fresh` (new nodes)
+// follow the renumbering.
+absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const BandCells& cells, int colour,
+                           const MeshDomains& mesh_domains, const CancelToken* cancel, std::vector<char>& pending,
+                           std::vector<char>& fresh) {
   const std::size_t n = z.mesh.points.size(), nt = z.mesh.triangles.size();
+  std::vector<std::int64_t> cell_of(nt, 0);
+  std::vector<std::int64_t> keys;
   std::vector<char> removed(nt, 0);
-  std::vector<int> kept(n, 0);  // triangles a node keeps
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tr = z.mesh.triangles[t];
-    removed[t] = band[tr[0]] || band[tr[1]] || band[tr[2]];
-    if (!removed[t])
-      for (int v : tr) ++kept[v];
+    if (!pending[tr[0]] && !pending[tr[1]] && !pending[tr[2]]) continue;
+    cell_of[t] = cells.key(centroid(z, tr));
+    if (BandCells::colour(cell_of[t]) != colour) continue;
+    removed[t] = 1;
+    keys.push_back(cell_of[t]);
   }
-  // A free node all of whose neighbours are in the band goes with it.
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  if (keys.empty()) return absl::OkStatus();
+  std::vector<int> kept(n, 0);  // triangles a node keeps
+  for (std::size_t t = 0; t < nt; ++t)
+    if (!removed[t])
+      for (int v : z.mesh.triangles[t]) ++kept[v];
+  std::vector<char> drop(n, 0);
   for (std::size_t t = 0; t < nt; ++t)
     if (removed[t])
-      for (int v : z.mesh.triangles[t])
-        if (kept[v] == 0 && !frozen[v]) band[v] = 1;
-  std::optional<std::vector<ResidualDomain>> domains = band_domains(z, band, removed);
-  if (!domains) return false;
-  ZonedMesh2 scratch;  // new points are appended after the merged ones
-  scratch.mesh.points.resize(n);
-  scratch.source_of_point.resize(n);
-  if (absl::Status s = mesh_domains(*domains, scratch); !s.ok()) {
-    if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
-    return false;
+      for (int v : z.mesh.triangles[t]) drop[v] = kept[v] == 0 && !frozen[v];
+  // Each cell on its own: its triangles, its domains, its mesh.
+  const int count = static_cast<int>(keys.size());
+  std::vector<std::vector<int>> in_cell(count);
+  for (std::size_t t = 0; t < nt; ++t)
+    if (removed[t])
+      in_cell[std::lower_bound(keys.begin(), keys.end(), cell_of[t]) - keys.begin()].push_back(static_cast<int>(t));
+  std::vector<ZonedMesh2> scratch(count);
+  std::vector<std::vector<int>> loop_nodes(count);  // the face's index of each scratch loop node
+  std::vector<char> meshed(count, 0);
+  parallel_within(count, [&](int c) {
+    std::optional<std::vector<ResidualDomain>> domains = band_domains(z, drop, in_cell[c]);
+    if (!domains) return;
+    // The scratch numbers the cell's loop nodes first, its new points after them.
+    for (ResidualDomain& d : *domains)
+      for (int& v : d.point_index) {
+        loop_nodes[c].push_back(v);
+        v = static_cast<int>(loop_nodes[c].size()) - 1;
+      }
+    scratch[c].mesh.points.resize(loop_nodes[c].size());
+    scratch[c].source_of_point.resize(loop_nodes[c].size());
+    meshed[c] = mesh_domains(*domains, scratch[c]).ok();
+  });
+  if (cancel != nullptr) BICAMERAL_RETURN_IF_ERROR(cancel->check());
+  // A cell left as it was keeps its triangles and its nodes.
+  for (int c = 0; c < count; ++c) {
+    if (meshed[c]) continue;
+    for (int t : in_cell[c]) {
+      removed[t] = 0;
+      for (int v : z.mesh.triangles[t]) drop[v] = 0;
+    }
   }
-  // Kept points in order, then the new ones.
-  std::vector<int> index(scratch.mesh.points.size(), -1);
+  // Kept points in order, then each cell's new ones, cell after cell.
+  std::vector<int> index(n, -1);
   ZonedMesh2 out;
-  for (std::size_t v = 0; v < scratch.mesh.points.size(); ++v) {
-    if (v < n && band[v]) continue;
+  std::vector<char> out_pending, out_fresh;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (drop[v]) continue;
     index[v] = static_cast<int>(out.mesh.points.size());
-    out.mesh.points.push_back(v < n ? z.mesh.points[v] : scratch.mesh.points[v]);
-    out.source_of_point.push_back(v < n ? z.source_of_point[v] : -1);
+    out.mesh.points.push_back(z.mesh.points[v]);
+    out.source_of_point.push_back(z.source_of_point[v]);
+    out_pending.push_back(pending[v]);
+    out_fresh.push_back(fresh[v]);
   }
-  auto keep = [&](const std::array<int, 3>& t, Zone zone, int group, char settle) {
-    out.mesh.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
+  auto keep = [&](const std::array<int, 3>& t, const std::vector<int>& at, Zone zone, int group, char settle) {
+    out.mesh.triangles.push_back({at[t[0]], at[t[1]], at[t[2]]});
     out.zones.push_back(zone), out.pair_group.push_back(group), out.settle.push_back(settle);
   };
   for (std::size_t t = 0; t < nt; ++t)
-    if (!removed[t]) keep(z.mesh.triangles[t], z.zones[t], z.pair_group[t], z.settle[t]);
-  for (std::size_t t = 0; t < scratch.mesh.triangles.size(); ++t)
-    keep(scratch.mesh.triangles[t], scratch.zones[t], scratch.pair_group[t], 0);
-  fresh->assign(out.mesh.points.size(), 0);
-  for (std::size_t v = n; v < index.size(); ++v) (*fresh)[index[v]] = 1;
+    if (!removed[t]) keep(z.mesh.triangles[t], index, z.zones[t], z.pair_group[t], z.settle[t]);
+  for (int c = 0; c < count; ++c) {
+    if (!meshed[c]) continue;
+    const ZonedMesh2& m = scratch[c];
+    const std::size_t loops = loop_nodes[c].size();
+    std::vector<int> at(m.mesh.points.size(), -1);
+    for (std::size_t v = 0; v < loops; ++v) at[v] = index[loop_nodes[c][v]];
+    for (std::size_t v = loops; v < m.mesh.points.size(); ++v) {
+      at[v] = static_cast<int>(out.mesh.points.size());
+      out.mesh.points.push_back(m.mesh.points[v]);
+      out.source_of_point.push_back(-1);
+      out_pending.push_back(0);
+      out_fresh.push_back(1);
+    }
+    for (std::size_t t = 0; t < m.mesh.triangles.size(); ++t)
+      keep(m.mesh.triangles[t], at, m.zones[t], m.pair_group[t], 0);
+  }
   z = std::move(out);
-  return true;
+  pending.swap(out_pending);
+  fresh.swap(out_fresh);
+  return absl::OkStatus();
 }
 
 // The seams as the mesher treats any residual mesh (mesh_planar_domain.cpp):
@@ -224,29 +329,24 @@ absl::StatusOr<bool> remesh_band(ZonedMesh2& z, const std::vector<char>& frozen,
 // length of its edges.
 constexpr double kValenceFlipFloorDeg = 35.0;
 
-absl::Status smooth_band(ZonedMesh2& z, const std::vector<char>& frozen, const std::vector<char>& band, int passes,
-                         const CancelToken* cancel) {
-  const std::size_t n = z.mesh.points.size();
-  // The band's triangles and every node they use, renumbered.
+absl::Status smooth_band(ZonedMesh2& z, const std::vector<int>& triangles, const std::function<bool(int)>& moves,
+                         int passes, const CancelToken* cancel) {
+  // The triangles and every node they use, renumbered.
+  std::vector<int> merged;
+  for (int t : triangles)
+    for (int v : z.mesh.triangles[t]) merged.push_back(v);
+  std::sort(merged.begin(), merged.end());
+  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+  auto local_of = [&](int v) { return static_cast<int>(std::lower_bound(merged.begin(), merged.end(), v) - merged.begin()); };
   TriMesh2 local;
-  std::vector<int> local_of(n, -1), merged, merged_triangle;
-  for (std::size_t ti = 0; ti < z.mesh.triangles.size(); ++ti) {
-    const auto& t = z.mesh.triangles[ti];
-    if (!band[t[0]] && !band[t[1]] && !band[t[2]]) continue;
-    std::array<int, 3> lt;
-    for (int k = 0; k < 3; ++k) {
-      if (local_of[t[k]] < 0) {
-        local_of[t[k]] = static_cast<int>(merged.size());
-        merged.push_back(t[k]);
-        local.points.push_back(z.mesh.points[t[k]]);
-      }
-      lt[k] = local_of[t[k]];
-    }
-    local.triangles.push_back(lt);
-    merged_triangle.push_back(static_cast<int>(ti));
+  for (int v : merged) local.points.push_back(z.mesh.points[v]);
+  const std::vector<int>& merged_triangle = triangles;
+  for (int t : triangles) {
+    const auto& tr = z.mesh.triangles[t];
+    local.triangles.push_back({local_of(tr[0]), local_of(tr[1]), local_of(tr[2])});
   }
   std::vector<bool> fixed(merged.size());
-  for (std::size_t i = 0; i < merged.size(); ++i) fixed[i] = frozen[merged[i]] || !band[merged[i]];
+  for (std::size_t i = 0; i < merged.size(); ++i) fixed[i] = !moves(merged[i]);
   const UniformSizeField2 unused(1.0);  // every size is known
   std::vector<double> sizes = edge_sizes(local);
   BICAMERAL_RETURN_IF_ERROR(smooth_mesh(local, fixed, unused, passes, cancel, true, &sizes));
@@ -262,6 +362,39 @@ absl::Status smooth_band(ZonedMesh2& z, const std::vector<char>& frozen, const s
   for (std::size_t i = 0; i < merged.size(); ++i) z.mesh.points[merged[i]] = local.points[i];
   for (std::size_t t = 0; t < local.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) z.mesh.triangles[merged_triangle[t]][k] = merged[local.triangles[t][k]];
+  return absl::OkStatus();
+}
+
+// The band's free nodes in the cells of one colour smoothed (smooth_band),
+// cell by cell at the same time: a cell's triangles (those with a node it
+// moves) and its nodes are a cell away from any other cell's of the colour.
+absl::Status smooth_colour(ZonedMesh2& z, const std::vector<char>& frozen, const std::vector<char>& band,
+                           const BandCells& cells, int colour, int passes, const CancelToken* cancel) {
+  constexpr std::int64_t kNone = INT64_MIN;
+  std::vector<std::int64_t> cell_of(band.size(), kNone), keys;
+  for (std::size_t v = 0; v < band.size(); ++v) {
+    if (!band[v] || frozen[v]) continue;
+    const std::int64_t key = cells.key(z.mesh.points[v]);
+    if (BandCells::colour(key) != colour) continue;
+    cell_of[v] = key;
+    keys.push_back(key);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  const int count = static_cast<int>(keys.size());
+  std::vector<std::vector<int>> in_cell(count);
+  for (std::size_t t = 0; t < z.mesh.triangles.size(); ++t)
+    for (int v : z.mesh.triangles[t])
+      if (cell_of[v] != kNone) {
+        in_cell[std::lower_bound(keys.begin(), keys.end(), cell_of[v]) - keys.begin()].push_back(static_cast<int>(t));
+        break;  // all its moving nodes are in that one cell
+      }
+  std::vector<absl::Status> status(count);
+  parallel_within(count, [&](int c) {
+    const std::int64_t key = keys[c];
+    status[c] = smooth_band(z, in_cell[c], [&](int v) { return cell_of[v] == key; }, passes, cancel);
+  });
+  for (const absl::Status& st : status) BICAMERAL_RETURN_IF_ERROR(st);
   return absl::OkStatus();
 }
 
@@ -294,14 +427,18 @@ absl::StatusOr<ZonedMesh2> mesh_pieces(const FaceLoops& loops, const FacePieces&
     std::vector<char> frozen = frozen_nodes(out, loop_nodes);
     std::vector<char> seeds(out.mesh.points.size(), 0);
     for (std::size_t k = 0; k < pieces.chord_points.size(); ++k) seeds[loops.boundary_nodes + k] = 1;
-    std::vector<char> fresh;
-    const std::vector<char> band = grow_band(out, frozen, seeds, kRemeshRings);
-    BICAMERAL_ASSIGN_OR_RETURN(const bool remeshed, remesh_band(out, frozen, band, mesh_domains, cancel, &fresh));
-    if (remeshed) {
-      frozen = frozen_nodes(out, loop_nodes);
-      seeds = std::move(fresh);
-    }
-    BICAMERAL_RETURN_IF_ERROR(smooth_band(out, frozen, grow_band(out, frozen, seeds, kSeamRings), seam_passes, cancel));
+    std::vector<char> pending = grow_band(out, frozen, seeds, kRemeshRings);
+    const BandCells cells = band_cells(out, pending);
+    std::vector<char> fresh(out.mesh.points.size(), 0);
+    for (int colour = 0; colour < kCellColours; ++colour)
+      BICAMERAL_RETURN_IF_ERROR(remesh_colour(out, frozen_nodes(out, loop_nodes), cells, colour, mesh_domains, cancel,
+                                              pending, fresh));
+    // The new nodes seed the smoothing; where a cell stayed, its chord nodes do.
+    for (std::size_t v = 0; v < fresh.size(); ++v) fresh[v] = fresh[v] || pending[v];
+    frozen = frozen_nodes(out, loop_nodes);
+    const std::vector<char> band = grow_band(out, frozen, fresh, kSeamRings);
+    for (int colour = 0; colour < kCellColours; ++colour)
+      BICAMERAL_RETURN_IF_ERROR(smooth_colour(out, frozen, band, cells, colour, seam_passes, cancel));
   }
   return out;
 }
