@@ -229,20 +229,19 @@ absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
                            const MeshDomains& mesh_domains, const CancelToken* cancel, std::vector<char>& pending,
                            std::vector<char>& fresh) {
   const std::size_t n = z.mesh.points.size(), nt = z.mesh.triangles.size();
-  std::vector<std::int64_t> cell_of(nt, 0);
-  std::vector<std::int64_t> keys;
+  // (cell, triangle) of the triangles this colour replaces, by cell.
+  std::vector<std::pair<std::int64_t, int>> by_cell;
   std::vector<char> removed(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tr = z.mesh.triangles[t];
     if (!pending[tr[0]] && !pending[tr[1]] && !pending[tr[2]]) continue;
-    cell_of[t] = cells.key(centroid(z, tr));
-    if (BandCells::colour(cell_of[t]) != colour) continue;
+    const std::int64_t key = cells.key(centroid(z, tr));
+    if (BandCells::colour(key) != colour) continue;
     removed[t] = 1;
-    keys.push_back(cell_of[t]);
+    by_cell.emplace_back(key, static_cast<int>(t));
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  if (keys.empty()) return absl::OkStatus();
+  if (by_cell.empty()) return absl::OkStatus();
+  std::sort(by_cell.begin(), by_cell.end());
   std::vector<int> kept(n, 0);  // triangles a node keeps
   for (std::size_t t = 0; t < nt; ++t)
     if (!removed[t])
@@ -252,11 +251,13 @@ absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
     if (removed[t])
       for (int v : z.mesh.triangles[t]) drop[v] = kept[v] == 0 && !frozen[v];
   // Each cell on its own: its triangles, its domains, its mesh.
-  const int count = static_cast<int>(keys.size());
-  std::vector<std::vector<int>> in_cell(count);
-  for (std::size_t t = 0; t < nt; ++t)
-    if (removed[t])
-      in_cell[std::lower_bound(keys.begin(), keys.end(), cell_of[t]) - keys.begin()].push_back(static_cast<int>(t));
+  std::vector<std::vector<int>> in_cell;
+  for (std::size_t i = 0; i < by_cell.size(); ++i) {
+    if (i == 0 || by_cell[i].first != by_cell[i - 1].first) in_cell.emplace_back();
+    in_cell.back().push_back(by_cell[i].second);
+  }
+  std::vector<std::pair<std::int64_t, int>>().swap(by_cell);
+  const int count = static_cast<int>(in_cell.size());
   std::vector<ZonedMesh2> scratch(count);
   std::vector<std::vector<int>> loop_nodes(count);  // the face's index of each scratch loop node
   std::vector<char> meshed(count, 0);
@@ -370,29 +371,31 @@ absl::Status smooth_band(ZonedMesh2& z, const std::vector<int>& triangles, const
 // moves) and its nodes are a cell away from any other cell's of the colour.
 absl::Status smooth_colour(ZonedMesh2& z, const std::vector<char>& frozen, const std::vector<char>& band,
                            const BandCells& cells, int colour, int passes, const CancelToken* cancel) {
-  constexpr std::int64_t kNone = INT64_MIN;
-  std::vector<std::int64_t> cell_of(band.size(), kNone), keys;
+  // The cell (its rank among the cells) of each node it moves, -1 for the others.
+  std::vector<std::pair<std::int64_t, int>> by_cell;
   for (std::size_t v = 0; v < band.size(); ++v) {
     if (!band[v] || frozen[v]) continue;
     const std::int64_t key = cells.key(z.mesh.points[v]);
-    if (BandCells::colour(key) != colour) continue;
-    cell_of[v] = key;
-    keys.push_back(key);
+    if (BandCells::colour(key) == colour) by_cell.emplace_back(key, static_cast<int>(v));
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  const int count = static_cast<int>(keys.size());
+  std::sort(by_cell.begin(), by_cell.end());
+  std::vector<int> cell_of(band.size(), -1);
+  int count = 0;
+  for (std::size_t i = 0; i < by_cell.size(); ++i) {
+    if (i > 0 && by_cell[i].first != by_cell[i - 1].first) ++count;
+    cell_of[by_cell[i].second] = count;
+  }
+  count = by_cell.empty() ? 0 : count + 1;
   std::vector<std::vector<int>> in_cell(count);
   for (std::size_t t = 0; t < z.mesh.triangles.size(); ++t)
     for (int v : z.mesh.triangles[t])
-      if (cell_of[v] != kNone) {
-        in_cell[std::lower_bound(keys.begin(), keys.end(), cell_of[v]) - keys.begin()].push_back(static_cast<int>(t));
+      if (cell_of[v] >= 0) {
+        in_cell[cell_of[v]].push_back(static_cast<int>(t));
         break;  // all its moving nodes are in that one cell
       }
   std::vector<absl::Status> status(count);
   parallel_within(count, [&](int c) {
-    const std::int64_t key = keys[c];
-    status[c] = smooth_band(z, in_cell[c], [&](int v) { return cell_of[v] == key; }, passes, cancel);
+    status[c] = smooth_band(z, in_cell[c], [&](int v) { return cell_of[v] == c; }, passes, cancel);
   });
   for (const absl::Status& st : status) BICAMERAL_RETURN_IF_ERROR(st);
   return absl::OkStatus();

@@ -9,7 +9,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <iterator>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "core/quality/quad_metrics.h"
@@ -66,12 +68,6 @@ void record_quad(const QuadMetrics& m, QualityStats& stats, Samples& s) {
   s.quad_skew.push_back(m.skew_deg);
   s.quad_warp.push_back(m.warp_deg);
   stats.quad.scaled_jacobian_histogram.add(m.scaled_jacobian);
-}
-
-// True every 65536th item once the token fired: a face of millions of
-// elements takes seconds to measure.
-bool stopped(const CancelToken* cancel, std::size_t i) {
-  return cancel != nullptr && (i & 65535) == 65535 && !cancel->check().ok();
 }
 
 // Elements measured per block: the metrics of a block are computed in
@@ -156,15 +152,15 @@ ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(cons
         },
         [&](const TriangleMetrics& m) { record_triangle(m, stats, s); });
   }
-  summarise(s.tri_min_angle, stats.triangle.min_angle_deg);
-  summarise(s.tri_max_angle, stats.triangle.max_angle_deg);
-  summarise(s.tri_gamma, stats.triangle.gamma);
-  summarise(s.tri_aspect, stats.triangle.aspect_ratio);
-  summarise(s.quad_sj, stats.quad.scaled_jacobian);
-  summarise(s.quad_min_angle, stats.quad.min_angle_deg);
-  summarise(s.quad_max_angle, stats.quad.max_angle_deg);
-  summarise(s.quad_skew, stats.quad.skew_deg);
-  summarise(s.quad_warp, stats.quad.warp_deg);
+  // Each metric's summary on its own (the exact percentiles are a pass each).
+  const std::pair<const std::vector<double>*, MetricSummary*> summaries[] = {
+      {&s.tri_min_angle, &stats.triangle.min_angle_deg}, {&s.tri_max_angle, &stats.triangle.max_angle_deg},
+      {&s.tri_gamma, &stats.triangle.gamma},             {&s.tri_aspect, &stats.triangle.aspect_ratio},
+      {&s.quad_sj, &stats.quad.scaled_jacobian},         {&s.quad_min_angle, &stats.quad.min_angle_deg},
+      {&s.quad_max_angle, &stats.quad.max_angle_deg},    {&s.quad_skew, &stats.quad.skew_deg},
+      {&s.quad_warp, &stats.quad.warp_deg}};
+  run_blocks(parallel, static_cast<int>(std::size(summaries)),
+             [&](int i) { summarise(*summaries[i].first, *summaries[i].second); });
   return info;
 }
 
@@ -231,53 +227,89 @@ EdgeBuckets bucket_edges(const FaceMesh& mesh, const ElementInfo& info) {
   return b;
 }
 
+// One unique edge as the edge pass records it.
+struct EdgeFigure {
+  int lo, hi, element;  // element: one element that has it
+  int uses;             // elements that have it
+  int sized;            // of them, those with a size
+  bool in_chamber;
+  double ratio;         // length / target; NaN when unsized
+  double s_min, s_max;  // sizes of its elements
+};
+
+// Edges whose smaller node lies in a block of kEdgeBlock nodes are figured
+// in sub-blocks (in parallel when a runner is given: the target look-up is
+// most of the cost) and recorded in node order, so every figure is the one a
+// single pass gives.
+constexpr std::size_t kEdgeBlock = 1 << 16;
+constexpr std::size_t kEdgeSubBlock = 1 << 12;
+
 void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
-                   const ElementInfo& info, QualityStats& stats, const CancelToken* cancel) {
+                   const ElementInfo& info, QualityStats& stats, const CancelToken* cancel,
+                   const ParallelRunner& parallel) {
   EdgeBuckets b = bucket_edges(mesh, info);
   const bool has_ids = mesh.node_ids.size() == mesh.nodes.size();
   auto id_of = [&](int n) -> std::int64_t { return has_ids ? mesh.node_ids[static_cast<std::size_t>(n)] : n; };
   auto chamber_of = [&](int e) {
     return static_cast<std::size_t>(e) < mesh.zones.size() && mesh.zones[static_cast<std::size_t>(e)] == Zone::kChamber;
   };
-  ZoneAccumulator chamber, far_field;
-  for (std::size_t lo = 0; lo < b.end.size(); ++lo) {
-    if (stopped(cancel, lo)) break;
-    const auto first = b.entries.begin() + static_cast<std::ptrdiff_t>(lo == 0 ? 0 : b.end[lo - 1]);
-    const auto last = b.entries.begin() + static_cast<std::ptrdiff_t>(b.end[lo]);
-    std::sort(first, last, [](const EdgeEntry& x, const EdgeEntry& y) { return x.hi < y.hi; });
-    for (auto g = first; g != last;) {
-      auto g_end = g;
-      bool in_chamber = false;
-      double s_min = std::numeric_limits<double>::infinity(), s_max = 0.0;
-      int sized = 0;
-      for (; g_end != last && g_end->hi == g->hi; ++g_end) {
-        in_chamber = in_chamber || chamber_of(g_end->element);
-        const double s = info.size[static_cast<std::size_t>(g_end->element)];
-        if (std::isnan(s)) continue;
-        ++sized;
-        s_min = std::min(s_min, s);
-        s_max = std::max(s_max, s);
+  // The edges of the buckets [lo0, lo1), in order.
+  auto figure = [&](std::size_t lo0, std::size_t lo1, std::vector<EdgeFigure>& out) {
+    out.clear();
+    for (std::size_t lo = lo0; lo < lo1; ++lo) {
+      const auto first = b.entries.begin() + static_cast<std::ptrdiff_t>(lo == 0 ? 0 : b.end[lo - 1]);
+      const auto last = b.entries.begin() + static_cast<std::ptrdiff_t>(b.end[lo]);
+      std::sort(first, last, [](const EdgeEntry& x, const EdgeEntry& y) { return x.hi < y.hi; });
+      for (auto g = first; g != last;) {
+        EdgeFigure f{static_cast<int>(lo), g->hi, g->element, 0, 0, false, kNaN,
+                     std::numeric_limits<double>::infinity(), 0.0};
+        auto g_end = g;
+        for (; g_end != last && g_end->hi == g->hi; ++g_end) {
+          ++f.uses;
+          f.in_chamber = f.in_chamber || chamber_of(g_end->element);
+          const double s = info.size[static_cast<std::size_t>(g_end->element)];
+          if (std::isnan(s)) continue;
+          ++f.sized;
+          f.s_min = std::min(f.s_min, s);
+          f.s_max = std::max(f.s_max, s);
+        }
+        const Vec3& a = mesh.nodes[lo];
+        const Vec3& c = mesh.nodes[static_cast<std::size_t>(g->hi)];
+        const double t = target(0.5 * (a + c));
+        if (std::isfinite(t) && t > 0.0) f.ratio = (c - a).norm() / t;
+        out.push_back(f);
+        g = g_end;
       }
-      const Vec3& a = mesh.nodes[lo];
-      const Vec3& c = mesh.nodes[static_cast<std::size_t>(g->hi)];
-      const double t = target(0.5 * (a + c));
-      double ratio = kNaN;
-      if (std::isfinite(t) && t > 0.0) {
-        ratio = (c - a).norm() / t;
-        (in_chamber ? chamber : far_field).add(ratio);
-      } else {
-        ++stats.unsized_edges;
-      }
-      if (g_end - g == 1) {
-        const std::int64_t ia = id_of(static_cast<int>(lo)), ic = id_of(g->hi);
-        stats.seams[{std::min(ia, ic), std::max(ia, ic)}] =
-            SeamEdge{ratio, info.size[static_cast<std::size_t>(g->element)], in_chamber};
-      } else if (sized >= 2) {
-        ++stats.neighbour_pairs;
-        stats.max_neighbour_size_ratio = std::max(stats.max_neighbour_size_ratio, s_max / s_min);
-      }
-      g = g_end;
     }
+  };
+  ZoneAccumulator chamber, far_field;
+  auto record = [&](const EdgeFigure& f) {
+    if (std::isnan(f.ratio)) {
+      ++stats.unsized_edges;
+    } else {
+      (f.in_chamber ? chamber : far_field).add(f.ratio);
+    }
+    if (f.uses == 1) {
+      const std::int64_t ia = id_of(f.lo), ic = id_of(f.hi);
+      stats.seams[{std::min(ia, ic), std::max(ia, ic)}] =
+          SeamEdge{f.ratio, info.size[static_cast<std::size_t>(f.element)], f.in_chamber};
+    } else if (f.sized >= 2) {
+      ++stats.neighbour_pairs;
+      stats.max_neighbour_size_ratio = std::max(stats.max_neighbour_size_ratio, f.s_max / f.s_min);
+    }
+  };
+  const std::size_t nodes = b.end.size();
+  std::vector<std::vector<EdgeFigure>> figures(kEdgeBlock / kEdgeSubBlock);
+  for (std::size_t block = 0; block < nodes; block += kEdgeBlock) {
+    if (block > 0 && cancel != nullptr && !cancel->check().ok()) break;
+    const std::size_t block_end = std::min(nodes, block + kEdgeBlock);
+    const int subs = static_cast<int>((block_end - block + kEdgeSubBlock - 1) / kEdgeSubBlock);
+    run_blocks(parallel, subs, [&](int sub) {
+      const std::size_t lo0 = block + static_cast<std::size_t>(sub) * kEdgeSubBlock;
+      figure(lo0, std::min(block_end, lo0 + kEdgeSubBlock), figures[static_cast<std::size_t>(sub)]);
+    });
+    for (int sub = 0; sub < subs; ++sub)
+      for (const EdgeFigure& f : figures[static_cast<std::size_t>(sub)]) record(f);
   }
   chamber.write(stats.chamber);
   far_field.write(stats.far_field);
@@ -291,7 +323,7 @@ QualityStats measure_quality(const FaceMesh& mesh, const std::function<double(co
   QualityStats stats;
   const ElementInfo info = measure_elements(mesh, normal_at, stats, cancel, parallel);
   if (cancel != nullptr && !cancel->check().ok()) return stats;
-  measure_edges(mesh, target, info, stats, cancel);
+  measure_edges(mesh, target, info, stats, cancel, parallel);
   return stats;
 }
 

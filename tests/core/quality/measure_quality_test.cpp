@@ -169,7 +169,7 @@ TEST(MeasureQuality, QuadFace) {
   EXPECT_EQ(s.neighbour_pairs, 4u);
 }
 
-TEST(MeasureQuality, ElementMetricsInBlocksOnThreadsGiveTheSameFigures) {
+TEST(MeasureQuality, MetricsInBlocksOnThreadsGiveTheSameFigures) {
   // 81,608 triangles: past the first block of 65,536 elements.
   FaceMesh m = grid_triangles(0, 202, 202, [](int i) { return i + 0.25 * std::sin(0.7 * i); }, no_chamber);
   for (std::size_t v = 0; v < m.nodes.size(); ++v) m.nodes[v].y() += 0.2 * std::sin(1.3 * static_cast<double>(v));
@@ -179,6 +179,15 @@ TEST(MeasureQuality, ElementMetricsInBlocksOnThreadsGiveTheSameFigures) {
   EXPECT_EQ(alone.triangles, m.elements.size() / 3);
   EXPECT_GT(alone.triangle.min_angle_deg.max - alone.triangle.min_angle_deg.min, 5.0);
   EXPECT_EQ(to_json(alone).dump(), to_json(threaded).dump());
+  // The boundary edges, kept for the seam checks, too.
+  ASSERT_EQ(alone.seams.size(), 4u * 202);
+  ASSERT_EQ(threaded.seams.size(), alone.seams.size());
+  for (const auto& [edge, seam] : alone.seams) {
+    const auto it = threaded.seams.find(edge);
+    ASSERT_NE(it, threaded.seams.end());
+    EXPECT_EQ(seam.ratio, it->second.ratio);
+    EXPECT_EQ(seam.element_size, it->second.element_size);
+  }
 }
 
 }  // namespace
