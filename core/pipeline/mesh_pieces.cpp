@@ -178,15 +178,21 @@ constexpr double kBandCellEdges = 40;
 constexpr int kCellColours = 4;
 
 struct BandCells {
+  struct Cell {
+    std::int64_t row, column;
+    bool operator<(const Cell& o) const { return row != o.row ? row < o.row : column < o.column; }
+    bool operator==(const Cell& o) const { return row == o.row && column == o.column; }
+    bool operator!=(const Cell& o) const { return !(*this == o); }
+    // Parity of column and row (two's complement: -1 is odd), so that
+    // neighbouring cells, left of the origin too, differ.
+    int colour() const { return static_cast<int>((column & 1) + 2 * (row & 1)); }
+  };
   Vec2 origin = Vec2::Zero();
   double side = 1;
-  // The cell of a point, as a sortable key, and its colour.
-  std::int64_t key(const Vec2& p) const {
-    const auto ix = static_cast<std::int64_t>(std::floor((p.x() - origin.x()) / side));
-    const auto iy = static_cast<std::int64_t>(std::floor((p.y() - origin.y()) / side));
-    return (iy << 32) + ix;
+  Cell of(const Vec2& p) const {
+    return {static_cast<std::int64_t>(std::floor((p.y() - origin.y()) / side)),
+            static_cast<std::int64_t>(std::floor((p.x() - origin.x()) / side))};
   }
-  static int colour(std::int64_t key) { return static_cast<int>((key & 1) + 2 * ((key >> 32) & 1)); }
 };
 
 // Cells over the band's triangles (those with a band node).
@@ -230,15 +236,15 @@ absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
                            std::vector<char>& fresh) {
   const std::size_t n = z.mesh.points.size(), nt = z.mesh.triangles.size();
   // (cell, triangle) of the triangles this colour replaces, by cell.
-  std::vector<std::pair<std::int64_t, int>> by_cell;
+  std::vector<std::pair<BandCells::Cell, int>> by_cell;
   std::vector<char> removed(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tr = z.mesh.triangles[t];
     if (!pending[tr[0]] && !pending[tr[1]] && !pending[tr[2]]) continue;
-    const std::int64_t key = cells.key(centroid(z, tr));
-    if (BandCells::colour(key) != colour) continue;
+    const BandCells::Cell cell = cells.of(centroid(z, tr));
+    if (cell.colour() != colour) continue;
     removed[t] = 1;
-    by_cell.emplace_back(key, static_cast<int>(t));
+    by_cell.emplace_back(cell, static_cast<int>(t));
   }
   if (by_cell.empty()) return absl::OkStatus();
   std::sort(by_cell.begin(), by_cell.end());
@@ -256,7 +262,7 @@ absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
     if (i == 0 || by_cell[i].first != by_cell[i - 1].first) in_cell.emplace_back();
     in_cell.back().push_back(by_cell[i].second);
   }
-  std::vector<std::pair<std::int64_t, int>>().swap(by_cell);
+  std::vector<std::pair<BandCells::Cell, int>>().swap(by_cell);
   const int count = static_cast<int>(in_cell.size());
   std::vector<ZonedMesh2> scratch(count);
   std::vector<std::vector<int>> loop_nodes(count);  // the face's index of each scratch loop node
@@ -372,11 +378,11 @@ absl::Status smooth_band(ZonedMesh2& z, const std::vector<int>& triangles, const
 absl::Status smooth_colour(ZonedMesh2& z, const std::vector<char>& frozen, const std::vector<char>& band,
                            const BandCells& cells, int colour, int passes, const CancelToken* cancel) {
   // The cell (its rank among the cells) of each node it moves, -1 for the others.
-  std::vector<std::pair<std::int64_t, int>> by_cell;
+  std::vector<std::pair<BandCells::Cell, int>> by_cell;
   for (std::size_t v = 0; v < band.size(); ++v) {
     if (!band[v] || frozen[v]) continue;
-    const std::int64_t key = cells.key(z.mesh.points[v]);
-    if (BandCells::colour(key) == colour) by_cell.emplace_back(key, static_cast<int>(v));
+    const BandCells::Cell cell = cells.of(z.mesh.points[v]);
+    if (cell.colour() == colour) by_cell.emplace_back(cell, static_cast<int>(v));
   }
   std::sort(by_cell.begin(), by_cell.end());
   std::vector<int> cell_of(band.size(), -1);
