@@ -229,18 +229,28 @@ Vec2 centroid(const ZonedMesh2& z, const std::array<int, 3>& t) {
 // fresh front mesh of their region; the free nodes all of whose triangles
 // go with them are dropped (a pending node on a cell's border stays, as a
 // loop node). A cell whose region is no set of domains, or on which the
-// front mesher fails, stays as it was. `pending` and `fresh` (new nodes)
-// follow the renumbering.
-absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const BandCells& cells, int colour,
+// front mesher fails, stays as it was. Nothing is renumbered: new nodes are
+// appended (`pending`, `fresh` and `dead` grow with them), the dropped ones
+// and the freed slots left dead for compact_band, so that the face mesh is
+// copied once for all colours.
+// What the colours of the band re-mesh leave dead in place: dropped nodes,
+// freed triangle slots; and which nodes are frozen (loop, chamber and
+// source nodes; new nodes never are).
+struct BandDead {
+  std::vector<char> points, triangles, frozen;
+};
+
+absl::Status remesh_colour(ZonedMesh2& z, BandDead& dead, const BandCells& cells, int colour,
                            const MeshDomains& mesh_domains, const CancelToken* cancel, std::vector<char>& pending,
                            std::vector<char>& fresh) {
+  const std::vector<char>& frozen = dead.frozen;
   const std::size_t n = z.mesh.points.size(), nt = z.mesh.triangles.size();
   // (cell, triangle) of the triangles this colour replaces, by cell.
   std::vector<std::pair<BandCells::Cell, int>> by_cell;
   std::vector<char> removed(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tr = z.mesh.triangles[t];
-    if (!pending[tr[0]] && !pending[tr[1]] && !pending[tr[2]]) continue;
+    if (dead.triangles[t] || (!pending[tr[0]] && !pending[tr[1]] && !pending[tr[2]])) continue;
     const BandCells::Cell cell = cells.of(centroid(z, tr));
     if (cell.colour() != colour) continue;
     removed[t] = 1;
@@ -250,7 +260,7 @@ absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
   std::sort(by_cell.begin(), by_cell.end());
   std::vector<int> kept(n, 0);  // triangles a node keeps
   for (std::size_t t = 0; t < nt; ++t)
-    if (!removed[t])
+    if (!removed[t] && !dead.triangles[t])
       for (int v : z.mesh.triangles[t]) ++kept[v];
   std::vector<char> drop(n, 0);
   for (std::size_t t = 0; t < nt; ++t)
@@ -289,44 +299,75 @@ absl::Status remesh_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
       for (int v : z.mesh.triangles[t]) drop[v] = 0;
     }
   }
-  // Kept points in order, then each cell's new ones, cell after cell.
-  std::vector<int> index(n, -1);
-  ZonedMesh2 out;
-  std::vector<char> out_pending, out_fresh;
-  for (std::size_t v = 0; v < n; ++v) {
-    if (drop[v]) continue;
-    index[v] = static_cast<int>(out.mesh.points.size());
-    out.mesh.points.push_back(z.mesh.points[v]);
-    out.source_of_point.push_back(z.source_of_point[v]);
-    out_pending.push_back(pending[v]);
-    out_fresh.push_back(fresh[v]);
-  }
-  auto keep = [&](const std::array<int, 3>& t, const std::vector<int>& at, Zone zone, int group, char settle) {
-    out.mesh.triangles.push_back({at[t[0]], at[t[1]], at[t[2]]});
-    out.zones.push_back(zone), out.pair_group.push_back(group), out.settle.push_back(settle);
-  };
+  // In place: each cell's new points appended, its triangles into the
+  // freed slots (in order, then appended); the dropped nodes and the slots
+  // left over are marked dead until compact_band takes them out.
+  std::vector<int> slots;
   for (std::size_t t = 0; t < nt; ++t)
-    if (!removed[t]) keep(z.mesh.triangles[t], index, z.zones[t], z.pair_group[t], z.settle[t]);
+    if (removed[t]) slots.push_back(static_cast<int>(t));
+  std::size_t next_slot = 0;
   for (int c = 0; c < count; ++c) {
     if (!meshed[c]) continue;
     const ZonedMesh2& m = scratch[c];
     const std::size_t loops = loop_nodes[c].size();
     std::vector<int> at(m.mesh.points.size(), -1);
-    for (std::size_t v = 0; v < loops; ++v) at[v] = index[loop_nodes[c][v]];
+    for (std::size_t v = 0; v < loops; ++v) at[v] = loop_nodes[c][v];
     for (std::size_t v = loops; v < m.mesh.points.size(); ++v) {
-      at[v] = static_cast<int>(out.mesh.points.size());
-      out.mesh.points.push_back(m.mesh.points[v]);
-      out.source_of_point.push_back(-1);
-      out_pending.push_back(0);
-      out_fresh.push_back(1);
+      at[v] = static_cast<int>(z.mesh.points.size());
+      z.mesh.points.push_back(m.mesh.points[v]);
+      z.source_of_point.push_back(-1);
+      for (std::vector<char>* flags : {&pending, &dead.points, &dead.frozen}) flags->push_back(0);
+      fresh.push_back(1);
     }
-    for (std::size_t t = 0; t < m.mesh.triangles.size(); ++t)
-      keep(m.mesh.triangles[t], at, m.zones[t], m.pair_group[t], 0);
+    for (std::size_t k = 0; k < m.mesh.triangles.size(); ++k) {
+      const auto& t = m.mesh.triangles[k];
+      const std::array<int, 3> mapped{at[t[0]], at[t[1]], at[t[2]]};
+      if (next_slot < slots.size()) {
+        const int slot = slots[next_slot++];
+        z.mesh.triangles[slot] = mapped;
+        z.zones[slot] = m.zones[k], z.pair_group[slot] = m.pair_group[k], z.settle[slot] = 0;
+        removed[slot] = 0;
+      } else {
+        z.mesh.triangles.push_back(mapped);
+        z.zones.push_back(m.zones[k]), z.pair_group.push_back(m.pair_group[k]), z.settle.push_back(0);
+        dead.triangles.push_back(0);
+      }
+    }
   }
-  z = std::move(out);
-  pending.swap(out_pending);
-  fresh.swap(out_fresh);
+  for (std::size_t t = 0; t < nt; ++t)
+    if (removed[t]) dead.triangles[t] = 1;
+  for (std::size_t v = 0; v < n; ++v)
+    if (drop[v]) dead.points[v] = 1;
   return absl::OkStatus();
+}
+
+// Takes the dead points and triangles out of the face mesh, keeping the
+// order of the others; `pending` and `fresh` follow.
+void compact_band(ZonedMesh2& z, const BandDead& dead, std::vector<char>& pending, std::vector<char>& fresh) {
+  std::vector<int> index(z.mesh.points.size(), -1);
+  std::size_t live = 0;
+  for (std::size_t v = 0; v < index.size(); ++v) {
+    if (dead.points[v]) continue;
+    index[v] = static_cast<int>(live);
+    z.mesh.points[live] = z.mesh.points[v];
+    z.source_of_point[live] = z.source_of_point[v];
+    pending[live] = pending[v];
+    fresh[live] = fresh[v];
+    ++live;
+  }
+  for (auto* flags : {&pending, &fresh}) flags->resize(live);
+  z.mesh.points.resize(live);
+  z.source_of_point.resize(live);
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < z.mesh.triangles.size(); ++t) {
+    if (dead.triangles[t]) continue;
+    const auto& tr = z.mesh.triangles[t];
+    z.mesh.triangles[kept] = {index[tr[0]], index[tr[1]], index[tr[2]]};
+    z.zones[kept] = z.zones[t], z.pair_group[kept] = z.pair_group[t], z.settle[kept] = z.settle[t];
+    ++kept;
+  }
+  z.mesh.triangles.resize(kept);
+  z.zones.resize(kept), z.pair_group.resize(kept), z.settle.resize(kept);
 }
 
 // The seams as the mesher treats any residual mesh (mesh_planar_domain.cpp):
@@ -439,9 +480,11 @@ absl::StatusOr<ZonedMesh2> mesh_pieces(const FaceLoops& loops, const FacePieces&
     std::vector<char> pending = grow_band(out, frozen, seeds, kRemeshRings);
     const BandCells cells = band_cells(out, pending);
     std::vector<char> fresh(out.mesh.points.size(), 0);
+    BandDead dead{std::vector<char>(out.mesh.points.size(), 0), std::vector<char>(out.mesh.triangles.size(), 0),
+                  frozen};
     for (int colour = 0; colour < kCellColours; ++colour)
-      BICAMERAL_RETURN_IF_ERROR(remesh_colour(out, frozen_nodes(out, loop_nodes), cells, colour, mesh_domains, cancel,
-                                              pending, fresh));
+      BICAMERAL_RETURN_IF_ERROR(remesh_colour(out, dead, cells, colour, mesh_domains, cancel, pending, fresh));
+    compact_band(out, dead, pending, fresh);
     // The new nodes seed the smoothing; where a cell stayed, its chord nodes do.
     for (std::size_t v = 0; v < fresh.size(); ++v) fresh[v] = fresh[v] || pending[v];
     frozen = frozen_nodes(out, loop_nodes);
