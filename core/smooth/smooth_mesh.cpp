@@ -382,11 +382,21 @@ absl::Status smooth_mesh(TriMesh2& mesh, const std::vector<bool>& fixed, const S
   // Progress (cancel.h): the whole call counts as one point per node, a
   // share after each pass and the rest at the end.
   std::size_t counted = 0;
+  // A node is tried again only once its star changed since its last try
+  // (it or a neighbour moved): a try at an unchanged star asks no new size
+  // and fails as it did, so the result is the full sweeps' to the bit.
+  std::vector<char> changed(n, 1);
   for (int pass = 0; pass < passes; ++pass) {
     std::size_t moved = 0;
     for (std::size_t v = 0; v < n; ++v) {
       BICAMERAL_RETURN_IF_ERROR(poll(cancel, v));
-      if (!fixed[v]) moved += smoother.relax(static_cast<int>(v));
+      if (fixed[v] || !changed[v]) continue;
+      changed[v] = 0;
+      if (smoother.relax(static_cast<int>(v))) {
+        ++moved;
+        changed[v] = 1;
+        for (int k = stars.nbr_start[v]; k < stars.nbr_start[v + 1]; ++k) changed[stars.nbrs[k]] = 1;
+      }
       BICAMERAL_RETURN_IF_ERROR(smoother.status());
     }
     if (cancel != nullptr) cancel->add_progress(n / passes);

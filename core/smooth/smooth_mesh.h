@@ -12,8 +12,9 @@
 // gets better, or it stays at 45 degrees or more and the star as a whole
 // gets better (the sum of the sines of its smallest angles); otherwise
 // shorter steps are tried, then the node stays. Stars whose angles are all
-// 55 degrees or more are left alone, and the size field is asked only at
-// the nodes a sweep reaches.
+// 55 degrees or more are left alone, a sweep after the first tries only the
+// nodes whose star moved since their last try, and the size field is asked
+// only at the nodes a sweep reaches.
 #pragma once
 
 #include <vector>
