@@ -115,17 +115,14 @@ void write_text_blocks(TextOut& out, std::size_t n, const ParallelRunner& parall
   constexpr std::size_t kItems = 8192;
   constexpr std::size_t kBlocksAtOnce = 32;
   std::vector<std::string> texts(std::min(kBlocksAtOnce, (n + kItems - 1) / kItems));
-  for (std::size_t first = 0; first < n; first += kItems * kBlocksAtOnce) {
-    const int blocks = static_cast<int>(std::min(kBlocksAtOnce, (n - first + kItems - 1) / kItems));
-    run_blocks(parallel, blocks, [&](int b) {
-      std::string& text = texts[static_cast<std::size_t>(b)];
-      text.clear();
-      TextBuffer buffer(text);
-      const std::size_t lo = first + static_cast<std::size_t>(b) * kItems, hi = std::min(n, lo + kItems);
-      for (std::size_t i = lo; i < hi; ++i) format(buffer, i);
-    });
-    for (int b = 0; b < blocks; ++b) out.write_block(texts[static_cast<std::size_t>(b)]);
-  }
+  run_in_order(
+      parallel, n, kItems, kBlocksAtOnce,
+      [&](std::size_t slot, std::size_t lo, std::size_t hi) {
+        texts[slot].clear();
+        TextBuffer buffer(texts[slot]);
+        for (std::size_t i = lo; i < hi; ++i) format(buffer, i);
+      },
+      [&](std::size_t slot, std::size_t, std::size_t) { out.write_block(texts[slot]); });
 }
 
 }  // namespace bicameral

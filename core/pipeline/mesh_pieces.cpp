@@ -224,6 +224,18 @@ Vec2 centroid(const ZonedMesh2& z, const std::array<int, 3>& t) {
   return (z.mesh.points[t[0]] + z.mesh.points[t[1]] + z.mesh.points[t[2]]) / 3.0;
 }
 
+// (cell, item) pairs grouped by cell: the cells in order, each one's items
+// ascending.
+std::vector<std::vector<int>> group_by_cell(std::vector<std::pair<BandCells::Cell, int>> items) {
+  std::sort(items.begin(), items.end());
+  std::vector<std::vector<int>> groups;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i == 0 || items[i].first != items[i - 1].first) groups.emplace_back();
+    groups.back().push_back(items[i].second);
+  }
+  return groups;
+}
+
 // One colour of the band re-meshed: the triangles with a pending node whose
 // centroid lies in a cell of that colour are replaced, cell by cell, by a
 // fresh front mesh of their region; the free nodes all of whose triangles
@@ -257,7 +269,7 @@ absl::Status remesh_colour(ZonedMesh2& z, BandDead& dead, const BandCells& cells
     by_cell.emplace_back(cell, static_cast<int>(t));
   }
   if (by_cell.empty()) return absl::OkStatus();
-  std::sort(by_cell.begin(), by_cell.end());
+  const std::vector<std::vector<int>> in_cell = group_by_cell(std::move(by_cell));
   std::vector<int> kept(n, 0);  // triangles a node keeps
   for (std::size_t t = 0; t < nt; ++t)
     if (!removed[t] && !dead.triangles[t])
@@ -267,12 +279,6 @@ absl::Status remesh_colour(ZonedMesh2& z, BandDead& dead, const BandCells& cells
     if (removed[t])
       for (int v : z.mesh.triangles[t]) drop[v] = kept[v] == 0 && !frozen[v];
   // Each cell on its own: its triangles, its domains, its mesh.
-  std::vector<std::vector<int>> in_cell;
-  for (std::size_t i = 0; i < by_cell.size(); ++i) {
-    if (i == 0 || by_cell[i].first != by_cell[i - 1].first) in_cell.emplace_back();
-    in_cell.back().push_back(by_cell[i].second);
-  }
-  std::vector<std::pair<BandCells::Cell, int>>().swap(by_cell);
   const int count = static_cast<int>(in_cell.size());
   std::vector<ZonedMesh2> scratch(count);
   std::vector<std::vector<int>> loop_nodes(count);  // the face's index of each scratch loop node
@@ -425,14 +431,11 @@ absl::Status smooth_colour(ZonedMesh2& z, const std::vector<char>& frozen, const
     const BandCells::Cell cell = cells.of(z.mesh.points[v]);
     if (cell.colour() == colour) by_cell.emplace_back(cell, static_cast<int>(v));
   }
-  std::sort(by_cell.begin(), by_cell.end());
+  const std::vector<std::vector<int>> nodes_in_cell = group_by_cell(std::move(by_cell));
+  const int count = static_cast<int>(nodes_in_cell.size());
   std::vector<int> cell_of(band.size(), -1);
-  int count = 0;
-  for (std::size_t i = 0; i < by_cell.size(); ++i) {
-    if (i > 0 && by_cell[i].first != by_cell[i - 1].first) ++count;
-    cell_of[by_cell[i].second] = count;
-  }
-  count = by_cell.empty() ? 0 : count + 1;
+  for (int c = 0; c < count; ++c)
+    for (int v : nodes_in_cell[c]) cell_of[v] = c;
   std::vector<std::vector<int>> in_cell(count);
   for (std::size_t t = 0; t < z.mesh.triangles.size(); ++t)
     for (int v : z.mesh.triangles[t])
@@ -485,7 +488,8 @@ absl::StatusOr<ZonedMesh2> mesh_pieces(const FaceLoops& loops, const FacePieces&
     for (int colour = 0; colour < kCellColours; ++colour)
       BICAMERAL_RETURN_IF_ERROR(remesh_colour(out, dead, cells, colour, mesh_domains, cancel, pending, fresh));
     compact_band(out, dead, pending, fresh);
-    // The new nodes seed the smoothing; where a cell stayed, its chord nodes do.
+    // The new nodes seed the smoothing, and the band's nodes left in place
+    // (on cells' borders, in cells that stayed).
     for (std::size_t v = 0; v < fresh.size(); ++v) fresh[v] = fresh[v] || pending[v];
     frozen = frozen_nodes(out, loop_nodes);
     const std::vector<char> band = grow_band(out, frozen, fresh, kSeamRings);

@@ -70,11 +70,17 @@ void record_quad(const QuadMetrics& m, QualityStats& stats, Samples& s) {
   stats.quad.scaled_jacobian_histogram.add(m.scaled_jacobian);
 }
 
-// Elements measured per block: the metrics of a block are computed in
-// sub-blocks (in parallel when a runner is given) and then recorded in
-// element order, so every figure is the one a single pass gives.
-constexpr std::size_t kMeasureBlock = 1 << 16;
-constexpr std::size_t kMeasureSubBlock = 1 << 12;
+// Elements and edges are measured in blocks of kMeasureBlock, kMeasureBatch
+// blocks at a time (run_in_order): their figures are computed on the
+// runner's threads and recorded in order, so every figure is the one a
+// single pass gives.
+constexpr std::size_t kMeasureBlock = 1 << 12;
+constexpr std::size_t kMeasureBatch = 16;
+
+// True once the token fired (checked between batches).
+std::function<bool()> stopping(const CancelToken* cancel) {
+  return [cancel] { return cancel != nullptr && !cancel->check().ok(); };
+}
 
 template <class Metrics, class Compute, class Record>
 void measure_in_blocks(const FaceMesh& mesh, const ParallelRunner& parallel, const CancelToken* cancel,
@@ -82,43 +88,36 @@ void measure_in_blocks(const FaceMesh& mesh, const ParallelRunner& parallel, con
   const int k = mesh.nodes_per_element();
   const std::size_t ne = info.valid.size();
   const auto nn = static_cast<long long>(mesh.nodes.size());
-  std::vector<Metrics> block(std::min(ne, kMeasureBlock));
-  for (std::size_t first = 0; first < ne; first += kMeasureBlock) {
-    if (first > 0 && cancel != nullptr && !cancel->check().ok()) break;
-    const std::size_t count = std::min(kMeasureBlock, ne - first);
-    const int subs = static_cast<int>((count + kMeasureSubBlock - 1) / kMeasureSubBlock);
-    run_blocks(parallel, subs, [&](int sub) {
-      const std::size_t lo = static_cast<std::size_t>(sub) * kMeasureSubBlock;
-      const std::size_t hi = std::min(count, lo + kMeasureSubBlock);
-      for (std::size_t i = lo; i < hi; ++i) {
-        const std::size_t e = first + i;
-        const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
-        bool valid = true;
-        for (int j = 0; j < k; ++j) valid = valid && v[j] >= 0 && v[j] < nn;
-        info.valid[e] = valid ? 1 : 0;
-        if (!valid) continue;
-        std::array<Vec3, 4> p;
-        Vec3 centroid = Vec3::Zero();
-        for (int j = 0; j < k; ++j) centroid += (p[j] = mesh.nodes[static_cast<std::size_t>(v[j])]);
-        block[i] = compute(p, centroid / k);
-      }
-    });
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::size_t e = first + i;
-      if (!info.valid[e]) {
-        ++stats.degenerate;
-        continue;
-      }
-      const Metrics& m = block[i];
-      if (m.degenerate) {
-        ++stats.degenerate;
-        continue;
-      }
-      record(m);
-      if (m.inverted) ++stats.inverted;
-      info.size[e] = std::sqrt(m.area);
-    }
-  }
+  std::vector<std::vector<Metrics>> metrics(kMeasureBatch);
+  run_in_order(
+      parallel, ne, kMeasureBlock, kMeasureBatch,
+      [&](std::size_t slot, std::size_t lo, std::size_t hi) {
+        metrics[slot].resize(hi - lo);
+        for (std::size_t e = lo; e < hi; ++e) {
+          const int* v = &mesh.elements[e * static_cast<std::size_t>(k)];
+          bool valid = true;
+          for (int j = 0; j < k; ++j) valid = valid && v[j] >= 0 && v[j] < nn;
+          info.valid[e] = valid ? 1 : 0;
+          if (!valid) continue;
+          std::array<Vec3, 4> p;
+          Vec3 centroid = Vec3::Zero();
+          for (int j = 0; j < k; ++j) centroid += (p[j] = mesh.nodes[static_cast<std::size_t>(v[j])]);
+          metrics[slot][e - lo] = compute(p, centroid / k);
+        }
+      },
+      [&](std::size_t slot, std::size_t lo, std::size_t hi) {
+        for (std::size_t e = lo; e < hi; ++e) {
+          const Metrics& m = metrics[slot][e - lo];
+          if (!info.valid[e] || m.degenerate) {
+            ++stats.degenerate;
+            continue;
+          }
+          record(m);
+          if (m.inverted) ++stats.inverted;
+          info.size[e] = std::sqrt(m.area);
+        }
+      },
+      stopping(cancel));
 }
 
 ElementInfo measure_elements(const FaceMesh& mesh, const std::function<Vec3(const Vec3&)>& normal_at,
@@ -237,13 +236,6 @@ struct EdgeFigure {
   double s_min, s_max;  // sizes of its elements
 };
 
-// Edges whose smaller node lies in a block of kEdgeBlock nodes are figured
-// in sub-blocks (in parallel when a runner is given: the target look-up is
-// most of the cost) and recorded in node order, so every figure is the one a
-// single pass gives.
-constexpr std::size_t kEdgeBlock = 1 << 16;
-constexpr std::size_t kEdgeSubBlock = 1 << 12;
-
 void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)>& target,
                    const ElementInfo& info, QualityStats& stats, const CancelToken* cancel,
                    const ParallelRunner& parallel) {
@@ -298,19 +290,15 @@ void measure_edges(const FaceMesh& mesh, const std::function<double(const Vec3&)
       stats.max_neighbour_size_ratio = std::max(stats.max_neighbour_size_ratio, f.s_max / f.s_min);
     }
   };
-  const std::size_t nodes = b.end.size();
-  std::vector<std::vector<EdgeFigure>> figures(kEdgeBlock / kEdgeSubBlock);
-  for (std::size_t block = 0; block < nodes; block += kEdgeBlock) {
-    if (block > 0 && cancel != nullptr && !cancel->check().ok()) break;
-    const std::size_t block_end = std::min(nodes, block + kEdgeBlock);
-    const int subs = static_cast<int>((block_end - block + kEdgeSubBlock - 1) / kEdgeSubBlock);
-    run_blocks(parallel, subs, [&](int sub) {
-      const std::size_t lo0 = block + static_cast<std::size_t>(sub) * kEdgeSubBlock;
-      figure(lo0, std::min(block_end, lo0 + kEdgeSubBlock), figures[static_cast<std::size_t>(sub)]);
-    });
-    for (int sub = 0; sub < subs; ++sub)
-      for (const EdgeFigure& f : figures[static_cast<std::size_t>(sub)]) record(f);
-  }
+  // In blocks of smaller nodes (the target look-up is most of the cost).
+  std::vector<std::vector<EdgeFigure>> figures(kMeasureBatch);
+  run_in_order(
+      parallel, b.end.size(), kMeasureBlock, kMeasureBatch,
+      [&](std::size_t slot, std::size_t lo, std::size_t hi) { figure(lo, hi, figures[slot]); },
+      [&](std::size_t slot, std::size_t, std::size_t) {
+        for (const EdgeFigure& f : figures[slot]) record(f);
+      },
+      stopping(cancel));
   chamber.write(stats.chamber);
   far_field.write(stats.far_field);
 }
