@@ -380,32 +380,6 @@ void summary_to_proto(const SurfaceSummary& in, const std::string& job_id, v1::S
   if (in.curved_faces > 0) fidelity_to_proto(in.fidelity, out->mutable_fidelity());
 }
 
-absl::StatusOr<FaceMesh> face_from_proto(const v1::FaceMesh& in) {
-  FaceMesh m;
-  m.face_id = in.face_id();
-  m.element_type = in.element_type() == v1::ELEMENT_TYPE_QUAD ? ElementType::kQuad : ElementType::kTriangle;
-  const int k = m.nodes_per_element();
-  if (in.coordinates_size() != 3 * in.node_ids_size() || in.elements_size() % k != 0 ||
-      (in.zones_size() != 0 && in.zones_size() * k != in.elements_size()))
-    return absl::DataLossError(absl::StrFormat("face %d: inconsistent array sizes in the streamed mesh", in.face_id()));
-  m.node_ids.reserve(static_cast<std::size_t>(in.node_ids_size()));
-  m.nodes.reserve(static_cast<std::size_t>(in.node_ids_size()));
-  m.elements.reserve(static_cast<std::size_t>(in.elements_size()));
-  m.zones.reserve(static_cast<std::size_t>(in.elements_size() / k));
-  for (int i = 0; i < in.node_ids_size(); ++i) {
-    m.node_ids.push_back(static_cast<std::int64_t>(in.node_ids(i)));
-    m.nodes.emplace_back(in.coordinates(3 * i), in.coordinates(3 * i + 1), in.coordinates(3 * i + 2));
-  }
-  for (auto v : in.elements()) {
-    if (v >= static_cast<std::uint32_t>(in.node_ids_size()))
-      return absl::DataLossError(absl::StrFormat("face %d: element node %u out of range", in.face_id(), v));
-    m.elements.push_back(static_cast<int>(v));
-  }
-  for (auto z : in.zones()) m.zones.push_back(z == 1 ? Zone::kChamber : Zone::kResidual);
-  if (m.zones.empty()) m.zones.assign(m.element_count(), Zone::kResidual);
-  return m;
-}
-
 grpc::Status to_grpc_status(const absl::Status& status) {
   if (status.ok()) return grpc::Status::OK;
   return grpc::Status(static_cast<grpc::StatusCode>(status.code()), std::string(status.message()));

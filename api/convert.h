@@ -29,6 +29,7 @@ absl::StatusOr<SizingRequest> sizing_from_proto(const v1::SizingRequest& in);
 absl::StatusOr<MeshOptions> options_from_proto(const v1::MeshRequest& in);
 
 void quality_to_proto(const QualityStats& in, v1::Quality* out);
+void fidelity_to_proto(const ChartFidelity& in, v1::Fidelity* out);
 // statistics_only drops the node and element arrays.
 void face_to_proto(const FaceResult& in, bool statistics_only, v1::FaceMesh* out);
 // Counts, and every edge's discretization when the request asked for it.
@@ -60,9 +61,6 @@ struct CoreRequest {
 // first, then surface, sizing, options and face job, each checked for shape
 // (values are checked by prepare_surface).
 absl::StatusOr<CoreRequest> request_from_proto(const v1::MeshRequest& in, const RequestLimits& limits = {});
-
-// The client side: a streamed face back into a core mesh (for the writers).
-absl::StatusOr<FaceMesh> face_from_proto(const v1::FaceMesh& in);
 
 // absl::Status and grpc::Status share their canonical codes.
 grpc::Status to_grpc_status(const absl::Status& status);

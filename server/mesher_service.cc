@@ -312,11 +312,10 @@ absl::Status MesherService::stream_faces(grpc::ServerContext* context, MeshStrea
                   result->mesh.element_count(), result->quality.triangle.min_angle_deg.min, result->seconds);
     ++stats_.faces_meshed;
     stats_.elements_meshed += result->mesh.element_count();
-    v1::FaceMesh face;
-    face_to_proto(*result, state.prepared->options.statistics_only, &face);
-    for (v1::FaceMesh& chunk : chunk_face(std::move(face), limits_.chunk_bytes)) {
+    const FaceChunks chunks(*result, state.prepared->options.statistics_only, limits_.chunk_bytes);
+    for (int k = 0; k < chunks.size(); ++k) {
       event.Clear();
-      *event.mutable_face() = std::move(chunk);
+      chunks.fill(k, event.mutable_face());
       if (!stream->Write(event)) return absl::CancelledError("the client went away");
     }
     ++written;

@@ -28,16 +28,6 @@ namespace {
 // The client trusts its own server's answers up to protobuf's hard limit.
 constexpr int kMaxReceiveBytes = 2047 << 20;
 
-// Keeps a face's statistics without its arrays.
-v1::FaceMesh stats_only(const v1::FaceMesh& face) {
-  v1::FaceMesh out;
-  out.set_face_id(face.face_id());
-  out.set_element_type(face.element_type());
-  out.set_mesh_seconds(face.mesh_seconds());
-  *out.mutable_quality() = face.quality();
-  return out;
-}
-
 }  // namespace
 
 absl::StatusOr<std::shared_ptr<grpc::ChannelCredentials>> channel_credentials(const ServerAddress& server) {
@@ -89,7 +79,7 @@ absl::Status read_stream(const ServerAddress& server, v1::Mesher::Stub& stub, gr
                          v1::Accepted* accepted, v1::Summary* summary, std::vector<v1::Warning>* warnings = nullptr) {
   auto reader = stub.MeshSurface(&context, request);
   v1::MeshEvent event;
-  v1::FaceMesh partial;  // the face being assembled from its chunks
+  FaceAssembler assembler;
   bool has_summary = false;
   while (reader->Read(&event)) {
     switch (event.event_case()) {
@@ -97,15 +87,9 @@ absl::Status read_stream(const ServerAddress& server, v1::Mesher::Stub& stub, gr
         if (accepted) *accepted = event.accepted();
         break;
       case v1::MeshEvent::kFace: {
-        // Chunks of one face arrive in order; assemble before converting.
-        if (event.face().chunks() > 1) {
-          append_chunk(event.face(), &partial);
-          if (event.face().chunk() + 1 < event.face().chunks()) break;
-        } else {
-          partial = event.face();
-        }
-        auto face = face_from_proto(partial);
-        absl::Status st = face.ok() ? on_face(std::move(*face), stats_only(partial)) : face.status();
+        absl::StatusOr<bool> complete = assembler.add(event.face());
+        absl::Status st = complete.status();
+        if (st.ok() && *complete) st = on_face(std::move(assembler.mesh()), std::move(assembler.stats()));
         if (!st.ok()) {
           context.TryCancel();
           reader->Finish();

@@ -1,10 +1,10 @@
 // File: proto_bench.cpp
-// What the server does per streamed face: face_to_proto (core → proto) and
-// SerializeToString, for a 10^6-triangle FaceMesh; and the client's way
-// back (ParseFromString + face_from_proto).
+// What the server does per streamed face: its chunks filled from the core
+// mesh (FaceChunks) and serialized, for a 10^6-triangle FaceMesh; and the
+// client's way back (ParseFromString + FaceAssembler).
 #include <benchmark/benchmark.h>
 
-#include "api/convert.h"
+#include "api/chunk_face.h"
 #include "tests/bench/bench_meshes.h"
 
 namespace bicameral {
@@ -12,16 +12,28 @@ namespace {
 
 constexpr int kGrid = 708;  // 2·708² = 1,002,528 triangles
 
-void BM_face_to_proto_serialize(benchmark::State& state) {
+constexpr std::size_t kChunkBytes = 1u << 20;  // the server's default
+
+std::vector<std::string> serialized_chunks(const FaceResult& face) {
+  const FaceChunks chunks(face, /*statistics_only=*/false, kChunkBytes);
+  std::vector<std::string> wire(chunks.size());
+  v1::FaceMesh event;
+  for (int k = 0; k < chunks.size(); ++k) {
+    event.Clear();
+    chunks.fill(k, &event);
+    event.SerializeToString(&wire[k]);
+  }
+  return wire;
+}
+
+void BM_face_chunks_serialize(benchmark::State& state) {
   FaceResult face;
   face.mesh = bench::grid_face(kGrid);
   std::size_t bytes = 0;
   for (auto _ : state) {
-    v1::FaceMesh proto;
-    face_to_proto(face, /*statistics_only=*/false, &proto);
-    std::string wire;
-    proto.SerializeToString(&wire);
-    bytes = wire.size();
+    const std::vector<std::string> wire = serialized_chunks(face);
+    bytes = 0;
+    for (const std::string& w : wire) bytes += w.size();
     benchmark::DoNotOptimize(wire.data());
   }
   state.counters["elements"] = static_cast<double>(face.mesh.element_count());
@@ -30,25 +42,29 @@ void BM_face_to_proto_serialize(benchmark::State& state) {
       static_cast<double>(face.mesh.element_count()) * state.iterations(), benchmark::Counter::kIsRate);
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
 }
-BENCHMARK(BM_face_to_proto_serialize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_face_chunks_serialize)->Unit(benchmark::kMillisecond);
 
-void BM_parse_face_from_proto(benchmark::State& state) {
+void BM_parse_and_assemble(benchmark::State& state) {
   FaceResult face;
   face.mesh = bench::grid_face(kGrid);
-  v1::FaceMesh proto;
-  face_to_proto(face, false, &proto);
-  const std::string wire = proto.SerializeAsString();
+  const std::vector<std::string> wire = serialized_chunks(face);
+  std::size_t bytes = 0;
+  for (const std::string& w : wire) bytes += w.size();
+  v1::FaceMesh event;
   for (auto _ : state) {
-    v1::FaceMesh parsed;
-    parsed.ParseFromString(wire);
-    auto back = face_from_proto(parsed);
-    benchmark::DoNotOptimize(back.ok());
+    FaceAssembler assembler;
+    bool done = false;
+    for (const std::string& w : wire) {
+      event.ParseFromString(w);
+      done = assembler.add(event).value_or(false);
+    }
+    benchmark::DoNotOptimize(done);
   }
   state.counters["elements_per_s"] = benchmark::Counter(
       static_cast<double>(face.mesh.element_count()) * state.iterations(), benchmark::Counter::kIsRate);
-  state.SetBytesProcessed(static_cast<std::int64_t>(wire.size()) * state.iterations());
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
 }
-BENCHMARK(BM_parse_face_from_proto)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_parse_and_assemble)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bicameral
