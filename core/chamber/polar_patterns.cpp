@@ -7,14 +7,17 @@
 // where square layers or a triangle lattice would need a seam per layer.
 // Every cell is two triangles of one layer; the quad face pairs them into a
 // quad and splits that into 2 x 2 quads (two rows per layer, the lattice at
-// twice the size as for even chambers), scaled Jacobian cos(π / 8) = 0.924.
+// twice the size as for even chambers), scaled Jacobian cos(π / 12) = 0.966
+// in a full ring of 12.
 //
-// The core (layer 1) is four kites (S, F_2i, F_2i+1, F_2i+2). A quad mesh of
-// a disk has four nodes of valence 3 somewhere (Euler); here they are the
-// kite tips F_2i+1, each the corner of one quad that cannot reach 0.9
-// (three corners share 360°). The tips stand kKiteTipRadius × r_1 out, so
-// that the kite (scaled Jacobian 0.77) outscores the pairing of two
-// neighbouring kites' halves (0.64) and the pairing keeps the kites.
+// The core (layer 1) is kites (S, F_2i, F_2i+1, F_2i+2), six in a full
+// ring. A quad mesh of a disk has a valence excess of four (Euler): here
+// the six kite tips F_2i+1 of valence 3 and the source of valence 6; each
+// tip is the corner of one quad that cannot reach 0.9 (three corners share
+// 360°). The tips stand a little past r_1 (kite_tip_radius), so that the
+// kite outscores the pairing of two neighbouring kites' halves and the
+// pairing keeps the kites.
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -23,7 +26,15 @@
 namespace bicameral {
 namespace {
 
-constexpr double kKiteTipRadius = 1.037;
+// How far out a kite's tip stands, in r_1, for a kite of `angle` at the
+// source: 1.037 for the 90-degree kites of a corner's two cells, 1.1 for
+// the 60-degree kites of a full ring of 12 (measured: the face's quads
+// then keep SJ >= 0.77 and corners <= 129 degrees; 1.037 there gave 0.65
+// and 139), in between linearly.
+double kite_tip_radius(double angle) {
+  const double t = std::clamp((M_PI / 2 - angle) / (M_PI / 6), 0.0, 1.0);
+  return 1.037 + t * (1.1 - 1.037);
+}
 
 int add_node(const Vec2& p, ChamberTemplate& out) {
   TemplateNode n;
@@ -43,6 +54,7 @@ absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int
   // A closed chamber's ray m is ray 0; an edge-based one's rays 0 and m are
   // its sides, whose nodes (the boundary's, on the layer radii) stay put.
   const int rays_count = rays.closed() ? m : m + 1;
+  const double tip = kite_tip_radius(2 * rays.opening() / m);
   ChamberTemplate out;
   TemplateNode center;
   center.point = rays.source();
@@ -53,7 +65,7 @@ absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int
     const bool side = !rays.closed() && (j == 0 || j == m);
     if (side) return add_ray_node(rays, j, k, out);
     const Vec2 p = rays.point(j, k);
-    return add_node(k == 1 && j % 2 ? Vec2(rays.source() + kKiteTipRadius * (p - rays.source())) : p, out);
+    return add_node(k == 1 && j % 2 ? Vec2(rays.source() + tip * (p - rays.source())) : p, out);
   };
   std::vector<int> lower(rays_count);
   for (int j = 0; j < rays_count; ++j) lower[j] = ray_node(j, 1);

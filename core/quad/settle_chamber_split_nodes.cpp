@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/geom/compass_search.h"
 #include "core/quad/quad_incidence.h"
+#include "core/quality/quad_metrics.h"
 
 namespace bicameral {
 
@@ -15,21 +16,28 @@ absl::Status settle_chamber_split_nodes(QuadMesh2& m, const std::vector<bool>& m
     return absl::InvalidArgumentError(absl::StrCat("settling passes must be in [0, 100], got ", passes));
   if (movable.size() != m.points.size())
     return absl::InvalidArgumentError("settle_chamber_split_nodes: movable must have one flag per point");
-  constexpr double kGood = 0.9, kFloor = 0.5;
+  // Near-ideal (issue 21): scaled Jacobian >= 0.9 and aspect <= 1.5. A polar
+  // ring cell split at its mid-radius leaves the outer half's quads longer
+  // than they are thick; its split nodes move out until both halves are.
+  constexpr double kGood = 0.9, kGoodAspect = 1.5, kFloor = 0.5;
   std::vector<std::vector<int>> incident(m.points.size());
   for (int q = 0; q < static_cast<int>(m.quads.size()); ++q)
     for (int v : m.quads[q])
       if (movable[v]) incident[v].push_back(q);
   struct Score {
     int good = 0;
-    double worst = 1;
+    double worst = 1;     // of min(SJ, 0.9 x 1.5 / aspect): below 0.9 = not near-ideal
+    double worst_sj = 1;  // the floor's measure
     bool operator>(const Score& o) const { return good != o.good ? good > o.good : worst > o.worst; }
   };
   auto score = [&](int i) {
     Score s;
     for (int q : incident[i]) {
-      const double j = quad_sj(m, q);
-      s.good += j >= kGood, s.worst = std::min(s.worst, j);
+      const auto& Q = m.quads[q];
+      const std::array<Vec2, 4> p{m.points[Q[0]], m.points[Q[1]], m.points[Q[2]], m.points[Q[3]]};
+      const double j = quad_scaled_jacobian2(p);
+      const double shape = std::min(j, kGood * kGoodAspect / quad_aspect2(p));
+      s.good += shape >= kGood, s.worst = std::min(s.worst, shape), s.worst_sj = std::min(s.worst_sj, j);
     }
     return s;
   };
@@ -51,13 +59,13 @@ absl::Status settle_chamber_split_nodes(QuadMesh2& m, const std::vector<bool>& m
       // Only where a quad is below 0.9: elsewhere the vertex average stands
       // (raising a good quad's worst corner would only skew its sides).
       if (best.good == static_cast<int>(incident[i].size())) continue;
-      const double floor = std::min(kFloor, best.worst);
+      const double floor = std::min(kFloor, best.worst_sj);
       Vec2 place = start;
       const bool moved = compass_search(place, scale, 3, [&](const Vec2& p) {
         m.points[i] = p;
         const Score s = score(i);
         m.points[i] = place;
-        if (s.worst < floor || !(s > best)) return false;
+        if (s.worst_sj < floor || !(s > best)) return false;
         best = s;
         return true;
       });

@@ -13,8 +13,9 @@ namespace bicameral {
 
 // Places nodes the split made inside a chamber (cell centres and midpoints
 // of edges between two chamber cells), which the smoother keeps fixed: a
-// node with a quad below a scaled Jacobian of 0.9 goes where the most of its
-// quads reach 0.9, then where the worst of them is best, never below
+// node with a quad that is not near-ideal goes where the most of its
+// quads are near-ideal (scaled Jacobian >= 0.9, aspect <= 1.5), then
+// where the worst of them is best, its scaled Jacobian never below
 // min(0.5, its worst before); the others stay at the vertex average. The
 // vertex average is right for a square or a trapezoid but not for a polar
 // chamber's core kites (quad_chambers_test). A compass search per node.

@@ -103,4 +103,10 @@ double quad_scaled_jacobian2(const std::array<Vec2, 4>& q) {
   return w;
 }
 
+double quad_aspect2(const std::array<Vec2, 4>& q) {
+  const double a = (q[1] + q[2] - q[0] - q[3]).norm(), b = (q[2] + q[3] - q[0] - q[1]).norm();
+  if (!(std::min(a, b) > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::max(a, b) / std::min(a, b);
+}
+
 }  // namespace bicameral

@@ -50,4 +50,9 @@ QuadMetrics quad_metrics(const std::array<Vec3, 4>& p, const Vec3& reference_nor
 // -1 for a zero-length side. The quad route's inner loops measure with it.
 double quad_scaled_jacobian2(const std::array<Vec2, 4>& q);
 
+// Aspect of a planar quad: the ratio of its two mid-lines (joining the
+// midpoints of opposite sides), >= 1; 1 for a square, a trapezoidal ring
+// cell measured by its mean width. +inf when a mid-line vanishes.
+double quad_aspect2(const std::array<Vec2, 4>& q);
+
 }  // namespace bicameral

@@ -140,7 +140,7 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LayerRequest& chamber) {
 }
 
 int polar_ring_sectors(double opening) {
-  const int m = 2 * static_cast<int>(std::lround(0.5 * kPolarQuadSectors * opening / (2 * M_PI)));
+  const int m = 2 * static_cast<int>(std::lround(0.5 * kPolarSectorCellsPerTurn * opening / (2 * M_PI)));
   return std::max(2, m);
 }
 
@@ -238,13 +238,13 @@ double ChamberFronts::gap_at(double d) const {
 
 bool staggered_fronts(const ChamberLayers& layers) { return polar_rows_plan(layers).has_value(); }
 
-ChamberFronts chamber_fronts(const ChamberLayers& layers, bool square_cells) {
+ChamberFronts chamber_fronts(const ChamberLayers& layers, bool square_cells, int cells_per_turn) {
   ChamberFronts out;
   const auto& r = layers.radii;
   if (square_cells || !staggered_fronts(layers)) {
     out.radii = r;
     for (std::size_t k = 0; k < r.size(); ++k)
-      out.spacing.push_back(square_cells ? M_PI * r[k] / kPolarQuadSectors : layers.sizes[k]);
+      out.spacing.push_back(square_cells ? M_PI * r[k] / cells_per_turn : layers.sizes[k]);
     return out;
   }
   for (int k = 1; k <= kStaggeredCoreFronts; ++k) out.radii.push_back(r[0] * k / kStaggeredCoreFronts);

@@ -76,12 +76,23 @@ absl::StatusOr<ChamberLayers> control_layers(const LocalControl& control, Elemen
 // cells (template_patterns.h), each cell split into 2 x 2 quads: the quads
 // of layer k >= 2 have a tangential side 2π·r / (2·sectors) at its fronts
 // r = r_{k-1}, r_k and a radial side t_k / 2. That fits layers that thicken
-// about as fast as they widen (Fibonacci: aspect 0.79 to 1.96), not a ramp
-// out to a large R, whose outer quads would be several times wider than
-// thick, nor one layer spanning a radius ratio of 4.
-inline constexpr int kPolarQuadSectors = 8;
-// Bound on aspect and 1 / aspect: 2.1 takes Fibonacci of any length (the
-// outer front tends to 2π / (16·(1 - 1/φ)/2) = 2.06).
+// about as fast as they widen (Fibonacci), not a ramp out to a large R,
+// whose outer quads would be several times wider than thick, nor one layer
+// spanning a radius ratio of 4. Twelve cells round a face point: a
+// Fibonacci ring's quads measured by their mid-lines stay within 1.5 of
+// square (issue 21's near-ideal); eight left its outer rings at 1.55-1.77.
+inline constexpr int kPolarQuadSectors = 12;
+// About a boundary source, kPolarSectorCellsPerTurn in proportion to its
+// angle (a corner's two cells of 45 degrees, an edge point's four): twelve
+// there dropped the outer cells beside the boundary (not traced; NOTES.md).
+inline constexpr int kPolarSectorCellsPerTurn = 8;
+// The cells a full turn of polar rings has about a source of this kind.
+inline int polar_cells_per_turn(SourceKind kind) {
+  return kind == SourceKind::kFacePoint ? kPolarQuadSectors : kPolarSectorCellsPerTurn;
+}
+// Bound on aspect and 1 / aspect at a ring's fronts: 2.1 takes Fibonacci of
+// any length (its outer front tends to 2π / (16·(1 - 1/φ)/2) = 2.06 with 8
+// cells per turn, 1.37 with 12).
 inline constexpr double kPolarQuadMaxAspect = 2.1;
 
 // OK when every ring's quads, at both of its fronts, are within
@@ -93,8 +104,8 @@ absl::Status check_polar_quad_fit(const ChamberLayers& layers, double opening = 
                                   int sectors = kPolarQuadSectors);
 
 // The cell count of a polar ring about a boundary source of interior angle
-// `opening`: the full ring's kPolarQuadSectors in proportion, even (the
-// core's kites take two cells each), at least 2.
+// `opening`: kPolarSectorCellsPerTurn in proportion, even (the core's kites
+// take two cells each), at least 2.
 int polar_ring_sectors(double opening);
 
 // Triangle chambers whose layers thicken about as fast as their radius
@@ -142,7 +153,8 @@ struct ChamberFronts {
   // boundary's node spacing there.
   double gap_at(double d) const;
 };
-ChamberFronts chamber_fronts(const ChamberLayers& layers, bool square_cells);
+// cells_per_turn: of polar rings (square cells), polar_cells_per_turn.
+ChamberFronts chamber_fronts(const ChamberLayers& layers, bool square_cells, int cells_per_turn = kPolarQuadSectors);
 
 // Staggered rays (see above and template_patterns.h): with rays 15° apart,
 // zigzag strips between fronts of ratio 1.27-1.40 keep every angle >= 50°.

@@ -27,12 +27,12 @@ double LayeredLaw::size_inside(double d) const {
   if (rows) return polar_rows_spacing(*rows, layers, d);
   const std::size_t j = std::lower_bound(r.begin(), r.end(), d) - r.begin();
   if (polar) {
-    // A ring cell's radial and tangential sides (kPolarQuadSectors cells
-    // round a full turn; a boundary source's sector keeps the proportion);
-    // the core's kites: r_1.
+    // A ring cell's radial and tangential sides (cells_per_turn round a
+    // full turn; a boundary source's sector keeps the proportion); the
+    // core's kites: r_1.
     const double split = quads ? 1 / kQuadTriangleFactor : 1.0;
     if (j == 0) return split * r[0];
-    const double radial = r[j] - r[j - 1], tangential = 2 * M_PI * d / kPolarQuadSectors;
+    const double radial = r[j] - r[j - 1], tangential = 2 * M_PI * d / cells_per_turn;
     return split * std::sqrt(radial * tangential);
   }
   if (square) return j == 0 ? r[0] : r[j] - r[j - 1];  // even: the quads' (or right triangles') side
@@ -46,6 +46,7 @@ absl::StatusOr<LayeredLaw> layered_law(const LocalControl& c, const EdgeSizeLaw&
   out.square = square_cells(c, element);
   out.quads = element == ElementType::kQuad;
   out.polar = out.square && graded_layers(c.layer_function, c.chamber_end_size);
+  out.cells_per_turn = polar_cells_per_turn(c.kind);
   auto layers = control_layers(c, element);
   if (!layers.ok()) return layers.status();
   out.layers = *std::move(layers);
@@ -56,12 +57,12 @@ absl::StatusOr<LayeredLaw> layered_law(const LocalControl& c, const EdgeSizeLaw&
       out.layers.sizes[k] = out.layers.radii[k] - (k > 0 ? out.layers.radii[k - 1] : 0.0);
   }
   if (!out.square) out.rows = polar_rows_plan(out.layers);
-  out.fronts = chamber_fronts(out.layers, out.square);
+  out.fronts = chamber_fronts(out.layers, out.square, out.cells_per_turn);
   EdgeSizeLawParams p = requested.params();
   // Outside R the law continues from the outermost front's spacing (for
   // polar rings, the rim's cells).
   const double rim = out.layers.radii.back();
-  p.local_size = out.polar  ? M_PI * rim / kPolarQuadSectors / (out.quads ? kQuadTriangleFactor : 1.0)
+  p.local_size = out.polar  ? M_PI * rim / out.cells_per_turn / (out.quads ? kQuadTriangleFactor : 1.0)
                  : out.rows ? polar_rows_spacing(*out.rows, out.layers, rim)
                             : out.layers.sizes.back();
   p.chamber_end_size.reset();

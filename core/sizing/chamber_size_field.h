@@ -49,6 +49,7 @@ struct LayeredLaw {
   bool square = false;   // square cells
   bool polar = false;    // graded square cells: polar rings
   bool quads = false;    // cells split into 2 x 2 quads
+  int cells_per_turn = kPolarQuadSectors;  // of polar rings (polar_cells_per_turn)
   std::optional<PolarRowsPlan> rows;  // equilateral layers laid as polar rows
   // The control's law, continued from the outermost front's spacing (set by layered_law).
   std::optional<EdgeSizeLaw> beyond;

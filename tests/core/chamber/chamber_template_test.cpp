@@ -141,7 +141,7 @@ TEST(ChamberTemplate, GradedQuadChambersAreLaidAsPolarRings) {
   EXPECT_TRUE(laid_as_polar_rings(linear));
   const ChamberTemplate t = build(c);
   EXPECT_EQ(t.layers, 6);
-  EXPECT_EQ(t.triangles.size(), 8u + 16u * 5);  // four kites, then 8 cells per ring
+  EXPECT_EQ(t.triangles.size(), 12u + 24u * 5);  // six kites, then 12 cells per ring
 }
 
 // A corner of opening `degrees` at the origin: node 0 the source, side_b

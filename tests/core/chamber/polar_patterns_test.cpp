@@ -1,8 +1,9 @@
 // The polar rings pattern (polar_patterns.cpp) for graded quad chambers:
-// four kites about the source, then kPolarQuadSectors cells per ring, each
-// cell two partner triangles of one layer forming a convex quad; ring nodes
-// on the layer radii at evenly spaced angles from `direction`, the kite
-// tips kKiteTipRadius (1.037) x r_1 out; the rings tile the outer octagon.
+// six kites about the source, then kPolarQuadSectors (12) cells per ring,
+// each cell two partner triangles of one layer forming a convex quad; ring
+// nodes on the layer radii at evenly spaced angles from `direction`, the
+// kite tips 1.1 x r_1 out (kite_tip_radius of a 60-degree kite); the rings
+// tile the outer dodecagon.
 // And the refusals: open rays, an odd sector count, no front, too many
 // triangles.
 #include <gtest/gtest.h>
@@ -31,17 +32,17 @@ TEST(PolarPatterns, KitesThenRingsOfPairedCellsOnTheLayerRadii) {
   EXPECT_EQ(t->layers, 4);
   EXPECT_EQ(t->center, 0);
   EXPECT_TRUE(all_counter_clockwise(*t));
-  ASSERT_EQ(t->nodes.size(), 1u + 8 * 4);
-  ASSERT_EQ(t->triangles.size(), 8u + 16 * 3);
-  EXPECT_EQ(testing::triangles_at_center(*t), 8);
-  // Node j of ring k at angle theta0 + 2 pi j / 8 and radius r_k; the odd
-  // nodes of ring 1 (the kite tips) 1.037 r_1 out.
+  ASSERT_EQ(t->nodes.size(), 1u + 12 * 4);
+  ASSERT_EQ(t->triangles.size(), 12u + 24 * 3);
+  EXPECT_EQ(testing::triangles_at_center(*t), 12);
+  // Node j of ring k at angle theta0 + 2 pi j / 12 and radius r_k; the odd
+  // nodes of ring 1 (the kite tips) 1.1 r_1 out.
   for (int k = 1; k <= 4; ++k)
-    for (int j = 0; j < 8; ++j) {
-      const Vec2 d = t->nodes[1 + 8 * (k - 1) + j].point - c.source;
-      const double expected = k == 1 && j % 2 ? 1.037 * radii[0] : radii[k - 1];
+    for (int j = 0; j < 12; ++j) {
+      const Vec2 d = t->nodes[1 + 12 * (k - 1) + j].point - c.source;
+      const double expected = k == 1 && j % 2 ? 1.1 * radii[0] : radii[k - 1];
       EXPECT_NEAR(d.norm(), expected, 1e-9) << k << " " << j;
-      EXPECT_NEAR(std::remainder(std::atan2(d.y(), d.x()) - theta0 - 2 * M_PI * j / 8, 2 * M_PI), 0, 1e-9);
+      EXPECT_NEAR(std::remainder(std::atan2(d.y(), d.x()) - theta0 - 2 * M_PI * j / 12, 2 * M_PI), 0, 1e-9);
     }
   // Partners: each other's, one layer, two shared nodes, a convex quad.
   for (std::size_t i = 0; i < t->triangles.size(); ++i) {
@@ -71,10 +72,10 @@ TEST(PolarPatterns, KitesThenRingsOfPairedCellsOnTheLayerRadii) {
       EXPECT_GT(u.x() * v.y() - u.y() * v.x(), 0) << "cell of triangle " << i << " is not convex";
     }
   }
-  // The rings tile the octagon of the outer radius.
+  // The rings tile the dodecagon of the outer radius.
   double total = 0;
   for (const TemplateTriangle& tr : t->triangles) total += area(corners(*t, tr));
-  EXPECT_NEAR(total, 0.5 * 8 * 36 * std::sin(M_PI / 4), 1e-9);
+  EXPECT_NEAR(total, 0.5 * 12 * 36 * std::sin(M_PI / 6), 1e-9);
 }
 
 TEST(PolarPatterns, OddSectorsAndNoFrontAreRefused) {

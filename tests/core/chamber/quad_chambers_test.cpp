@@ -24,11 +24,20 @@ constexpr double kSqrt3 = 1.7320508075688772;
 struct QuadChamberStats {
   std::size_t quads = 0;
   double min_sj = 1, share_09 = 0, share_length = 0;
+  // Issue 21's near-ideal: scaled Jacobian >= 0.9 and mid-line aspect <= 1.5.
+  double share_ideal = 0, worst_aspect = 1;
 };
+
+// The ratio of the quad's mid-lines (quad_aspect2, in 3D).
+double mid_line_aspect(const FaceMesh& f, std::size_t e) {
+  const auto p = [&](int k) { return f.nodes[f.elements[4 * e + k]]; };
+  const double a = (p(1) + p(2) - p(0) - p(3)).norm(), b = (p(2) + p(3) - p(0) - p(1)).norm();
+  return std::max(a, b) / std::min(a, b);
+}
 
 QuadChamberStats quad_chamber_stats(const FaceMesh& f, double target) {
   QuadChamberStats s;
-  std::size_t good = 0, edges = 0, sized = 0;
+  std::size_t good = 0, ideal = 0, edges = 0, sized = 0;
   for (std::size_t e = 0; e < f.element_count(); ++e) {
     if (f.zones[e] != Zone::kChamber) continue;
     const Vec3 n = (f.nodes[f.elements[4 * e + 2]] - f.nodes[f.elements[4 * e]])
@@ -44,10 +53,14 @@ QuadChamberStats quad_chamber_stats(const FaceMesh& f, double target) {
       sized += l >= 0.8 && l <= 1.25;
     }
     ++s.quads;
+    const double aspect = mid_line_aspect(f, e);
     good += sj >= 0.9;
+    ideal += sj >= 0.9 && aspect <= 1.5;
     s.min_sj = std::min(s.min_sj, sj);
+    s.worst_aspect = std::max(s.worst_aspect, aspect);
   }
   if (s.quads > 0) s.share_09 = static_cast<double>(good) / s.quads;
+  if (s.quads > 0) s.share_ideal = static_cast<double>(ideal) / s.quads;
   if (edges > 0) s.share_length = static_cast<double>(sized) / edges;
   return s;
 }
@@ -198,9 +211,10 @@ TEST(QuadChambers, SquareBoxOfAnyRingCountAlongItsDirection) {
 }
 
 // The paper's eq. 8 case of ../shared/data/README.md: six Fibonacci layers
-// to R = 10 (radii 0.5, 1, 2, 3.5, 6, 10) as polar rings of 8 cells, each
-// split into 2 x 2 quads. The four kite tips of the core are the disk's
-// unavoidable valence-3 nodes: one quad each stays under 0.9 (4 of 176).
+// to R = 10 (radii 0.5, 1, 2, 3.5, 6, 10) as polar rings of 12 cells, each
+// split into 2 x 2 quads. The six kite tips of the core are valence-3
+// nodes: one quad each stays under 0.9. Issue 21's near-ideal share (SJ
+// >= 0.9 and mid-line aspect <= 1.5) was 0.705 with 8 cells per ring.
 TEST(QuadChambers, FibonacciLayersArePolarRings) {
   LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
   c.layer_function = LayerFunction::kFibonacci;
@@ -217,9 +231,7 @@ TEST(QuadChambers, FibonacciLayersArePolarRings) {
   const QuadChamberStats s = quad_chamber_stats(f, 1.0);
   testing::maybe_write_svg(f, "fibonacci_quads", {38, 38}, {62, 62});
   // The fronts: the farthest chamber node on R, the layers' radii among the
-  // node distances, and each quad about as long as wide: the rings are laid
-  // for an aspect of at most 2 at mid-layer; the outer ring's quads reach
-  // 2.07 (3.83 along the rim, 1.85 across).
+  // node distances, and each quad about as long as wide.
   const Vec3 S(50, 50, 0);
   double farthest = 0, worst_aspect = 1;
   std::vector<double> distances;
@@ -235,18 +247,21 @@ TEST(QuadChambers, FibonacciLayersArePolarRings) {
     }
     worst_aspect = std::max(worst_aspect, hi / lo);
   }
-  std::printf("[quad chamber] fibonacci  %zu quads, SJ min %.3f, >= 0.9: %.3f, longest / shortest side %.2f, "
-              "farthest node %.3f, conformity %.3f; face SJ min %.3f, angles %.1f-%.1f\n",
-              s.quads, s.min_sj, s.share_09, worst_aspect, farthest, m.faces[0].quality.chamber.share(),
+  std::printf("[quad chamber] fibonacci  %zu quads, SJ min %.3f, >= 0.9: %.3f, near-ideal %.3f, mid-line aspect "
+              "max %.2f, longest / shortest side %.2f, farthest node %.3f, conformity %.3f; face SJ min %.3f, "
+              "angles %.1f-%.1f\n",
+              s.quads, s.min_sj, s.share_09, s.share_ideal, s.worst_aspect, worst_aspect, farthest,
+              m.faces[0].quality.chamber.share(),
               m.faces[0].quality.quad.scaled_jacobian.min,
               m.faces[0].quality.quad.min_angle_deg.min, m.faces[0].quality.quad.max_angle_deg.max);
-  EXPECT_EQ(s.quads, 176u);  // 4 kites + 5 rings of 8 cells, each 4 quads
+  EXPECT_EQ(s.quads, 264u);  // 6 kites + 5 rings of 12 cells, each 4 quads
   // The size field knows the rings (chamber_size_field.h): the chamber's
   // edges conform to it (0.07 when it still held the triangle spacing).
   EXPECT_GE(m.faces[0].quality.chamber.share(), 0.95);
   EXPECT_GE(s.share_09, 0.95);
+  EXPECT_GE(s.share_ideal, 0.95);
   EXPECT_GE(s.min_sj, 0.5);
-  EXPECT_LE(worst_aspect, 2.1);
+  EXPECT_LE(s.worst_aspect, 2.0);
   EXPECT_NEAR(farthest, 10.0, 1e-6);
   for (double r : {1.0, 2.0, 3.5, 6.0})
     EXPECT_TRUE(std::any_of(distances.begin(), distances.end(), [&](double d) { return std::abs(d - r) < 1e-6; }))
@@ -262,8 +277,11 @@ TEST(QuadChambers, FibonacciOfAnyLayerCountMeetsTheTargets) {
     auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
     ASSERT_EQ(m.faces.size(), 1u) << n << " layers";
     const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
-    EXPECT_EQ(s.quads, 16u + 32u * (n - 1)) << n << " layers";  // every ring kept
+    EXPECT_EQ(s.quads, 24u + 48u * (n - 1)) << n << " layers";  // every ring kept
+    std::printf("[quad chamber] fibonacci:%d  %zu quads, >= 0.9: %.3f, near-ideal %.3f\n", n, s.quads, s.share_09,
+                s.share_ideal);
     EXPECT_GE(s.share_09, 0.95) << n << " layers";
+    EXPECT_GE(s.share_ideal, 0.95) << n << " layers";
     EXPECT_GE(s.min_sj, 0.5) << n << " layers";
     EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75) << n << " layers";
   }
@@ -288,8 +306,9 @@ TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
     EXPECT_EQ(m.faces[0].quality.inverted, 0u);
     EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
     const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
-    std::printf("[quad chamber] fibonacci at a %s: %zu quads, SJ min %.3f, >= 0.9: %.3f\n",
-                k.kind == SourceKind::kEdgePoint ? "edge point" : "corner", s.quads, s.min_sj, s.share_09);
+    std::printf("[quad chamber] fibonacci at a %s: %zu quads, SJ min %.3f, >= 0.9: %.3f, near-ideal %.3f\n",
+                k.kind == SourceKind::kEdgePoint ? "edge point" : "corner", s.quads, s.min_sj, s.share_09,
+                s.share_ideal);
     EXPECT_EQ(s.quads, k.quads);
     EXPECT_GE(s.share_09, 0.95);
     EXPECT_GE(s.min_sj, 0.75);
