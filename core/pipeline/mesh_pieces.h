@@ -6,7 +6,7 @@
 // fixed while each piece was meshed; in the merged mesh the band around
 // each chord (its nodes and the free nodes a few rings from them) is meshed
 // again by the front, from the rows on both sides, and smoothed across
-// (mesh_pieces.cpp), so the seams leave no line of bent rows.
+// (seam_band.h), so the seams leave no line of bent rows.
 #pragma once
 
 #include <functional>
@@ -17,6 +17,7 @@
 #include "core/mesh/cancel.h"
 #include "core/mesh/zoned_mesh2.h"
 #include "core/pipeline/face_pieces.h"
+#include "core/pipeline/seam_band.h"
 
 namespace bicameral {
 
@@ -24,10 +25,6 @@ namespace bicameral {
 // first (loop nodes, embedded points), then its new nodes.
 using MeshPart =
     std::function<absl::StatusOr<ZonedMesh2>(const FaceLoops& loops, const std::vector<LocalChamber>& chambers)>;
-
-// Meshes residual domains over points of the mesh given and appends the
-// triangles and new points to it (mesh_residual.h).
-using MeshDomains = std::function<absl::Status(const std::vector<ResidualDomain>& domains, ZonedMesh2& out)>;
 
 // @param[in] loops        the face's loops (its loop nodes are merged points 0 ..)
 // @param[in] pieces       split_face() of the face, at least two pieces
