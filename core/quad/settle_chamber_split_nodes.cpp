@@ -56,7 +56,7 @@ absl::Status settle_chamber_split_nodes(QuadMesh2& m, const std::vector<bool>& m
           if (v != i) scale += (m.points[v] - start).norm(), ++edges;
       scale /= std::max(1, edges);
       Score best = score(i);
-      // Only where a quad is below 0.9: elsewhere the vertex average stands
+      // Only where a quad is not near-ideal: elsewhere the vertex average stands
       // (raising a good quad's worst corner would only skew its sides).
       if (best.good == static_cast<int>(incident[i].size())) continue;
       const double floor = std::min(kFloor, best.worst_sj);
