@@ -175,7 +175,11 @@ def test_stderr_has_only_our_lines_and_quiet_and_verbose_do_what_they_say(workdi
 
 
 def test_progress_bar_only_on_a_terminal(workdir):
-    cmd = [CLI, "mesh", data("plate.msh"), "--embedded", "--global-size", "0.6", "-o", os.path.join(workdir, "p.msh")]
+    # About 0.5 s of meshing on one thread: the embedded run polls its
+    # progress every 200 ms, and 64k triangles on an idle machine were done
+    # before the first poll.
+    cmd = [CLI, "mesh", data("plate.msh"), "--embedded", "--threads", "1", "--global-size", "0.4", "-o",
+           os.path.join(workdir, "p.msh")]
     piped = run(cmd)
     assert piped.returncode == 0 and piped.stderr == ""
     master, slave = pty.openpty()
