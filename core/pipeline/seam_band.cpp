@@ -32,11 +32,9 @@ std::vector<double> edge_sizes(const TriMesh2& m) {
   return sizes;
 }
 
-// Where the pieces meet, the front of each piece ran along the chord while
-// the lattice beyond it kept its own direction; the rows in between bend.
-// The chord nodes and the free nodes within kRemeshRings rings of them are
-// dropped and their region meshed again by the front, from the rows on
-// both sides, then the new nodes and kSeamRings rings around them smoothed.
+// The band (seam_band.h): the chord nodes and the free nodes within
+// kRemeshRings rings of them are meshed again; the new nodes and kSeamRings
+// rings around them are smoothed.
 constexpr int kRemeshRings = 3;
 constexpr int kSeamRings = 2;
 

@@ -52,6 +52,18 @@ def run(cmd, timeout, **kw):
     return p, wall, cpu
 
 
+def run_request(cmd, timeout=300):
+    """One request of a random script: ("ok" | "refused" | "failed", the last stderr line). Refused is
+    UNIMPLEMENTED or INVALID_ARGUMENT (an option not built, or a request the product rejects by name)."""
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    last = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
+    if p.returncode == 0:
+        return "ok", last
+    if "UNIMPLEMENTED" in p.stderr or "INVALID_ARGUMENT" in p.stderr:
+        return "refused", last
+    return "failed", last
+
+
 def sizing_args(global_size, locals_, element="tri", beta=None):
     args = ["--global-size", repr(global_size), "--element", element]
     if beta:

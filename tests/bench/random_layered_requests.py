@@ -28,7 +28,6 @@ import json
 import math
 import os
 import random
-import subprocess
 import sys
 import tempfile
 
@@ -125,7 +124,7 @@ def chamber_shares(nodes, elements, zone, sources, right):
         p = [nodes[v] for v in vs]
         c = tuple(sum(x[i] for x in p) / len(p) for i in range(3))
         k = min(range(len(sources)), key=lambda i: cc.norm(cc.sub(c, sources[i])))
-        q = cc.min_angle(p) if len(p) == 3 else cc.scaled_jacobian(p)
+        q = min(angles(p)) if len(p) == 3 else cc.scaled_jacobian(p)
         ideal = near_ideal(p, right)
         count[k] += 1
         good[k] += ideal
@@ -140,8 +139,8 @@ def main():
     args = ap.parse_args()
     rng = random.Random(args.seed)
     parts = ["plate.msh", "plate.msh", "plate_hole.msh", "curved_plate.msh"]
-    off = refused = 0
-    reasons = {}
+    off = requests = 0
+    reasons = {}  # refusal message: count
     with tempfile.TemporaryDirectory() as tmp:
         report, mesh = os.path.join(tmp, "report.json"), os.path.join(tmp, "mesh.msh")
         for _ in range(args.runs):
@@ -156,13 +155,13 @@ def main():
             for spec in controls:
                 cmd += ["--local", spec + (",tri=right" if element == "right" else "")]
             shown = " ".join(cmd[2:]).replace(bc.DATA + "/", "").replace(tmp + "/", "")
-            p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-            if p.returncode != 0:
-                last = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
-                if "UNIMPLEMENTED" in p.stderr or "INVALID_ARGUMENT" in p.stderr:
-                    refused += 1
-                    reasons[last.split(":")[-1].strip()[:90]] = reasons.get(last.split(":")[-1].strip()[:90], 0) + 1
-                    continue
+            requests += 1
+            outcome, last = bc.run_request(cmd)
+            if outcome == "refused":
+                reason = last.split(":")[-1].strip()[:90]
+                reasons[reason] = reasons.get(reason, 0) + 1
+                continue
+            if outcome == "failed":
                 off += 1
                 print("FAILED  %s: %s" % (shown, last))
                 continue
@@ -180,7 +179,9 @@ def main():
             if misses:
                 off += 1
                 print("OFF     %s: %s" % (shown, "; ".join(misses)), flush=True)
-    print("seed %d: %d requests, %d refused, %d off the chamber targets" % (args.seed, args.runs, refused, off))
+    refused = sum(reasons.values())
+    print("seed %d: %d requests (of %d draws), %d refused, %d meshed, %d off the chamber targets" % (
+        args.seed, requests, args.runs, refused, requests - refused, off))
     for reason, n in sorted(reasons.items(), key=lambda kv: -kv[1]):
         print("  refused %3d x %s" % (n, reason))
 

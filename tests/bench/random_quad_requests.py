@@ -13,7 +13,6 @@ import argparse
 import json
 import os
 import random
-import subprocess
 import sys
 import tempfile
 
@@ -61,14 +60,14 @@ def main():
                    "--element", "quad", "--statistics-only", "--report", report]
             for spec in random_controls(rng, part):
                 cmd += ["--local", spec]
-            p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+            outcome, last = bc.run_request(cmd)
             shown = " ".join(cmd[2:]).replace(bc.DATA + "/", "")
-            if p.returncode != 0:
-                if "UNIMPLEMENTED" in p.stderr or "INVALID_ARGUMENT" in p.stderr:
-                    skipped += 1
-                    continue
+            if outcome == "refused":
+                skipped += 1
+                continue
+            if outcome == "failed":
                 bad += 1
-                print("FAILED  %s: %s" % (shown, (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]))
+                print("FAILED  %s: %s" % (shown, last))
                 continue
             with open(report) as f:
                 q = json.load(f)["summary"]["quality"]
