@@ -194,7 +194,12 @@ double staggered_min_angle(int n, double q) {
 
 std::optional<PolarRowsPlan> polar_rows_plan(const ChamberLayers& layers) {
   const auto& r = layers.radii;
-  if (r.size() < 3) return std::nullopt;
+  if (r.size() < 2) return std::nullopt;
+  // Even layers are a lattice's rows (6k nodes on front k), never circles
+  // of one node count, however thick their ratio.
+  bool even = true;
+  for (std::size_t k = 1; k < r.size(); ++k) even = even && std::abs(r[k] - r[k - 1] - r[0]) <= 1e-9 * r[0];
+  if (even) return std::nullopt;
   int thick = 0;
   for (std::size_t k = 1; k < r.size(); ++k) thick += r[k] / r[k - 1] > kMaxRowRatio;
   if (2 * thick < static_cast<int>(r.size()) - 1) return std::nullopt;

@@ -126,8 +126,10 @@ struct PolarRowsPlan {
 };
 
 // @return the plan when at least half of the layers beyond the first are
-//         thicker than kMaxRowRatio allows (else the one-row-per-layer
-//         fronts of `sizes` stand), or nullopt.
+//         thicker than kMaxRowRatio allows (two layers are enough: a ramp
+//         of two layers 1 : 3 thick is no row each), or nullopt: the
+//         one-row-per-layer fronts of `sizes` stand, and always for even
+//         layers (constant:N), which are a lattice.
 std::optional<PolarRowsPlan> polar_rows_plan(const ChamberLayers& layers);
 
 // The node spacing of a polar-rows chamber at distance d from its source:

@@ -96,5 +96,44 @@ TEST(LayeredBoundaryChambers, ShapedFunctionsAtAnEdgePointKeepTheirTargets) {
   }
 }
 
+TEST(LayeredBoundaryChambers, ConstantLayersAtAnEdgePointAreALattice) {
+  // constant:3 over R 6: the edge carries fronts 2, 4, 6 and the chamber is
+  // the 60-degree lattice on them (90 % near-ideal, worst 39 degrees, while
+  // the edge carried staggered fronts 1, 2, 3.03, 4, 6).
+  const Vec3 at(50, 0, 0);
+  LocalControl c = control(SourceKind::kEdgePoint, at, 0.5, 6);
+  c.layer_count = 3;
+  auto m = testing::run(plate(), 8, {c});
+  ASSERT_EQ(m.faces.size(), 1u);
+  testing::expect_valid_face(*m.prepared, m.faces[0]);
+  const std::vector<double> d = edge_node_distances(m.faces[0].mesh, at, 6);
+  ASSERT_EQ(d.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d[k], 2.0 * (k + 1), 1e-9) << k;
+  const auto s = chamber_stats(m.faces[0].mesh, at, [](const Vec3&) { return 1.0; });
+  std::printf("[layered] constant:3 at an edge point: %s\n", describe(s).c_str());
+  EXPECT_GE(s.elements, 20u);
+  EXPECT_GE(s.share_50, 0.95);
+  EXPECT_GE(s.min_angle, 50.0);
+}
+
+TEST(LayeredBoundaryChambers, TwoShapedLayersAtAnEdgePointAreRowsOfFairTriangles) {
+  // s_l 1 over R 4: ramp, sinusoidal and parabolic are two layers 1 and 3
+  // thick. One row each left a chamber of two 45-degree triangles; the
+  // second layer is now split into staggered rows.
+  for (LayerFunction f : {LayerFunction::kRamp, LayerFunction::kSinusoidal, LayerFunction::kParabolic}) {
+    const Vec3 at(50, 0, 0);
+    LocalControl c = control(SourceKind::kEdgePoint, at, 1, 4);
+    c.layer_function = f;
+    auto m = testing::run(plate(), 8, {c});
+    ASSERT_EQ(m.faces.size(), 1u);
+    testing::expect_valid_face(*m.prepared, m.faces[0]);
+    const auto s = chamber_stats(m.faces[0].mesh, at, [](const Vec3&) { return 1.0; });
+    std::printf("[layered] two layers of function %d at an edge point: %s\n", static_cast<int>(f), describe(s).c_str());
+    EXPECT_GE(s.elements, 40u);
+    EXPECT_GE(s.share_50, 0.95);
+    EXPECT_GE(s.reach, 3.5);
+  }
+}
+
 }  // namespace
 }  // namespace bicameral

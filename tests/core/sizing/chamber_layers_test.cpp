@@ -74,6 +74,41 @@ TEST(ChamberLayers, LinearSizeFunctionThickensTheLayers) {
   EXPECT_GT(r.back() - r[r.size() - 2], 1.0);
 }
 
+TEST(ChamberLayers, RowsPlanSplitsTwoThickLayersButNeverEvenOnes) {
+  // constant:3 has radius ratios 2 and 1.5, but even layers are a
+  // lattice's rows: split into circles of one node count, their boundary
+  // fronts stopped matching the lattice the chamber lays (an edge point's
+  // chamber was 90 % near-ideal, a corner's 69 %, worst 26.6 degrees).
+  auto even = chamber_layers(chamber(LayerFunction::kConstant, 6, 0.5, 3));
+  ASSERT_TRUE(even.ok());
+  EXPECT_FALSE(polar_rows_plan(*even));
+  EXPECT_FALSE(staggered_fronts(*even));
+  const ChamberFronts fronts = chamber_fronts(*even, false);
+  ASSERT_EQ(fronts.radii.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(fronts.radii[k], 2.0 * (k + 1), 1e-12);
+  // A ramp of s_l 1 over R 4 is two layers 1 and 3 thick: one row each was
+  // a chamber of two triangles at an edge point. Split, the second layer
+  // is rows of ratio <= kMaxRowRatio.
+  auto two = chamber_layers(chamber(LayerFunction::kRamp, 4, 1));
+  ASSERT_TRUE(two.ok());
+  ASSERT_EQ(two->radii.size(), 2u);
+  const auto plan = polar_rows_plan(*two);
+  ASSERT_TRUE(plan);
+  ASSERT_GE(plan->rows.size(), 2u);
+  double previous = two->radii[0];
+  for (double r : plan->rows) {
+    EXPECT_LE(r / previous, kMaxRowRatio + 1e-12);
+    previous = r;
+  }
+  EXPECT_DOUBLE_EQ(plan->rows.back(), 4);
+  // One layer stays one.
+  LayerRequest single = chamber(LayerFunction::kExplicit, 4, 1);
+  single.radii = {4};
+  auto one = chamber_layers(single);
+  ASSERT_TRUE(one.ok());
+  EXPECT_FALSE(polar_rows_plan(*one));
+}
+
 TEST(ChamberLayers, HugeLayerCountsAreRefused) {
   EXPECT_EQ(chamber_layers(chamber(LayerFunction::kConstant, 1e9, 1e-3)).status().code(),
             absl::StatusCode::kResourceExhausted);
