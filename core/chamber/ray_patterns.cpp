@@ -27,6 +27,12 @@ namespace {
 // next, as a share of the step in log radius (0.5 elsewhere).
 constexpr double kSeamShare = 0.63;
 
+// Below this opening the fan at the source is one triangle: at a corner of
+// alpha < 100 degrees two triangles of alpha / 2 are both under 50 degrees,
+// one triangle has base angles (180 - alpha) / 2, so at most it is bad
+// (a 90-degree corner: one 45-45-90 triangle instead of two of 45-67.5-67.5).
+constexpr double kSingleTipOpening = 100 * M_PI / 180;
+
 int add_free_node(const Vec2& p, ChamberTemplate& out) {
   TemplateNode n;
   n.point = p;
@@ -73,7 +79,8 @@ absl::StatusOr<ChamberTemplate> staggered_rays_pattern(const LocalChamber& c, co
   for (int k = 1; k <= core; ++k) {
     std::vector<int> upper;
     std::vector<double> upper_u;
-    const int n = k == core ? rays_count / 2 : std::max(1, static_cast<int>(std::lround(0.5 * rays_count * k / core)));
+    int n = k == core ? rays_count / 2 : std::max(1, static_cast<int>(std::lround(0.5 * rays_count * k / core)));
+    if (k == 1 && opening < kSingleTipOpening) n = 1;
     for (int i = 0; i <= n; ++i) {
       const double u = static_cast<double>(i) / n;
       const bool end = i == 0 || i == n;
@@ -84,10 +91,17 @@ absl::StatusOr<ChamberTemplate> staggered_rays_pattern(const LocalChamber& c, co
     if (k == 1) {
       for (int i = 0; i < n; ++i) add_triangle(out, 0, upper[i], upper[i + 1], 1);
     } else {
-      // Zip by angle: take the chain whose next node comes first.
+      // Zip by angle: take the chain whose next node comes first. A front of
+      // one segment would fan out of its first node that way; it takes the
+      // triangle with the larger smallest angle instead.
       std::size_t i = 0, j = 0;
+      const auto at = [&](int node) { return out.nodes[node].point; };
       while (i + 1 < lower.size() || j + 1 < upper.size()) {
-        const bool up = i + 1 >= lower.size() || (j + 1 < upper.size() && upper_u[j + 1] <= lower_u[i + 1]);
+        bool up = i + 1 >= lower.size();
+        if (!up && j + 1 < upper.size())
+          up = lower.size() == 2 ? min_angle_deg(at(lower[i]), at(upper[j]), at(upper[j + 1])) >=
+                                       min_angle_deg(at(lower[i]), at(upper[j]), at(lower[i + 1]))
+                                 : upper_u[j + 1] <= lower_u[i + 1];
         if (up) {
           add_triangle(out, lower[i], upper[j], upper[j + 1], k);
           ++j;

@@ -67,8 +67,9 @@ TEST(LayeredBoundaryChambers, FibonacciAtACornerAndAnEdgePointAreStaggeredRays) 
     Vec3 at;
     double share;
   };
-  // The 90° corner's fan at the source holds its two 45° triangles.
-  for (const Expect& e : {Expect{SourceKind::kEdgePoint, {50, 0, 0}, 0.98}, Expect{SourceKind::kFaceVertex, {100, 0, 0}, 0.93}}) {
+  // The 90° corner's fan at the source is one 45-45-90 triangle (two of
+  // 45-67.5-67.5 made it 94.6 %, worst 39.8 degrees).
+  for (const Expect& e : {Expect{SourceKind::kEdgePoint, {50, 0, 0}, 0.98}, Expect{SourceKind::kFaceVertex, {100, 0, 0}, 0.95}}) {
     const LocalControl c = layered(e.kind, e.at, LayerFunction::kFibonacci, 6);
     auto m = testing::run(plate(), 8, {c});
     ASSERT_EQ(m.faces.size(), 1u);
@@ -77,7 +78,7 @@ TEST(LayeredBoundaryChambers, FibonacciAtACornerAndAnEdgePointAreStaggeredRays) 
     std::printf("[layered] fibonacci %s: %s\n", e.kind == SourceKind::kEdgePoint ? "edge" : "corner",
                 describe(s).c_str());
     EXPECT_GE(s.share_50, e.share);
-    EXPECT_GE(s.min_angle, 35.0);
+    EXPECT_GE(s.min_angle, 42.0);
     EXPECT_GE(s.reach, 9.0);
     EXPECT_LE(s.reach, 12.0);  // a triangle centred inside R reaches one step past it
   }
