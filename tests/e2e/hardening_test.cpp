@@ -259,25 +259,25 @@ TEST(AnonymousFlood, LargeCallsPastTheCallLimitAreRefusedBeforeTheirBytesAreRead
   ASSERT_GT(server.port(), 0);
   auto stub = v1::Mesher::NewStub(channel_to(server.address()));
   grpc::ClientContext long_context;
-  auto reader = stub->MeshSurface(&long_context, plate_request(0.1));  // holds the only slot
+  // The slot is held by a call that is meshed and then left unread: its
+  // server side waits on flow control with its memory fixed. (It used to
+  // be a call still meshing, whose growth was estimated over a window
+  // before the flood and taken off the rise; under load the rate moved.)
+  auto reader = stub->MeshSurface(&long_context, plate_request(0.2));  // holds the only slot
   v1::MeshEvent event;
-  ASSERT_TRUE(reader->Read(&event));
-  // The long call's own mesh keeps growing meanwhile (tens of MB a second):
-  // its rate over a window just before the flood is taken off the rise.
-  using Clock = std::chrono::steady_clock;
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // past the call's set-up
-  const long start = server.status_kb("VmHWM");
-  const auto t0 = Clock::now();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const long before = server.status_kb("VmHWM");
-  const auto t1 = Clock::now();
+  while (reader->Read(&event) && event.event_case() != v1::MeshEvent::kFace) {
+  }
+  ASSERT_EQ(event.event_case(), v1::MeshEvent::kFace);
+  long before = server.status_kb("VmHWM");
+  for (int i = 0; i < 100; ++i) {  // the peak still for 300 ms: the stream's buffers are full
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const long now = server.status_kb("VmHWM");
+    if (now == before) break;
+    before = now;
+  }
   flood(server.address(), "", grpc::StatusCode::RESOURCE_EXHAUSTED);
-  const long after = server.status_kb("VmHWM");
-  const double seconds = [](auto d) { return std::chrono::duration<double>(d).count(); }(Clock::now() - t1);
-  const double own = (before - start) / std::chrono::duration<double>(t1 - t0).count() * seconds;
-  const double rise = (after - before) - own;
-  std::printf("four unadmitted 56 MB calls: peak memory +%.1f MB in %.2f s, of which the long call's own growth %.1f\n",
-              (after - before) / 1024.0, seconds, own / 1024.0);
+  const long rise = server.status_kb("VmHWM") - before;
+  std::printf("four unadmitted 56 MB calls: peak memory +%.1f MB\n", rise / 1024.0);
   EXPECT_LT(rise, 32 * 1024 * kSlowdown) << "kB";
   long_context.TryCancel();
   while (reader->Read(&event)) {
