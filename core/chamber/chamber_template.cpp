@@ -152,8 +152,9 @@ absl::StatusOr<ChamberTemplate> interior_template(const LocalChamber& c) {
     auto layers = chamber_layers(layer_request(c));
     if (!layers.ok()) return layers.status();
     layers->radii = with_transition(layers->radii, c);
-    if (absl::Status fit = check_polar_quad_fit(*layers); !fit.ok()) return fit;
-    const ChamberRays rays(c, kPolarQuadSectors, layers->radii);
+    const int cells = polar_cells_per_turn(c.kind, *layers);
+    if (absl::Status fit = check_polar_quad_fit(*layers, 2 * M_PI, cells); !fit.ok()) return fit;
+    const ChamberRays rays(c, cells, layers->radii);
     return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));
   }
   if (c.triangle_shape == TriangleShape::kRight || lattice) {
@@ -205,7 +206,7 @@ absl::StatusOr<ChamberTemplate> edge_template(const LocalChamber& c, const std::
     // which the boundary stage put the side nodes on.
     auto layers = chamber_layers(layer_request(c));
     if (!layers.ok()) return layers.status();
-    const int sectors = polar_ring_sectors(alpha);
+    const int sectors = polar_ring_sectors(alpha, polar_cells_per_turn(c.kind, *layers));
     if (absl::Status fit = check_polar_quad_fit(*layers, alpha, sectors); !fit.ok()) return fit;
     const ChamberRays rays(c, points, sectors);
     return polar_rings_pattern(rays, static_cast<int>(layers->radii.size()));

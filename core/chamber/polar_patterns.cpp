@@ -3,7 +3,7 @@
 //
 // Layers whose thickness grows about as fast as their radius (Fibonacci:
 // t_k / r_k = 1, 1, 0.75, 0.71, 0.67) keep one cell count per ring, so a
-// ring of kPolarQuadSectors trapezoids per layer stays near-square out to R
+// ring of polar_cells_per_turn trapezoids per layer stays near-square out to R
 // where square layers or a triangle lattice would need a seam per layer.
 // Every cell is two triangles of one layer; the quad face pairs them into a
 // quad and splits that into 2 x 2 quads (two rows per layer, the lattice at

@@ -114,7 +114,7 @@ inline constexpr double kStaggeredRayDeg = 15.0;
 // in layer 1, then the plan's rows of one node count.
 absl::StatusOr<ChamberTemplate> polar_rows_pattern(const LocalChamber& chamber, const ChamberLayers& layers,
                                                    const PolarRowsPlan& plan);
-// rays: closed, an even sector count (kPolarQuadSectors), the layer radii.
+// rays: closed, an even sector count (polar_cells_per_turn), the layer radii.
 absl::StatusOr<ChamberTemplate> polar_rings_pattern(const ChamberRays& rays, int fronts);
 
 // Bound on the triangles of one template (ResourceExhausted beyond it).

@@ -78,7 +78,7 @@ absl::Status check_implemented(const SizingRequest& sizing) {
       auto layers = control_layers(c, sizing.element_type);
       if (!layers.ok())
         return absl::Status(layers.status().code(), absl::StrFormat("%s.layers: %s", path, layers.status().message()));
-      if (absl::Status fit = check_polar_quad_fit(*layers, 2 * M_PI, polar_cells_per_turn(c.kind)); !fit.ok())
+      if (absl::Status fit = check_polar_quad_fit(*layers, 2 * M_PI, polar_cells_per_turn(c.kind, *layers)); !fit.ok())
         return absl::UnimplementedError(absl::StrFormat("%s.layers / size_function: %s", path, fit.message()));
       continue;  // graded: its layer count is the layer function's, not the even count below
     }

@@ -139,8 +139,13 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LayerRequest& chamber) {
   return out;
 }
 
-int polar_ring_sectors(double opening) {
-  const int m = 2 * static_cast<int>(std::lround(0.5 * kPolarSectorCellsPerTurn * opening / (2 * M_PI)));
+int polar_cells_per_turn(SourceKind kind, const ChamberLayers& layers) {
+  if (kind == SourceKind::kFaceVertex) return kCornerCellsPerTurn;
+  return check_polar_quad_fit(layers, 2 * M_PI, kPolarQuadSectors).ok() ? kPolarQuadSectors : kCornerCellsPerTurn;
+}
+
+int polar_ring_sectors(double opening, int cells_per_turn) {
+  const int m = 2 * static_cast<int>(std::lround(0.5 * cells_per_turn * opening / (2 * M_PI)));
   return std::max(2, m);
 }
 

@@ -82,14 +82,13 @@ absl::StatusOr<ChamberLayers> control_layers(const LocalControl& control, Elemen
 // Fibonacci ring's quads measured by their mid-lines stay within 1.5 of
 // square (issue 21's near-ideal); eight left its outer rings at 1.55-1.77.
 inline constexpr int kPolarQuadSectors = 12;
-// About a boundary source, kPolarSectorCellsPerTurn in proportion to its
-// angle (a corner's two cells of 45 degrees, an edge point's four): twelve
-// there dropped the outer cells beside the boundary (not traced; NOTES.md).
-inline constexpr int kPolarSectorCellsPerTurn = 8;
-// The cells a full turn of polar rings has about a source of this kind.
-inline int polar_cells_per_turn(SourceKind kind) {
-  return kind == SourceKind::kFacePoint ? kPolarQuadSectors : kPolarSectorCellsPerTurn;
-}
+// At a corner, kCornerCellsPerTurn in proportion to its angle: a 90-degree
+// corner takes two cells of 45 degrees (three of 30 would leave a half
+// kite, four of 22.5 are too narrow for Fibonacci's second layer). An edge
+// point's half turn takes six cells of 30 degrees, as a face point's turn
+// takes twelve (eight per turn there: four cells of 45 degrees, 86 %
+// near-ideal).
+inline constexpr int kCornerCellsPerTurn = 8;
 // Bound on aspect and 1 / aspect at a ring's fronts: 2.1 takes Fibonacci of
 // any length (its outer front tends to 2π / (16·(1 - 1/φ)/2) = 2.06 with 8
 // cells per turn, 1.37 with 12).
@@ -103,10 +102,16 @@ inline constexpr double kPolarQuadMaxAspect = 2.1;
 absl::Status check_polar_quad_fit(const ChamberLayers& layers, double opening = 2 * M_PI,
                                   int sectors = kPolarQuadSectors);
 
+// The cells a full turn of polar rings has about a source of this kind:
+// kCornerCellsPerTurn at a corner; elsewhere kPolarQuadSectors where the
+// layers fit it (check_polar_quad_fit), else kCornerCellsPerTurn (twelve
+// narrow cells refuse some layers eight still fit: a thick second layer).
+int polar_cells_per_turn(SourceKind kind, const ChamberLayers& layers);
+
 // The cell count of a polar ring about a boundary source of interior angle
-// `opening`: kPolarSectorCellsPerTurn in proportion, even (the core's kites
-// take two cells each), at least 2.
-int polar_ring_sectors(double opening);
+// `opening`: cells_per_turn (polar_cells_per_turn) in proportion, even (the
+// core's kites take two cells each), at least 2.
+int polar_ring_sectors(double opening, int cells_per_turn);
 
 // Triangle chambers whose layers thicken about as fast as their radius
 // (Fibonacci: radius ratios 2, 2, 1.75, 1.71, 1.67 per layer) cannot be one

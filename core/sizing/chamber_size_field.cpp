@@ -46,10 +46,10 @@ absl::StatusOr<LayeredLaw> layered_law(const LocalControl& c, const EdgeSizeLaw&
   out.square = square_cells(c, element);
   out.quads = element == ElementType::kQuad;
   out.polar = out.square && graded_layers(c.layer_function, c.chamber_end_size);
-  out.cells_per_turn = polar_cells_per_turn(c.kind);
   auto layers = control_layers(c, element);
   if (!layers.ok()) return layers.status();
   out.layers = *std::move(layers);
+  out.cells_per_turn = polar_cells_per_turn(c.kind, out.layers);
   if (out.square && !out.polar) {
     // Even square cells: R / N apart (in a quad face the quads' side; the
     // lattice lays cells of twice that).

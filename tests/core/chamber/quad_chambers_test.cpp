@@ -294,9 +294,13 @@ TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
     SourceKind kind;
     Vec3 at;
     std::size_t quads;
+    double near_ideal;
   };
-  // Half the rings: 2 kites + 5 rings of 4 cells; a quarter: 1 kite, 2 cells.
-  for (const Case& k : {Case{SourceKind::kEdgePoint, {50, 0, 0}, 88}, Case{SourceKind::kFaceVertex, {100, 0, 0}, 44}}) {
+  // Half a turn: 3 kites + 5 rings of 6 cells of 30 degrees (at 4 cells of
+  // 45 degrees the outer quads were too wide: 86.4 % near-ideal); a 90-degree
+  // corner: 1 kite, rings of 2 cells of 45 degrees (three would leave half
+  // a kite, four are too narrow for the second layer), 86.4 %.
+  for (const Case& k : {Case{SourceKind::kEdgePoint, {50, 0, 0}, 132, 0.95}, Case{SourceKind::kFaceVertex, {100, 0, 0}, 44, 0.85}}) {
     LocalControl c = control(k.kind, k.at, 0.5, 10);
     c.layer_function = LayerFunction::kFibonacci;
     c.layer_count = 6;
@@ -311,8 +315,40 @@ TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
                 s.share_ideal);
     EXPECT_EQ(s.quads, k.quads);
     EXPECT_GE(s.share_09, 0.95);
+    EXPECT_GE(s.share_ideal, k.near_ideal);
     EXPECT_GE(s.min_sj, 0.75);
   }
+}
+
+TEST(QuadChambers, LayersTwelveCellsDoNotFitTakeEightPerTurn) {
+  // A parabola of s_l 1 over R 10 about a face point: in rings of twelve
+  // cells its second layer's quads are too narrow for their thickness (it
+  // was UNIMPLEMENTED); rings of eight fit it. Fibonacci keeps twelve, a
+  // corner eight.
+  LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 1, 10);
+  c.layer_function = LayerFunction::kParabolic;
+  auto layers = control_layers(c, ElementType::kQuad);
+  ASSERT_TRUE(layers.ok());
+  EXPECT_FALSE(check_polar_quad_fit(*layers, 2 * M_PI, kPolarQuadSectors).ok());
+  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFacePoint, *layers), kCornerCellsPerTurn);
+  LocalControl f = c;
+  f.layer_function = LayerFunction::kFibonacci;
+  f.layer_count = 6;
+  auto fibonacci = control_layers(f, ElementType::kQuad);
+  ASSERT_TRUE(fibonacci.ok());
+  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFacePoint, *fibonacci), kPolarQuadSectors);
+  EXPECT_EQ(polar_cells_per_turn(SourceKind::kEdgePoint, *fibonacci), kPolarQuadSectors);
+  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFaceVertex, *fibonacci), kCornerCellsPerTurn);
+  ASSERT_TRUE(prepare_plate(c, ElementType::kQuad).ok());
+  auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].quality.triangles, 0u);
+  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+  EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
+  const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+  std::printf("[quad chamber] parabolic in rings of eight: %zu quads, SJ min %.3f, >= 0.9: %.3f, near-ideal %.3f\n",
+              s.quads, s.min_sj, s.share_09, s.share_ideal);
+  EXPECT_GE(s.share_09, 0.9);
 }
 
 // Fibonacci and explicit-radius quad chambers anywhere on the plate and the
