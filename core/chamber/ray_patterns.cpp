@@ -29,7 +29,7 @@ constexpr double kSeamShare = 0.63;
 
 // Below this opening the fan at the source is one triangle: at a corner of
 // alpha < 100 degrees two triangles of alpha / 2 are both under 50 degrees,
-// one triangle has base angles (180 - alpha) / 2, so at most it is bad
+// one triangle has base angles (180 - alpha) / 2, so only that one can be
 // (a 90-degree corner: one 45-45-90 triangle instead of two of 45-67.5-67.5).
 constexpr double kSingleTipOpening = 100 * M_PI / 180;
 

@@ -140,8 +140,8 @@ absl::StatusOr<ChamberLayers> chamber_layers(const LayerRequest& chamber) {
 }
 
 int polar_cells_per_turn(SourceKind kind, const ChamberLayers& layers) {
-  if (kind == SourceKind::kFaceVertex) return kCornerCellsPerTurn;
-  return check_polar_quad_fit(layers, 2 * M_PI, kPolarQuadSectors).ok() ? kPolarQuadSectors : kCornerCellsPerTurn;
+  if (kind == SourceKind::kFaceVertex) return kWideCellsPerTurn;
+  return check_polar_quad_fit(layers, 2 * M_PI, kPolarQuadSectors).ok() ? kPolarQuadSectors : kWideCellsPerTurn;
 }
 
 int polar_ring_sectors(double opening, int cells_per_turn) {

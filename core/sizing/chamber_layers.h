@@ -82,13 +82,13 @@ absl::StatusOr<ChamberLayers> control_layers(const LocalControl& control, Elemen
 // Fibonacci ring's quads measured by their mid-lines stay within 1.5 of
 // square (issue 21's near-ideal); eight left its outer rings at 1.55-1.77.
 inline constexpr int kPolarQuadSectors = 12;
-// At a corner, kCornerCellsPerTurn in proportion to its angle: a 90-degree
-// corner takes two cells of 45 degrees (three of 30 would leave a half
-// kite, four of 22.5 are too narrow for Fibonacci's second layer). An edge
-// point's half turn takes six cells of 30 degrees, as a face point's turn
-// takes twelve (eight per turn there: four cells of 45 degrees, 86 %
-// near-ideal).
-inline constexpr int kCornerCellsPerTurn = 8;
+// Eight cells per turn: at a corner, in proportion to its angle (a
+// 90-degree corner takes two cells of 45 degrees: three of 30 would leave
+// half a kite, four of 22.5 are too narrow for Fibonacci's second layer),
+// and about face and edge points whose layers twelve do not fit. An edge
+// point's half turn otherwise takes six cells of 30 degrees, as a face
+// point's turn takes twelve (four of 45 degrees there: 86 % near-ideal).
+inline constexpr int kWideCellsPerTurn = 8;
 // Bound on aspect and 1 / aspect at a ring's fronts: 2.1 takes Fibonacci of
 // any length (its outer front tends to 2π / (16·(1 - 1/φ)/2) = 2.06 with 8
 // cells per turn, 1.37 with 12).
@@ -103,8 +103,8 @@ absl::Status check_polar_quad_fit(const ChamberLayers& layers, double opening = 
                                   int sectors = kPolarQuadSectors);
 
 // The cells a full turn of polar rings has about a source of this kind:
-// kCornerCellsPerTurn at a corner; elsewhere kPolarQuadSectors where the
-// layers fit it (check_polar_quad_fit), else kCornerCellsPerTurn (twelve
+// kWideCellsPerTurn at a corner; elsewhere kPolarQuadSectors where the
+// layers fit it (check_polar_quad_fit), else kWideCellsPerTurn (twelve
 // narrow cells refuse some layers eight still fit: a thick second layer).
 int polar_cells_per_turn(SourceKind kind, const ChamberLayers& layers);
 

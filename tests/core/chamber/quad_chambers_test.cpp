@@ -330,7 +330,7 @@ TEST(QuadChambers, LayersTwelveCellsDoNotFitTakeEightPerTurn) {
   auto layers = control_layers(c, ElementType::kQuad);
   ASSERT_TRUE(layers.ok());
   EXPECT_FALSE(check_polar_quad_fit(*layers, 2 * M_PI, kPolarQuadSectors).ok());
-  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFacePoint, *layers), kCornerCellsPerTurn);
+  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFacePoint, *layers), kWideCellsPerTurn);
   LocalControl f = c;
   f.layer_function = LayerFunction::kFibonacci;
   f.layer_count = 6;
@@ -338,7 +338,7 @@ TEST(QuadChambers, LayersTwelveCellsDoNotFitTakeEightPerTurn) {
   ASSERT_TRUE(fibonacci.ok());
   EXPECT_EQ(polar_cells_per_turn(SourceKind::kFacePoint, *fibonacci), kPolarQuadSectors);
   EXPECT_EQ(polar_cells_per_turn(SourceKind::kEdgePoint, *fibonacci), kPolarQuadSectors);
-  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFaceVertex, *fibonacci), kCornerCellsPerTurn);
+  EXPECT_EQ(polar_cells_per_turn(SourceKind::kFaceVertex, *fibonacci), kWideCellsPerTurn);
   ASSERT_TRUE(prepare_plate(c, ElementType::kQuad).ok());
   auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
   ASSERT_EQ(m.faces.size(), 1u);
