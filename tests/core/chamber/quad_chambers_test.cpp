@@ -66,6 +66,19 @@ QuadChamberStats quad_chamber_stats(const FaceMesh& f, double target) {
 }
 
 // The quad targets, unless a case states what it reaches instead.
+// A graded quad chamber alone on the plate at s_g 8: the face is all
+// quads, none inverted, scaled Jacobian >= 0.75 everywhere; the chamber's
+// figures.
+QuadChamberStats plate_quad_chamber(const LocalControl& c) {
+  auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
+  EXPECT_EQ(m.faces.size(), 1u);
+  if (m.faces.size() != 1) return {};
+  EXPECT_EQ(m.faces[0].quality.triangles, 0u);
+  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
+  EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
+  return quad_chamber_stats(m.faces[0].mesh, 1.0);
+}
+
 struct Targets {
   double share_09 = 0.95, min_sj = 0.5, share_length = 0.95;
 };
@@ -274,21 +287,19 @@ TEST(QuadChambers, FibonacciOfAnyLayerCountMeetsTheTargets) {
     LocalControl c = control(SourceKind::kFacePoint, {50, 50, 0}, 0.5, 10);
     c.layer_function = LayerFunction::kFibonacci;
     c.layer_count = n;
-    auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
-    ASSERT_EQ(m.faces.size(), 1u) << n << " layers";
-    const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+    const QuadChamberStats s = plate_quad_chamber(c);
     EXPECT_EQ(s.quads, 24u + 48u * (n - 1)) << n << " layers";  // every ring kept
     std::printf("[quad chamber] fibonacci:%d  %zu quads, >= 0.9: %.3f, near-ideal %.3f\n", n, s.quads, s.share_09,
                 s.share_ideal);
     EXPECT_GE(s.share_09, 0.95) << n << " layers";
     EXPECT_GE(s.share_ideal, 0.95) << n << " layers";
     EXPECT_GE(s.min_sj, 0.5) << n << " layers";
-    EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75) << n << " layers";
   }
 }
 
-// About a boundary source the rings are a sector (even, 8 cells per turn in
-// proportion) whose sides are the boundary's nodes on the layer radii.
+// About a boundary source the rings are a sector (an even cell count in
+// proportion: 12 per turn about an edge point, 8 at a corner) whose sides
+// are the boundary's nodes on the layer radii.
 TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
   struct Case {
     SourceKind kind;
@@ -304,12 +315,7 @@ TEST(QuadChambers, FibonacciAtAnEdgePointAndACornerArePolarSectors) {
     LocalControl c = control(k.kind, k.at, 0.5, 10);
     c.layer_function = LayerFunction::kFibonacci;
     c.layer_count = 6;
-    auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
-    ASSERT_EQ(m.faces.size(), 1u);
-    EXPECT_EQ(m.faces[0].quality.triangles, 0u);
-    EXPECT_EQ(m.faces[0].quality.inverted, 0u);
-    EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
-    const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+    const QuadChamberStats s = plate_quad_chamber(c);
     std::printf("[quad chamber] fibonacci at a %s: %zu quads, SJ min %.3f, >= 0.9: %.3f, near-ideal %.3f\n",
                 k.kind == SourceKind::kEdgePoint ? "edge point" : "corner", s.quads, s.min_sj, s.share_09,
                 s.share_ideal);
@@ -340,12 +346,7 @@ TEST(QuadChambers, LayersTwelveCellsDoNotFitTakeEightPerTurn) {
   EXPECT_EQ(polar_cells_per_turn(SourceKind::kEdgePoint, *fibonacci), kPolarQuadSectors);
   EXPECT_EQ(polar_cells_per_turn(SourceKind::kFaceVertex, *fibonacci), kWideCellsPerTurn);
   ASSERT_TRUE(prepare_plate(c, ElementType::kQuad).ok());
-  auto m = testing::run(testing::sample("plate.msh"), 8.0, {c}, ElementType::kQuad);
-  ASSERT_EQ(m.faces.size(), 1u);
-  EXPECT_EQ(m.faces[0].quality.triangles, 0u);
-  EXPECT_EQ(m.faces[0].quality.inverted, 0u);
-  EXPECT_GE(m.faces[0].quality.quad.scaled_jacobian.min, 0.75);
-  const QuadChamberStats s = quad_chamber_stats(m.faces[0].mesh, 1.0);
+  const QuadChamberStats s = plate_quad_chamber(c);
   std::printf("[quad chamber] parabolic in rings of eight: %zu quads, SJ min %.3f, >= 0.9: %.3f, near-ideal %.3f\n",
               s.quads, s.min_sj, s.share_09, s.share_ideal);
   EXPECT_GE(s.share_09, 0.9);
