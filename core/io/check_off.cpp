@@ -121,18 +121,32 @@ absl::StatusOr<std::string> check_off(absl::string_view text) {
   }
   absl::StatusOr<OffCounts> counts = parse_counts(lines, tokens, first, text.size());
   if (!counts.ok()) return counts.status();
-  std::string out = absl::StrCat(keyword, "\n", counts->vertices, " ", counts->faces, " ", counts->edges, "\n");
+  // The body keeps positions and faces only (see below), so the keyword is
+  // plain OFF whatever variant announced normals, colours or texture
+  // coordinates.
+  std::string out = absl::StrCat("OFF\n", counts->vertices, " ", counts->faces, " ", counts->edges, "\n");
   // Comment lines are dropped: OpenMesh does not skip them inside the body.
-  absl::string_view line;
   for (std::int64_t i = 0; i < counts->vertices + counts->faces; ++i) {
-    if (!next_content_line(lines, &tokens, &line)) {
+    if (!next_content_line(lines, &tokens)) {
       return absl::InvalidArgumentError(absl::StrFormat("OFF input ends after %d of its %d vertex and face lines", i,
                                                         counts->vertices + counts->faces));
     }
-    absl::Status s = i < counts->vertices ? check_vertex_line(lines, tokens)
-                                          : check_face_line(lines, tokens, counts->vertices);
+    const bool vertex = i < counts->vertices;
+    absl::Status s = vertex ? check_vertex_line(lines, tokens) : check_face_line(lines, tokens, counts->vertices);
     if (!s.ok()) return s;
-    absl::StrAppend(&out, line, "\n");
+    // Only the tokens checked go on: OpenMesh parses what follows them as
+    // normals, texture coordinates or colours, and one it cannot parse
+    // (a 25-digit "colour") left its stream failed and the next face's
+    // vertex count unread, which it then pushed vertex handles for until
+    // the allocation failed (1.6 GB for a 170-byte file).
+    std::size_t keep = 3;
+    if (!vertex) {
+      std::int64_t k = 0;
+      (void)absl::SimpleAtoi(tokens[0], &k);  // checked above
+      keep = static_cast<std::size_t>(k) + 1;
+    }
+    for (std::size_t t = 0; t < keep; ++t) absl::StrAppend(&out, t ? " " : "", tokens[t]);
+    absl::StrAppend(&out, "\n");
   }
   return out;
 }

@@ -13,7 +13,8 @@
 namespace bicameral {
 
 // The OFF text re-laid out for OpenMesh (header keyword, counts and body on
-// their own lines), or InvalidArgument naming the line that is wrong: empty
+// their own lines; each vertex line its position, each face line its count
+// and indices, under the keyword OFF), or InvalidArgument naming the line that is wrong: empty
 // input, binary OFF, unsupported variants (4OFF, nOFF), counts that do not
 // fit the file, short vertex lines, faces with < 3 vertices or an index
 // outside [0, #vertices).

@@ -22,9 +22,10 @@ constexpr char kBody[] = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
 
 TEST(CheckOff, TheTextIsReLaidOutForOpenMesh) {
   // Counts on the keyword line, comments and blank lines between: each
-  // gets its own line, comments go, body lines stay as they were.
+  // gets its own line, comments go, body lines keep their position or
+  // their count and indices (a face's colour goes, a vertex's comment too).
   const std::string in = "# made by hand\nOFF 3 1 3\n\n# the vertices\n0 0 0\n1 0 0  # x\n0 1 0\n3 0 1 2 255 0 0\n";
-  EXPECT_EQ(*check_off(in), "OFF\n3 1 3\n0 0 0\n1 0 0  # x\n0 1 0\n3 0 1 2 255 0 0\n");
+  EXPECT_EQ(*check_off(in), "OFF\n3 1 3\n" + std::string(kBody));
   // Counts on their own line, no edge count, CRLF line ends.
   EXPECT_EQ(*check_off("OFF\r\n3 1\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n"), "OFF\n3 1 0\n" + std::string(kBody));
 }
@@ -34,12 +35,25 @@ TEST(CheckOff, TheVariantsOpenMeshReadsAreAccepted) {
     SCOPED_TRACE(keyword);
     const absl::StatusOr<std::string> r = check_off(std::string(keyword) + "\n3 1 0\n" + kBody);
     ASSERT_TRUE(r.ok()) << r.status();
-    EXPECT_EQ(r->substr(0, r->find('\n')), keyword);
+    // Normals, colours and texture coordinates are not kept, so the text
+    // handed on is plain OFF.
+    EXPECT_EQ(*r, "OFF\n3 1 0\n" + std::string(kBody));
   }
+  const absl::StatusOr<std::string> coloured = check_off("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n");
+  ASSERT_TRUE(coloured.ok()) << coloured.status();
+  EXPECT_EQ(*coloured, "OFF\n3 1 0\n" + std::string(kBody));
   expect_refused(std::string("4OFF\n3 1 0\n") + kBody, "OFF variant '4OFF' is not supported");
   expect_refused(std::string("nOFF\n3 1 0\n") + kBody, "OFF variant 'nOFF' is not supported");
   expect_refused(std::string("OFF BINARY\n3 1 0\n") + kBody, "binary OFF is not supported");
   expect_refused(std::string("PLY\n3 1 0\n") + kBody, "not an OFF file: first token is 'PLY'");
+}
+
+TEST(CheckOff, AColourOpenMeshCannotParseDoesNotReachIt) {
+  // fuzz_read_surface: a 25-digit "colour" after a face's indices left
+  // OpenMesh's stream failed; it read the next face's vertex count as
+  // garbage and pushed vertex handles until 1.6 GB were allocated.
+  const std::string in = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2 0111111111111111111111111\n3 0 2 3\n";
+  EXPECT_EQ(*check_off(in), "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
 }
 
 TEST(CheckOff, HeaderAndCounts) {
