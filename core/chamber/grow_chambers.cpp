@@ -9,7 +9,6 @@
 #include <unordered_map>
 
 #include "absl/container/flat_hash_set.h"
-#include "core/chamber/chamber_template.h"
 #include "core/chamber/cluster_state.h"
 #include "core/chamber/template_patterns.h"
 #include "core/geom/predicates.h"
@@ -121,11 +120,11 @@ bool ClusterState::coarser_than_finer_law(int c, const IdTriangle& g) const {
 bool ClusterState::own_segment(int c, int a, int b) const { return own_[c].count(pair_key(a, b)) > 0; }
 
 bool ClusterState::clear_of_boundary(int c, const IdTriangle& t, const IdTriangle* partner) const {
-  // A polar ring's cell splits into 2 x 2 quads, which are what the
-  // residual meets: their size sets the gap (the cell's own size dropped
-  // an edge point's outer side cells against the boundary's second segment
-  // beyond R, spaced for the quads).
-  const bool split = partner != nullptr && chambers[c].quad_cells && laid_as_polar_rings(chambers[c]);
+  // A quad chamber's cell (two partner triangles) splits into 2 x 2 quads,
+  // which are what the residual meets: their size sets the gap (the cell's
+  // own size dropped an edge point's outer polar cells against the
+  // boundary's second segment beyond R, spaced for the quads).
+  const bool split = partner != nullptr && chambers[c].quad_cells;
   const double size = size_of(t) / (split ? kQuadTriangleFactor : 1.0);
   const Box2 box = box_of(t);
   // A segment matters within clearance × max(size, its length); long
