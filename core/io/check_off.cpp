@@ -19,11 +19,9 @@ namespace bicameral {
 namespace {
 
 // Next line with a token that is not a comment; false at the end.
-bool next_content_line(LineScanner& lines, std::vector<absl::string_view>* tokens,
-                       absl::string_view* line = nullptr) {
+bool next_content_line(LineScanner& lines, std::vector<absl::string_view>* tokens) {
   absl::string_view l;
   while (lines.next(&l)) {
-    if (line != nullptr) *line = l;
     *tokens = split_tokens(l);
     if (!tokens->empty() && tokens->front()[0] != '#') return true;
   }
@@ -77,17 +75,19 @@ absl::StatusOr<OffCounts> parse_counts(const LineScanner& lines, const std::vect
   return c;
 }
 
-absl::Status check_vertex_line(const LineScanner& lines, const std::vector<absl::string_view>& tokens) {
+// The line checks return how many of its leading tokens they checked: the
+// tokens handed on.
+absl::StatusOr<std::size_t> check_vertex_line(const LineScanner& lines, const std::vector<absl::string_view>& tokens) {
   if (tokens.size() < 3) return line_error(lines, "a vertex needs 3 coordinates");
   for (int k = 0; k < 3; ++k) {
     double v = 0;
     if (!absl::SimpleAtod(tokens[k], &v)) return line_error(lines, absl::StrCat("bad coordinate '", tokens[k].substr(0, 40), "'"));
   }
-  return absl::OkStatus();
+  return 3;
 }
 
-absl::Status check_face_line(const LineScanner& lines, const std::vector<absl::string_view>& tokens,
-                             std::int64_t vertex_count) {
+absl::StatusOr<std::size_t> check_face_line(const LineScanner& lines, const std::vector<absl::string_view>& tokens,
+                                            std::int64_t vertex_count) {
   std::int64_t k = 0;
   if (!absl::SimpleAtoi(tokens[0], &k)) return line_error(lines, "a face must start with its vertex count");
   if (k < 3) return line_error(lines, absl::StrCat("a face has ", k, " vertices, needs >= 3"));
@@ -101,7 +101,7 @@ absl::Status check_face_line(const LineScanner& lines, const std::vector<absl::s
                                             vertex_count, ")"));
     }
   }
-  return absl::OkStatus();
+  return static_cast<std::size_t>(k) + 1;
 }
 
 }  // namespace
@@ -131,21 +131,16 @@ absl::StatusOr<std::string> check_off(absl::string_view text) {
       return absl::InvalidArgumentError(absl::StrFormat("OFF input ends after %d of its %d vertex and face lines", i,
                                                         counts->vertices + counts->faces));
     }
-    const bool vertex = i < counts->vertices;
-    absl::Status s = vertex ? check_vertex_line(lines, tokens) : check_face_line(lines, tokens, counts->vertices);
-    if (!s.ok()) return s;
+    const absl::StatusOr<std::size_t> checked = i < counts->vertices
+                                                    ? check_vertex_line(lines, tokens)
+                                                    : check_face_line(lines, tokens, counts->vertices);
+    if (!checked.ok()) return checked.status();
     // Only the tokens checked go on: OpenMesh parses what follows them as
     // normals, texture coordinates or colours, and one it cannot parse
     // (a 25-digit "colour") left its stream failed and the next face's
     // vertex count unread, which it then pushed vertex handles for until
     // the allocation failed (1.6 GB for a 170-byte file).
-    std::size_t keep = 3;
-    if (!vertex) {
-      std::int64_t k = 0;
-      (void)absl::SimpleAtoi(tokens[0], &k);  // checked above
-      keep = static_cast<std::size_t>(k) + 1;
-    }
-    for (std::size_t t = 0; t < keep; ++t) absl::StrAppend(&out, t ? " " : "", tokens[t]);
+    for (std::size_t t = 0; t < *checked; ++t) absl::StrAppend(&out, t ? " " : "", tokens[t]);
     absl::StrAppend(&out, "\n");
   }
   return out;

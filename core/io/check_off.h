@@ -14,10 +14,10 @@ namespace bicameral {
 
 // The OFF text re-laid out for OpenMesh (header keyword, counts and body on
 // their own lines; each vertex line its position, each face line its count
-// and indices, under the keyword OFF), or InvalidArgument naming the line that is wrong: empty
-// input, binary OFF, unsupported variants (4OFF, nOFF), counts that do not
-// fit the file, short vertex lines, faces with < 3 vertices or an index
-// outside [0, #vertices).
+// and indices, under the keyword OFF), or InvalidArgument naming the line
+// that is wrong: empty input, binary OFF, unsupported variants (4OFF,
+// nOFF), counts that do not fit the file, short vertex lines, faces with
+// < 3 vertices or an index outside [0, #vertices).
 absl::StatusOr<std::string> check_off(absl::string_view text);
 
 }  // namespace bicameral
